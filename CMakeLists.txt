@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(Cohort VERSION 0.1.0 LANGUAGES CXX)
+
+# Tests and benchmarks are built only when Cohort is the top-level project.
+option(COHORT_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
+option(COHORT_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ${PROJECT_IS_TOP_LEVEL})
+option(COHORT_BUILD_EXAMPLES "Build the example programs" ${PROJECT_IS_TOP_LEVEL})
+
+# The original MissionLab mission files Cohort must read as they are; tests use them
+# when present (they are not part of this repository).
+set(COHORT_CORPUS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus/missionlab"
+    CACHE PATH "Folder of the original MissionLab mission files (mlab-2.0_demos, ...)")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CohortWarnings)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(runtime)
+
+
+if(COHORT_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+

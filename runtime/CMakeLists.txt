@@ -1,0 +1,55 @@
+# cohort::runtime: what every robot executable links (see docs/runtime.md).
+add_library(cohort_runtime STATIC)
+add_library(cohort::runtime ALIAS cohort_runtime)
+
+# One list per area; each file holds one thing.
+set(COHORT_RUNTIME_FORMATION_SOURCES
+  src/formation/shape.cpp
+  src/formation/stations.cpp
+  src/formation/formation_position.cpp
+)
+set(COHORT_RUNTIME_SCHEMA_SOURCES
+  src/schemas/move_to_goal.cpp
+  src/schemas/avoid_static_obstacle.cpp
+  src/schemas/avoid_robot.cpp
+  src/schemas/maintain_formation.cpp
+  src/schemas/noise.cpp
+)
+set(COHORT_RUNTIME_AURA_SOURCES
+  src/aura/cooperative.cpp
+  src/aura/competitive.cpp
+)
+set(COHORT_RUNTIME_UGV_SOURCES
+)
+set(COHORT_RUNTIME_FSA_SOURCES
+  src/fsa/trigger.cpp
+  src/fsa/fsa.cpp
+)
+set(COHORT_RUNTIME_PARAMS_SOURCES
+  src/common/diagnostic.cpp
+  src/params/parameter_store.cpp
+  src/params/personality.cpp
+)
+set(COHORT_RUNTIME_CONTROLLER_SOURCES
+)
+set(COHORT_RUNTIME_EXEC_SOURCES
+)
+
+target_sources(cohort_runtime PRIVATE
+  ${COHORT_RUNTIME_FORMATION_SOURCES}
+  ${COHORT_RUNTIME_SCHEMA_SOURCES}
+  ${COHORT_RUNTIME_AURA_SOURCES}
+  ${COHORT_RUNTIME_UGV_SOURCES}
+  ${COHORT_RUNTIME_FSA_SOURCES}
+  ${COHORT_RUNTIME_PARAMS_SOURCES}
+  ${COHORT_RUNTIME_EXEC_SOURCES}
+  ${COHORT_RUNTIME_CONTROLLER_SOURCES}
+)
+target_include_directories(cohort_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+# Private helpers shared by the areas (config_check.hpp).
+target_include_directories(cohort_runtime PRIVATE src/common)
+target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
+target_compile_features(cohort_runtime PUBLIC cxx_std_20)
+cohort_set_warnings(cohort_runtime)

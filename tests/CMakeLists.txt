@@ -1,0 +1,15 @@
+# One Catch2 main, compiled once and linked into every test binary.
+add_library(cohort_catch_main OBJECT common/catch_main.cpp)
+target_link_libraries(cohort_catch_main PUBLIC Catch2::Catch2)
+
+# cohort_add_test(<name> SOURCES <files...> LIBS <targets...>): one test binary,
+# each of its TEST_CASEs a ctest test.
+function(cohort_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE cohort_catch_main Catch2::Catch2 ${ARG_LIBS})
+  cohort_set_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}::")
+endfunction()
+
+add_subdirectory(runtime)
