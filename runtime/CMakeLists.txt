@@ -33,6 +33,12 @@ set(COHORT_RUNTIME_PARAMS_SOURCES
 set(COHORT_RUNTIME_CONTROLLER_SOURCES
 )
 set(COHORT_RUNTIME_EXEC_SOURCES
+  src/exec/executive.cpp
+  src/exec/executive_config.cpp
+  src/exec/external_tick_clock.cpp
+  src/exec/format_number.cpp
+  src/exec/manual_clock.cpp
+  src/exec/steady_clock.cpp
 )
 
 target_sources(cohort_runtime PRIVATE
