@@ -20,6 +20,17 @@ set(COHORT_RUNTIME_AURA_SOURCES
   src/aura/competitive.cpp
 )
 set(COHORT_RUNTIME_UGV_SOURCES
+  src/ugv/steering_arcs.cpp
+  src/ugv/turn_arbiter.cpp
+  src/ugv/speed_arbiter.cpp
+  src/ugv/swept_path.cpp
+  src/ugv/maintain_formation_speed.cpp
+  src/ugv/maintain_formation_steer.cpp
+  src/ugv/steer_to_goal.cpp
+  src/ugv/avoid_obstacles_steer.cpp
+  src/ugv/goal_speed.cpp
+  src/ugv/obstacle_speed.cpp
+  src/ugv/hold_steer.cpp
 )
 set(COHORT_RUNTIME_FSA_SOURCES
   src/fsa/trigger.cpp
