@@ -12,4 +12,5 @@ function(cohort_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}::")
 endfunction()
 
+add_subdirectory(lcmtypes)
 add_subdirectory(runtime)

@@ -1,0 +1,35 @@
+# cohort::lcmtypes: Cohort's LCM message types (package cohort, C++ headers generated
+# by lcm-gen at build time) and the channel naming scheme (include/cohort/lcmtypes/).
+# See docs/messages.md.
+set(COHORT_LCM_FILES
+  # Nested types.
+  lcmt_vec2.lcm
+  lcmt_pose2.lcm
+  lcmt_obstacle.lcm
+  lcmt_teammate.lcm
+  lcmt_object.lcm
+  lcmt_loop_stats.lcm
+  # Robot lifecycle.
+  lcmt_robot_birth.lcm
+  lcmt_robot_heartbeat.lcm
+  lcmt_robot_death.lcm
+  # Control loop.
+  lcmt_perception.lcm
+  lcmt_command.lcm
+  lcmt_robot_status.lcm
+  # Console to robots.
+  lcmt_mission_step.lcm
+  lcmt_teleautonomy.lcm
+  lcmt_parameter_change.lcm
+  # Simulator.
+  lcmt_sim_control.lcm
+  lcmt_sim_clock.lcm
+)
+
+cohort_lcm_generate(cohort_lcmtypes FILES ${COHORT_LCM_FILES})
+add_library(cohort::lcmtypes ALIAS cohort_lcmtypes)
+target_include_directories(cohort_lcmtypes INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+# channels.hpp uses std::span.
+target_compile_features(cohort_lcmtypes INTERFACE cxx_std_20)

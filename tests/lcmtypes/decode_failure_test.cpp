@@ -1,0 +1,115 @@
+// Damaged and mistyped messages are refused: a buffer cut short, a wrong
+// fingerprint, or the bytes of one type offered as another.
+
+#include "memq_receiver.hpp"
+#include "message_fixtures.hpp"
+
+#include <catch2/catch.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cohort::lcmtypes::test {
+namespace {
+
+/// Decodes `length` bytes of `bytes` as a fresh `Message`; the decoder's result.
+template <typename Message>
+int decode_as(const std::vector<std::uint8_t>& bytes, std::size_t length) {
+  Message message{};
+  return message.decode(bytes.data(), 0, static_cast<int>(length));
+}
+
+#define COHORT_ALL_LCM_TYPES                                                                           \
+  lcmt_vec2, lcmt_pose2, lcmt_obstacle, lcmt_teammate, lcmt_object, lcmt_loop_stats, lcmt_robot_birth,  \
+      lcmt_robot_heartbeat, lcmt_robot_death, lcmt_mission_step, lcmt_perception, lcmt_command,         \
+      lcmt_robot_status, lcmt_teleautonomy, lcmt_parameter_change, lcmt_sim_control, lcmt_sim_clock
+
+TEMPLATE_TEST_CASE("a whole message decodes to exactly its encoded size", "", COHORT_ALL_LCM_TYPES) {
+  const std::vector<std::uint8_t> bytes = encode(make<TestType>());
+  CHECK(decode_as<TestType>(bytes, bytes.size()) == static_cast<int>(bytes.size()));
+  // Spare room after the message is not read.
+  std::vector<std::uint8_t> padded = bytes;
+  padded.resize(bytes.size() + 16, 0xAB);
+  CHECK(decode_as<TestType>(padded, padded.size()) == static_cast<int>(bytes.size()));
+}
+
+TEMPLATE_TEST_CASE("a message cut short at any byte fails to decode", "", COHORT_ALL_LCM_TYPES) {
+  const std::vector<std::uint8_t> bytes = encode(make<TestType>());
+  REQUIRE(bytes.size() > 8);
+  for (std::size_t length = 0; length < bytes.size(); ++length) {
+    INFO("cut to " << length << " of " << bytes.size() << " bytes");
+    CHECK(decode_as<TestType>(bytes, length) < 0);
+  }
+}
+
+TEMPLATE_TEST_CASE("a message whose fingerprint has any one bit flipped fails to decode", "",
+                   COHORT_ALL_LCM_TYPES) {
+  const std::vector<std::uint8_t> bytes = encode(make<TestType>());
+  for (std::size_t bit = 0; bit < 64; ++bit) {
+    std::vector<std::uint8_t> damaged = bytes;
+    damaged[bit / 8] = static_cast<std::uint8_t>(damaged[bit / 8] ^ (1U << (bit % 8)));
+    INFO("fingerprint bit " << bit);
+    CHECK(decode_as<TestType>(damaged, damaged.size()) < 0);
+  }
+}
+
+/// One type's fixture, encoded, and a decoder for the type.
+struct Codec {
+  std::string name;
+  std::vector<std::uint8_t> bytes;
+  int (*decode)(const std::vector<std::uint8_t>&, std::size_t);
+};
+
+template <typename... Messages>
+std::vector<Codec> codecs() {
+  return {Codec{Messages::getTypeName(), encode(make<Messages>()), &decode_as<Messages>}...};
+}
+
+TEST_CASE("the bytes of one message type fail to decode as any other type") {
+  const std::vector<Codec> all = codecs<COHORT_ALL_LCM_TYPES>();
+  REQUIRE(all.size() == 17);
+  for (const Codec& sent : all) {
+    for (const Codec& reader : all) {
+      if (sent.name == reader.name) continue;
+      INFO(sent.name << " read as " << reader.name);
+      CHECK(reader.decode(sent.bytes, sent.bytes.size()) < 0);
+    }
+  }
+}
+
+TEST_CASE("every message type has its own fingerprint") {
+  const std::vector<std::int64_t> hashes = {
+      lcmt_vec2::getHash(),          lcmt_pose2::getHash(),           lcmt_obstacle::getHash(),
+      lcmt_teammate::getHash(),      lcmt_object::getHash(),          lcmt_loop_stats::getHash(),
+      lcmt_robot_birth::getHash(),   lcmt_robot_heartbeat::getHash(), lcmt_robot_death::getHash(),
+      lcmt_mission_step::getHash(),  lcmt_perception::getHash(),      lcmt_command::getHash(),
+      lcmt_robot_status::getHash(),  lcmt_teleautonomy::getHash(),    lcmt_parameter_change::getHash(),
+      lcmt_sim_control::getHash(),   lcmt_sim_clock::getHash()};
+  for (std::size_t i = 0; i < hashes.size(); ++i)
+    for (std::size_t j = i + 1; j < hashes.size(); ++j) {
+      INFO("types " << i << " and " << j);
+      CHECK(hashes[i] != hashes[j]);
+    }
+}
+
+TEST_CASE("a typed subscription drops a message of another type published on its channel") {
+  lcm::LCM lcm("memq://");
+  REQUIRE(lcm.good());
+  const std::string channel = "COHORT/TEST/MISTYPED";
+  Collector<lcmt_robot_status> statuses;
+  Collector<lcmt_command> commands;
+  REQUIRE(lcm.subscribe(channel, &Collector<lcmt_robot_status>::on_message, &statuses) != nullptr);
+  REQUIRE(lcm.subscribe(channel, &Collector<lcmt_command>::on_message, &commands) != nullptr);
+  const lcmt_command sent = make<lcmt_command>();
+  REQUIRE(lcm.publish(channel, &sent) == 0);
+  REQUIRE(lcm.handleTimeout(5000) > 0);
+  CHECK(statuses.messages.empty());
+  REQUIRE(commands.messages.size() == 1);
+  check_same(commands.messages.front(), sent);
+}
+
+}  // namespace
+}  // namespace cohort::lcmtypes::test
