@@ -28,6 +28,9 @@ find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
 
+if(COHORT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 if(COHORT_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
@@ -36,3 +39,7 @@ if(COHORT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(COHORT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -42,6 +42,7 @@ set(COHORT_RUNTIME_PARAMS_SOURCES
   src/params/personality.cpp
 )
 set(COHORT_RUNTIME_CONTROLLER_SOURCES
+  src/controllers/formation_robot.cpp
 )
 set(COHORT_RUNTIME_EXEC_SOURCES
   src/exec/executive.cpp

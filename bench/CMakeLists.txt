@@ -1,0 +1,5 @@
+# Benchmarks print numbers; they are built with the project but never run as tests.
+# Run them from a release build:  ./build/release/bench/runtime_bench
+add_executable(runtime_bench runtime_bench.cpp)
+target_link_libraries(runtime_bench PRIVATE cohort::runtime benchmark::benchmark benchmark::benchmark_main)
+cohort_set_warnings(runtime_bench)
