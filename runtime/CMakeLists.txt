@@ -71,3 +71,18 @@ target_include_directories(cohort_runtime PRIVATE src/common)
 target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
 cohort_set_warnings(cohort_runtime)
+
+# cohort::runtime_lcm: hosting a controller as a robot process on LCM (what robot
+# executables link besides the runtime; controllers themselves know nothing of LCM).
+add_library(cohort_runtime_lcm STATIC
+  src/lcm/convert.cpp
+  src/lcm/robot_host.cpp
+  src/lcm/robot_main.cpp
+)
+add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
+target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes)
+cohort_set_warnings(cohort_runtime_lcm)
+
+add_executable(formation_robot tools/formation_robot_main.cpp)
+target_link_libraries(formation_robot PRIVATE cohort::runtime_lcm)
+cohort_set_warnings(formation_robot)

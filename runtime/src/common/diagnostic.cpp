@@ -7,6 +7,7 @@ std::string render_diagnostic(const SourceLocation& where, std::string_view seve
   std::string out;
   out.append(where.file).append(":").append(std::to_string(where.line)).append(":");
   out.append(std::to_string(where.column)).append(": ").append(severity).append(": ").append(message).append("\n");
+  if (source.empty() && where.line > 1) return out;
   // Find the line.
   std::size_t start = 0;
   for (int l = 1; l < where.line && start != std::string_view::npos; ++l) {
@@ -23,6 +24,41 @@ std::string render_diagnostic(const SourceLocation& where, std::string_view seve
   for (int c = 1; c < where.column && static_cast<std::size_t>(c - 1) < line.size(); ++c)
     out.push_back(line[static_cast<std::size_t>(c - 1)] == '\t' ? '\t' : ' ');
   out.append("^\n");
+  return out;
+}
+
+}  // namespace cohort::runtime
+
+namespace cohort::runtime {
+
+std::string_view to_string(Severity severity) {
+  switch (severity) {
+    case Severity::error: return "error";
+    case Severity::warning: return "warning";
+    case Severity::note: return "note";
+  }
+  return "error";
+}
+
+void Diagnostics::add_source(std::string_view file, std::string_view text) {
+  sources_.insert_or_assign(std::string(file), std::string(text));
+}
+
+void Diagnostics::report(Severity severity, const SourceLocation& where, std::string message) {
+  diagnostics_.push_back({severity, std::string(where.file), where.line, where.column, std::move(message)});
+  if (severity == Severity::error) ++errors_;
+  if (severity == Severity::warning) ++warnings_;
+}
+
+std::string Diagnostics::render(const Diagnostic& d) const {
+  const auto source = sources_.find(d.file);
+  return render_diagnostic({d.file, d.line, d.column}, to_string(d.severity), d.message,
+                           source == sources_.end() ? std::string_view() : std::string_view(source->second));
+}
+
+std::string Diagnostics::render() const {
+  std::string out;
+  for (const auto& d : diagnostics_) out += render(d);
   return out;
 }
 

@@ -1,0 +1,28 @@
+#pragma once
+/// Conversions between the runtime's structs and their LCM messages. Exact: a double
+/// goes through bit for bit, so a controller fed a perception over LCM computes the
+/// same command as one fed the original in-process. Decoding into a kept message
+/// object reuses its storage, so steady-state conversion does not allocate.
+
+#include "cohort/runtime/command.hpp"
+#include "cohort/runtime/mission_step.hpp"
+#include "cohort/runtime/perception.hpp"
+
+#include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_mission_step.hpp"
+#include "cohort/lcmt_perception.hpp"
+
+namespace cohort::runtime::lcm {
+
+void to_message(const MissionStep& step, lcmt_mission_step& out);
+/// Lists longer than the runtime's capacities are cut (and counted by the list).
+void from_message(const lcmt_mission_step& message, MissionStep& out);
+
+void to_message(const Perception& perception, lcmt_perception& out);
+void from_message(const lcmt_perception& message, Perception& out);
+
+/// `perception_time_s` is the time of the perception the command answers (lockstep).
+void to_message(const Command& command, std::int32_t robot_id, double perception_time_s, lcmt_command& out);
+void from_message(const lcmt_command& message, Command& out);
+
+}  // namespace cohort::runtime::lcm

@@ -1,0 +1,80 @@
+#pragma once
+/// Hosts one controller as a robot process on LCM: announces its birth, steps the
+/// controller for each perception (lockstep) or at its rate (real time), publishes
+/// the command, heartbeats with its loop statistics, applies parameter changes, and
+/// announces its death when it stops. What a robot executable's main runs.
+
+#include "cohort/runtime/controller.hpp"
+#include "cohort/runtime/params/personality.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace lcm {
+class LCM;
+}
+
+namespace cohort::runtime::lcm {
+
+struct RobotHostConfig {
+  std::int32_t id = 0;
+  std::string lcm_url;          ///< "" is LCM's default (udpm); "memq://" in tests.
+  double rate_hz = 10.0;        ///< Control rate (real-time mode) and the executive's base rate.
+  bool lockstep = true;         ///< Step once per perception received (the simulator's clock).
+  double heartbeat_period_s = 1.0;  ///< Wall-clock seconds between heartbeats.
+  std::string name;             ///< For the birth message; defaults to the controller's name.
+  std::string robot_type;       ///< "holonomic", "nomad150", ...
+  const Personality* personality = nullptr;  ///< Sliders the console may move, if any.
+  /// When set, the host uses this LCM instead of opening `lcm_url` (a memq:// test
+  /// shares one instance between the host and its peer). Must outlive the host.
+  ::lcm::LCM* shared_lcm = nullptr;
+};
+
+/// Counters a test or the heartbeat can read.
+struct RobotHostStats {
+  std::uint64_t perceptions = 0;   ///< Perceptions decoded.
+  std::uint64_t commands = 0;      ///< Commands published.
+  std::uint64_t malformed = 0;     ///< Messages that failed to decode (dropped).
+  std::uint64_t parameter_changes = 0;
+  std::uint64_t refused_parameter_changes = 0;
+  std::uint64_t heartbeats = 0;
+};
+
+class RobotHost {
+ public:
+  /// `controller` must outlive the host. Refuses (nullptr, with a message) an
+  /// invalid configuration or an LCM URL that does not open.
+  static std::unique_ptr<RobotHost> create(Controller& controller, const RobotHostConfig& config,
+                                           std::string* error);
+  ~RobotHost();
+  RobotHost(const RobotHost&) = delete;
+  RobotHost& operator=(const RobotHost&) = delete;
+
+  /// Runs until `stop` is set or the simulator sends QUIT; announces birth first and
+  /// death last (with `death_reason`). Returns 0, or 1 if LCM failed while running.
+  int run(const std::atomic<bool>& stop);
+  /// Handles what has arrived within `timeout_ms` and steps if due; for tests.
+  void spin_once(int timeout_ms);
+  void announce_birth();
+  void announce_death(const std::string& reason);
+
+  const RobotHostStats& stats() const;
+  bool quit_requested() const;
+
+ private:
+  struct Impl;
+  explicit RobotHost(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The whole main of a robot executable: parses `--id N --lcm-url URL --rate HZ
+/// [--realtime] [--seed N] [--personality FILE] [--param key=value ...] [--name S]
+/// [--robot-type S]`, makes the controller with `make(seed, &error)`, applies the
+/// parameters, and runs the host until SIGINT/SIGTERM or QUIT. Exit status: 0 ok,
+/// 1 runtime failure, 2 usage or a refused parameter.
+using ControllerFactory = std::unique_ptr<Controller> (*)(std::uint64_t seed, std::string* error);
+int robot_main(int argc, char** argv, ControllerFactory make);
+
+}  // namespace cohort::runtime::lcm

@@ -1,0 +1,230 @@
+#include "cohort/runtime/lcm/robot_host.hpp"
+
+#include "cohort/lcmtypes/channels.hpp"
+#include "cohort/runtime/exec/executive.hpp"
+#include "cohort/runtime/exec/external_tick_clock.hpp"
+#include "cohort/runtime/exec/steady_clock.hpp"
+#include "cohort/runtime/lcm/convert.hpp"
+
+#include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_perception.hpp"
+#include "cohort/lcmt_robot_birth.hpp"
+#include "cohort/lcmt_robot_death.hpp"
+#include "cohort/lcmt_robot_heartbeat.hpp"
+#include "cohort/lcmt_sim_control.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace cohort::runtime::lcm {
+namespace {
+
+std::int64_t wall_utime() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string host_name() {
+  char buffer[256] = {};
+  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+}  // namespace
+
+struct RobotHost::Impl {
+  Impl(Controller& c, const RobotHostConfig& cfg)
+      : controller(c),
+        config(cfg),
+        owned_lcm(cfg.shared_lcm ? nullptr : std::make_unique<::lcm::LCM>(cfg.lcm_url)),
+        lcm(cfg.shared_lcm ? *cfg.shared_lcm : *owned_lcm),
+        executive({cfg.rate_hz}, cfg.lockstep ? static_cast<exec::Clock&>(tick_clock) : steady_clock, steady_clock) {}
+
+  Controller& controller;
+  RobotHostConfig config;
+  std::unique_ptr<::lcm::LCM> owned_lcm;
+  ::lcm::LCM& lcm;
+  exec::ExternalTickClock tick_clock;
+  exec::SteadyClock steady_clock;
+  exec::Executive executive;
+  std::string perception_channel, command_channel, heartbeat_channel;
+  lcmt_perception perception_message;  // decoded into, storage reused
+  lcmt_command command_message;
+  std::vector<std::uint8_t> encode_buffer;
+  Perception perception;
+  Command command;
+  bool have_perception = false;
+  bool fresh_perception = false;
+  bool quit = false;
+  RobotHostStats stats;
+  std::int64_t heartbeat_sequence = 0;
+  std::chrono::steady_clock::time_point next_heartbeat = std::chrono::steady_clock::now();
+
+  void on_perception(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
+    if (perception_message.decode(buffer->data, 0, buffer->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    from_message(perception_message, perception);
+    ++stats.perceptions;
+    have_perception = true;
+    fresh_perception = true;
+  }
+
+  void on_parameter(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
+    lcmt_parameter_change change;
+    if (change.decode(buffer->data, 0, buffer->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    if (change.target_robot_id != lcmt_parameter_change::ALL_ROBOTS && change.target_robot_id != config.id) return;
+    std::string error;
+    bool ok;
+    if (change.kind == lcmt_parameter_change::KIND_SLIDER) {
+      ok = config.personality != nullptr &&
+           apply_slider(*config.personality, change.slider_title, change.slider_position, controller.parameters(), &error);
+    } else {
+      ok = controller.parameters().set(change.key, change.value, &error);
+    }
+    ++(ok ? stats.parameter_changes : stats.refused_parameter_changes);
+  }
+
+  void on_control(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
+    lcmt_sim_control control;
+    if (control.decode(buffer->data, 0, buffer->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    if (control.op == lcmt_sim_control::OP_QUIT) quit = true;
+  }
+
+  // The executive's one task: step the controller on the latest perception.
+  void control_step() {
+    if (!have_perception) return;
+    controller.step(perception, command);
+    to_message(command, config.id, perception.time_s, command_message);
+    const int size = command_message.getEncodedSize();
+    encode_buffer.resize(static_cast<std::size_t>(size));
+    if (command_message.encode(encode_buffer.data(), 0, size) == size) {
+      lcm.publish(command_channel, encode_buffer.data(), static_cast<unsigned>(size));
+      ++stats.commands;
+    }
+  }
+
+  void heartbeat_if_due() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_heartbeat) return;
+    next_heartbeat = now + std::chrono::microseconds(static_cast<std::int64_t>(config.heartbeat_period_s * 1e6));
+    lcmt_robot_heartbeat beat;
+    beat.utime = wall_utime();
+    beat.robot_id = config.id;
+    beat.sequence = heartbeat_sequence++;
+    const exec::Stats s = executive.stats();
+    beat.loop.rate_hz = config.rate_hz;
+    beat.loop.cycles = static_cast<std::int64_t>(s.cycles);
+    beat.loop.overruns = static_cast<std::int64_t>(s.overrun_cycles);
+    beat.loop.slips = static_cast<std::int64_t>(s.slips);
+    beat.loop.last_step_us = static_cast<std::int32_t>(s.last_step_us);
+    beat.loop.max_step_us = static_cast<std::int32_t>(s.max_step_us);
+    lcm.publish(heartbeat_channel, &beat);
+    ++stats.heartbeats;
+  }
+
+  void spin(int timeout_ms) {
+    // In lockstep every perception is its own tick: step before taking the next.
+    if (lcm.handleTimeout(timeout_ms) > 0) {
+      after_message();
+      while (lcm.handleTimeout(0) > 0) after_message();
+    }
+    if (!config.lockstep) executive.poll(steady_clock.now_ns());
+    heartbeat_if_due();
+  }
+
+  void after_message() {
+    if (config.lockstep && fresh_perception) step_lockstep();
+  }
+
+  void step_lockstep() {
+    fresh_perception = false;
+    const auto t_ns = static_cast<std::int64_t>(std::llround(perception.time_s * 1e9));
+    tick_clock.on_tick(std::max(t_ns, tick_clock.now_ns()));
+    executive.tick(tick_clock.now_ns());
+  }
+};
+
+std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const RobotHostConfig& config,
+                                             std::string* error) {
+  if (config.id < 0) {
+    if (error) *error = "robot.id = " + std::to_string(config.id) + ": must be >= 0";
+    return nullptr;
+  }
+  if (!(config.heartbeat_period_s > 0.0)) {
+    if (error) *error = "robot.heartbeat_period_s = " + std::to_string(config.heartbeat_period_s) + ": must be > 0";
+    return nullptr;
+  }
+  auto impl = std::make_unique<Impl>(controller, config);
+  if (!impl->lcm.good()) {
+    if (error) *error = "cannot open LCM at '" + config.lcm_url + "'";
+    return nullptr;
+  }
+  if (!impl->executive.valid()) {
+    if (error) *error = impl->executive.config_error();
+    return nullptr;
+  }
+  Impl* p = impl.get();
+  if (!p->executive.add_task({"control", config.rate_hz, static_cast<std::int64_t>(1e6 / config.rate_hz),
+                              exec::TaskFn::member<&Impl::control_step>(*p)},
+                             error) ||
+      !p->executive.start(error))
+    return nullptr;
+  p->perception_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::perception);
+  p->command_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::command);
+  p->heartbeat_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::heartbeat);
+  if (p->config.name.empty()) p->config.name = std::string(controller.name());
+  p->lcm.subscribe(p->perception_channel, &Impl::on_perception, p);
+  p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);
+  p->lcm.subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);
+  return std::unique_ptr<RobotHost>(new RobotHost(std::move(impl)));
+}
+
+RobotHost::RobotHost(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RobotHost::~RobotHost() = default;
+
+void RobotHost::announce_birth() {
+  lcmt_robot_birth birth;
+  birth.utime = wall_utime();
+  birth.robot_id = impl_->config.id;
+  birth.name = impl_->config.name;
+  birth.executable = impl_->config.name;
+  birth.host = host_name();
+  birth.robot_type = impl_->config.robot_type;
+  birth.pid = static_cast<std::int32_t>(getpid());
+  impl_->lcm.publish(std::string(lcmtypes::kBirthChannel), &birth);
+}
+
+void RobotHost::announce_death(const std::string& reason) {
+  lcmt_robot_death death;
+  death.utime = wall_utime();
+  death.robot_id = impl_->config.id;
+  death.reason = reason;
+  impl_->lcm.publish(std::string(lcmtypes::kDeathChannel), &death);
+}
+
+void RobotHost::spin_once(int timeout_ms) { impl_->spin(timeout_ms); }
+
+int RobotHost::run(const std::atomic<bool>& stop) {
+  announce_birth();
+  const int timeout_ms = std::max(1, static_cast<int>(500.0 / impl_->config.rate_hz));
+  while (!stop.load() && !impl_->quit) impl_->spin(timeout_ms);
+  announce_death(impl_->quit ? "quit" : "stopped");
+  return 0;
+}
+
+const RobotHostStats& RobotHost::stats() const { return impl_->stats; }
+bool RobotHost::quit_requested() const { return impl_->quit; }
+
+}  // namespace cohort::runtime::lcm

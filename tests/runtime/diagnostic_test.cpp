@@ -1,0 +1,33 @@
+#include "cohort/runtime/diagnostic.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace cohort::runtime;
+
+TEST_CASE("diagnostics render file, line and column with the source line and a caret") {
+  Diagnostics d;
+  d.add_source("team.ovl", "PP Charlie 50 400\nPP Delta x 400\n\tOBSTACLE 1 2\n");
+  d.error({"team.ovl", 2, 10}, "'x' is not a number");
+  d.warning({"team.ovl", 3, 2}, "tab before the keyword");
+  d.note({"other.ovl", 7, 1}, "first defined here");
+  CHECK(d.error_count() == 1);
+  CHECK(d.warning_count() == 1);
+  CHECK(d.has_errors());
+  REQUIRE(d.all().size() == 3);
+  CHECK(d.render() ==
+        "team.ovl:2:10: error: 'x' is not a number\n"
+        "PP Delta x 400\n"
+        "         ^\n"
+        "team.ovl:3:2: warning: tab before the keyword\n"
+        "\tOBSTACLE 1 2\n"
+        "\t^\n"
+        "other.ovl:7:1: note: first defined here\n");
+}
+
+TEST_CASE("a diagnostic past the end of its source still renders its first line") {
+  Diagnostics d;
+  d.add_source("f", "one line");
+  d.error({"f", 5, 3}, "beyond");
+  CHECK(d.render() == "f:5:3: error: beyond\n");
+  CHECK(render_diagnostic({"f", 1, 9}, "error", "at the end", "one line") == "f:1:9: error: at the end\none line\n        ^\n");
+}

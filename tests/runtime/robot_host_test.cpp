@@ -1,0 +1,210 @@
+#include "cohort/lcmtypes/channels.hpp"
+#include "cohort/runtime/controllers/formation_robot.hpp"
+#include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/robot_host.hpp"
+
+#include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_robot_birth.hpp"
+#include "cohort/lcmt_robot_death.hpp"
+#include "cohort/lcmt_sim_control.hpp"
+
+#include <catch2/catch.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <vector>
+
+using namespace cohort;
+using namespace cohort::runtime;
+namespace rl = cohort::runtime::lcm;
+
+namespace {
+
+struct Peer {
+  std::vector<lcmt_command> commands;
+  std::vector<lcmt_robot_birth> births;
+  std::vector<lcmt_robot_death> deaths;
+  void on_command(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_command* m) { commands.push_back(*m); }
+  void on_birth(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_robot_birth* m) { births.push_back(*m); }
+  void on_death(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_robot_death* m) { deaths.push_back(*m); }
+};
+
+Perception perception_at(double t) {
+  Perception p;
+  p.time_s = t;
+  p.robot_id = 3;
+  p.pose.position_m = Vec2(10, 20);
+  p.obstacles.push_back({Vec2(12, 3), 2.0});
+  TeammateReading mate;
+  mate.id = 4;
+  mate.offset_m = Vec2(-20, 5);
+  p.teammates.push_back(mate);
+  p.mission.step_index = 1;
+  p.mission.command = MissionCommand::moveto;
+  p.mission.has_goal = true;
+  p.mission.goal_m = Vec2(300, 40);
+  p.mission.formation = FormationShape::wedge;
+  p.mission.unit_members.push_back(3);
+  p.mission.unit_members.push_back(4);
+  return p;
+}
+
+struct Fixture {
+  ::lcm::LCM bus{"memq://"};
+  Peer peer;
+  std::unique_ptr<FormationRobot> robot;
+  std::unique_ptr<FormationRobot> twin;  // stepped directly, for comparison
+  std::unique_ptr<rl::RobotHost> host;
+  Fixture() {
+    std::string error;
+    FormationRobotConfig config;
+    config.noise.seed = 77;
+    robot = FormationRobot::create(config, &error);
+    twin = FormationRobot::create(config, &error);
+    rl::RobotHostConfig host_config;
+    host_config.id = 3;
+    host_config.shared_lcm = &bus;
+    host = rl::RobotHost::create(*robot, host_config, &error);
+    REQUIRE(host);
+    bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::command), &Peer::on_command, &peer);
+    bus.subscribe(std::string(lcmtypes::kBirthChannel), &Peer::on_birth, &peer);
+    bus.subscribe(std::string(lcmtypes::kDeathChannel), &Peer::on_death, &peer);
+  }
+  void send(const Perception& p) {
+    lcmt_perception m;
+    rl::to_message(p, m);
+    bus.publish(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::perception), &m);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("robot host answers each perception with the command the controller computes") {
+  Fixture f;
+  for (int tick = 0; tick < 5; ++tick) {
+    const Perception p = perception_at(0.1 * tick);
+    f.send(p);
+    f.host->spin_once(0);
+    while (f.bus.handleTimeout(0) > 0) {
+    }
+    Command direct;
+    f.twin->step(p, direct);
+    REQUIRE(f.peer.commands.size() == static_cast<std::size_t>(tick + 1));
+    const auto& c = f.peer.commands.back();
+    CHECK(c.robot_id == 3);
+    CHECK(c.perception_time_s == p.time_s);  // exact echo, for lockstep
+    CHECK(c.velocity_mps.x == direct.velocity_mps.x());  // bit for bit
+    CHECK(c.velocity_mps.y == direct.velocity_mps.y());
+  }
+  CHECK(f.host->stats().perceptions == 5);
+  CHECK(f.host->stats().commands == 5);
+}
+
+TEST_CASE("robot host counts and drops malformed perceptions") {
+  Fixture f;
+  const std::string channel = lcmtypes::robot_channel(3, lcmtypes::RobotChannel::perception);
+  const std::vector<std::uint8_t> garbage{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  f.bus.publish(channel, garbage.data(), static_cast<unsigned>(garbage.size()));
+  // A truncated real message.
+  lcmt_perception m;
+  rl::to_message(perception_at(0), m);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  f.bus.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size() / 2));
+  f.host->spin_once(0);
+  CHECK(f.host->stats().malformed == 2);
+  CHECK(f.host->stats().commands == 0);
+}
+
+TEST_CASE("robot host applies parameter changes addressed to it or to all, and refuses bad ones") {
+  Fixture f;
+  auto send = [&](std::int32_t target, const char* key, double value) {
+    lcmt_parameter_change c{};
+    c.target_robot_id = target;
+    c.kind = lcmt_parameter_change::KIND_KEY_VALUE;
+    c.key = key;
+    c.value = value;
+    f.bus.publish(std::string(lcmtypes::kParamsChannel), &c);
+    f.host->spin_once(0);
+  };
+  send(3, "navigation_noise_gain", 0.4);
+  CHECK(f.robot->parameters().get("navigation_noise_gain") == 0.4);
+  send(lcmt_parameter_change::ALL_ROBOTS, "navigation_noise_gain", 0.2);
+  CHECK(f.robot->parameters().get("navigation_noise_gain") == 0.2);
+  send(9, "navigation_noise_gain", 0.9);  // someone else's
+  CHECK(f.robot->parameters().get("navigation_noise_gain") == 0.2);
+  send(3, "no_such_key", 1.0);
+  CHECK(f.host->stats().parameter_changes == 2);
+  CHECK(f.host->stats().refused_parameter_changes == 1);
+}
+
+TEST_CASE("robot host announces birth and death and stops on the simulator's QUIT") {
+  Fixture f;
+  std::atomic<bool> stop{false};
+  lcmt_sim_control quit{};
+  quit.op = lcmt_sim_control::OP_QUIT;
+  f.bus.publish(std::string(lcmtypes::kSimControlChannel), &quit);
+  CHECK(f.host->run(stop) == 0);
+  CHECK(f.host->quit_requested());
+  while (f.bus.handleTimeout(0) > 0) {
+  }
+  REQUIRE(f.peer.births.size() == 1);
+  CHECK(f.peer.births[0].robot_id == 3);
+  CHECK(f.peer.births[0].name == "formation_robot");
+  REQUIRE(f.peer.deaths.size() == 1);
+  CHECK(f.peer.deaths[0].reason == "quit");
+}
+
+TEST_CASE("perception, mission step and command convert to their messages and back exactly") {
+  Perception p = perception_at(12.345678901234567);
+  ObjectReading can;
+  can.id = 8;
+  can.kind = "can";
+  can.colour = "red";
+  can.offset_m = Vec2(0.1, 1.0 / 3.0);
+  p.objects.push_back(can);
+  p.holding_object_id = 2;
+  p.holding_kind = "flag";
+  p.teleop.active = true;
+  p.teleop.vector = Vec2(0.3, -0.4);
+  p.mission.step_label = "2a";
+  p.mission.technique = "bounding";
+  lcmt_perception m;
+  rl::to_message(p, m);
+  Perception back;
+  rl::from_message(m, back);
+  CHECK(back.time_s == p.time_s);
+  CHECK(back.pose.position_m == p.pose.position_m);
+  REQUIRE(back.obstacles.size() == 1);
+  CHECK(back.obstacles[0].offset_m == p.obstacles[0].offset_m);
+  REQUIRE(back.teammates.size() == 1);
+  CHECK(back.teammates[0].id == 4);
+  REQUIRE(back.objects.size() == 1);
+  CHECK(back.objects[0].kind == Label("can"));
+  CHECK(back.objects[0].offset_m == p.objects[0].offset_m);
+  CHECK(back.holding_kind == Label("flag"));
+  CHECK(back.teleop.vector == p.teleop.vector);
+  CHECK(back.mission.formation == FormationShape::wedge);
+  CHECK(back.mission.unit_members.size() == 2);
+  CHECK(back.mission.step_label == Label("2a"));
+  CHECK(back.mission.technique == Label("bounding"));
+
+  Command c;
+  c.mode = CommandMode::steer_speed;
+  c.steer_rad = -0.2;
+  c.speed_mps = 3.5;
+  c.action = Action::pick_up;
+  c.fsa_state = 2;
+  c.fsa_state_name = "Pick_up_can";
+  lcmt_command cm;
+  rl::to_message(c, 5, 1.5, cm);
+  Command cb;
+  rl::from_message(cm, cb);
+  CHECK(cb.mode == CommandMode::steer_speed);
+  CHECK(cb.steer_rad == -0.2);
+  CHECK(cb.action == Action::pick_up);
+  CHECK(cb.fsa_state_name == Label("Pick_up_can"));
+  cm.mode = 42;  // from a newer peer
+  rl::from_message(cm, cb);
+  CHECK(cb.mode == CommandMode::velocity);
+}
