@@ -5,6 +5,7 @@ project(Cohort VERSION 0.1.0 LANGUAGES CXX)
 option(COHORT_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(COHORT_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(COHORT_BUILD_EXAMPLES "Build the example programs" ${PROJECT_IS_TOP_LEVEL})
+option(COHORT_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 # The original MissionLab mission files Cohort must read as they are; tests use them
 # when present (they are not part of this repository).
@@ -24,9 +25,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
+find_package(box2d REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
+add_subdirectory(sim)
 
 if(COHORT_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -42,4 +46,8 @@ endif()
 if(COHORT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(COHORT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -14,3 +14,4 @@ endfunction()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
+add_subdirectory(sim)

@@ -1,0 +1,34 @@
+#pragma once
+/// Reading ODL overlays: text (or a file) in, an `Overlay` and diagnostics out.
+/// The language is described in docs/odl.md.
+
+#include "cohort/sim/odl/overlay.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace cohort::runtime {
+class Diagnostics;
+}
+
+namespace cohort::sim::odl {
+
+/// Parses the ODL text `text`, read from `file` (the name used in diagnostics and kept
+/// in `out->file`). Registers `text` with `diags` so that each diagnostic renders with
+/// its line and caret, and reports every problem it finds there (it keeps going after
+/// an error, resuming at the next line that starts a statement, and stops after
+/// `kMaxErrors` errors). `*out` is reset first and then holds everything that could
+/// be read, even when the result is false. Never throws on bad input.
+/// Returns true when the text has no errors (warnings allowed).
+/// Precondition: `out` is not null.
+bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, runtime::Diagnostics& diags);
+
+/// Reads the file at `path` and parses it as `parse_overlay(text, path, out, diags)`.
+/// A file that cannot be read is reported as an error at `path:1:1` whose message
+/// names the path and the reason; the result is then false and `*out` is empty.
+bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags);
+
+/// After this many errors in one text the parser reports a note and stops.
+inline constexpr int kMaxErrors = 20;
+
+}  // namespace cohort::sim::odl

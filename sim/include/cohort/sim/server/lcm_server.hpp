@@ -1,0 +1,80 @@
+#pragma once
+/// The simulation server's side of LCM: it publishes each robot's perception and the
+/// clock, takes commands, follows births, heartbeats and deaths, and obeys simulator
+/// control (pause, resume, single step, reset, speed factor, quit).
+///
+/// Lockstep: a tick waits until every live robot has answered that tick's
+/// perception (its command echoes the perception time) or the command timeout runs
+/// out; a robot that misses is unresponsive, and lost after several misses in a row,
+/// and the run goes on without it. Real time: ticks follow the wall clock (times the
+/// speed factor) and act on the latest command of each robot.
+
+#include "cohort/sim/server/roster.hpp"
+#include "cohort/sim/server/simulation.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace lcm {
+class LCM;
+}
+
+namespace cohort::sim {
+
+struct LcmServerConfig {
+  std::string lcm_url;              ///< "" is LCM's default.
+  bool lockstep = true;
+  double command_timeout_s = 2.0;   ///< Lockstep: how long a tick waits for commands.
+  int lost_after_misses = 3;        ///< Missed ticks in a row before a robot is lost.
+  double wait_births_s = 30.0;      ///< How long to wait for every robot to announce itself.
+  double speed_factor = 1.0;        ///< Real time: simulated seconds per wall second.
+  ::lcm::LCM* shared_lcm = nullptr; ///< Tests: use this instance instead of opening lcm_url.
+};
+
+struct LcmServerStats {
+  std::uint64_t perceptions_sent = 0;
+  std::uint64_t commands = 0;
+  std::uint64_t late_commands = 0;    ///< For a tick already over (dropped).
+  std::uint64_t malformed = 0;        ///< Failed to decode (wrong type, truncated): dropped.
+  std::uint64_t missed_commands = 0;  ///< Robot-ticks that timed out.
+  std::uint64_t controls = 0;
+};
+
+class LcmServer {
+ public:
+  /// `simulation` must outlive the server (or be replaced with `set_simulation`).
+  static std::unique_ptr<LcmServer> create(Simulation& simulation, const LcmServerConfig& config,
+                                           std::string* error);
+  ~LcmServer();
+
+  /// Waits until every robot has announced itself (birth or heartbeat), or the
+  /// timeout; returns whether all did. Robots still unseen are lost.
+  bool wait_for_births(const std::atomic<bool>& stop);
+  /// One tick (see above); false while paused (nothing advanced) or after QUIT.
+  bool tick();
+  /// Handles incoming messages for up to `timeout_ms` (pause, control, heartbeats).
+  void spin(int timeout_ms);
+  /// Tells the robot processes to quit.
+  void publish_quit();
+
+  bool quit_requested() const;
+  /// A RESET arrived: the owner rebuilds the simulation and calls set_simulation.
+  bool reset_requested() const;
+  /// Carries on with a new simulation (after a reset): same robots, tick 0.
+  void set_simulation(Simulation& simulation);
+  bool paused() const;
+  const Roster& roster() const;
+  const LcmServerStats& stats() const;
+  /// Robots lost so far, in the order they were lost, with a reason each.
+  const std::vector<std::pair<std::int32_t, std::string>>& lost() const;
+
+ private:
+  struct Impl;
+  explicit LcmServer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cohort::sim

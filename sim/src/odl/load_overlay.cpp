@@ -1,0 +1,18 @@
+#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/sim/odl/parser.hpp"
+#include "read_file.hpp"
+
+namespace cohort::sim::odl {
+
+bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags) {
+  std::string text, reason;
+  if (!read_file(path, &text, &reason)) {
+    *out = Overlay{};
+    out->file = path;
+    diags.error({path, 1, 1}, "cannot read '" + path + "': " + reason);
+    return false;
+  }
+  return parse_overlay(text, path, out, diags);
+}
+
+}  // namespace cohort::sim::odl

@@ -1,0 +1,270 @@
+#include "cohort/sim/server/lcm_server.hpp"
+
+#include "cohort/lcmtypes/channels.hpp"
+#include "cohort/runtime/lcm/convert.hpp"
+
+#include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_perception.hpp"
+#include "cohort/lcmt_robot_birth.hpp"
+#include "cohort/lcmt_robot_death.hpp"
+#include "cohort/lcmt_robot_heartbeat.hpp"
+#include "cohort/lcmt_sim_clock.hpp"
+#include "cohort/lcmt_sim_control.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace cohort::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int ms_until(Clock::time_point t) {
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(t - Clock::now()).count();
+  return ms < 0 ? 0 : static_cast<int>(ms);
+}
+
+}  // namespace
+
+struct LcmServer::Impl {
+  Simulation* sim = nullptr;
+  LcmServerConfig config;
+  std::unique_ptr<::lcm::LCM> owned;
+  ::lcm::LCM* bus = nullptr;
+  Roster roster;
+  LcmServerStats stats;
+  std::vector<std::pair<std::int32_t, std::string>> lost;
+  std::vector<std::string> perception_channels;  // by robot position
+  lcmt_perception perception_message;
+  lcmt_command command_message;
+  std::vector<std::uint8_t> buffer;
+  runtime::Perception perception;
+  runtime::Command command;
+  bool quit = false, paused = false, reset = false;
+  std::uint64_t steps_allowed = 0;  // single steps while paused
+  std::uint64_t tick_index = 0;
+  double tick_time_s = 0.0;
+  Clock::time_point next_realtime_tick = Clock::now();
+
+  void on_command(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+    if (command_message.decode(rb->data, 0, rb->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    const auto name = lcmtypes::parse_robot_channel(channel);
+    if (!name || name->robot_id != command_message.robot_id) {
+      ++stats.malformed;
+      return;
+    }
+    const std::int32_t id = command_message.robot_id;
+    roster.on_presence(id);
+    if (config.lockstep && command_message.perception_time_s != tick_time_s) {
+      ++stats.late_commands;
+      return;
+    }
+    if (config.lockstep && !roster.on_command(id, tick_index)) {
+      ++stats.late_commands;
+      return;
+    }
+    runtime::lcm::from_message(command_message, command);
+    sim->set_command(id, command);
+    ++stats.commands;
+  }
+
+  void on_birth(const ::lcm::ReceiveBuffer* rb, const std::string&) {
+    lcmt_robot_birth m;
+    if (m.decode(rb->data, 0, rb->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    roster.on_presence(m.robot_id);
+  }
+
+  void on_heartbeat(const ::lcm::ReceiveBuffer* rb, const std::string&) {
+    lcmt_robot_heartbeat m;
+    if (m.decode(rb->data, 0, rb->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    roster.on_presence(m.robot_id);
+  }
+
+  void on_death(const ::lcm::ReceiveBuffer* rb, const std::string&) {
+    lcmt_robot_death m;
+    if (m.decode(rb->data, 0, rb->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    const auto* e = roster.find(m.robot_id);
+    if (e == nullptr || e->liveness == RobotLiveness::lost) return;
+    roster.on_death(m.robot_id, "died: " + m.reason);
+    lose(m.robot_id, "died: " + m.reason);
+  }
+
+  void on_control(const ::lcm::ReceiveBuffer* rb, const std::string&) {
+    lcmt_sim_control m;
+    if (m.decode(rb->data, 0, rb->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    ++stats.controls;
+    switch (m.op) {
+      case lcmt_sim_control::OP_PAUSE: paused = true; break;
+      case lcmt_sim_control::OP_RESUME: paused = false; break;
+      case lcmt_sim_control::OP_STEP: steps_allowed += m.value >= 1 ? static_cast<std::uint64_t>(m.value) : 1; break;
+      case lcmt_sim_control::OP_RESET: reset = true; break;
+      case lcmt_sim_control::OP_SET_SPEED_FACTOR:
+        if (m.value > 0 && std::isfinite(m.value)) config.speed_factor = m.value;
+        break;
+      case lcmt_sim_control::OP_QUIT: quit = true; break;
+      default: break;
+    }
+  }
+
+  void lose(std::int32_t id, const std::string& reason) {
+    sim->remove_robot(id);
+    lost.emplace_back(id, reason);
+  }
+
+  void publish_clock() {
+    lcmt_sim_clock clock;
+    clock.sim_time_s = sim->state().time_s;
+    clock.tick = static_cast<std::int64_t>(tick_index);
+    clock.tick_period_s = sim->control_period_s();
+    clock.speed_factor = config.speed_factor;
+    clock.paused = paused;
+    bus->publish(std::string(lcmtypes::kSimClockChannel), &clock);
+  }
+
+  void publish_perceptions() {
+    const auto& ids = sim->robot_ids();
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const auto* e = roster.find(ids[i]);
+      if (e == nullptr || e->liveness == RobotLiveness::lost) continue;
+      if (!sim->sense(ids[i], perception)) continue;
+      runtime::lcm::to_message(perception, perception_message);
+      const int size = perception_message.getEncodedSize();
+      buffer.resize(static_cast<std::size_t>(size));
+      if (perception_message.encode(buffer.data(), 0, size) != size) continue;
+      bus->publish(perception_channels[i], buffer.data(), static_cast<unsigned>(size));
+      ++stats.perceptions_sent;
+    }
+  }
+
+  void drain(int timeout_ms) {
+    if (bus->handleTimeout(timeout_ms) > 0)
+      while (bus->handleTimeout(0) > 0) {
+      }
+  }
+};
+
+std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmServerConfig& config,
+                                             std::string* error) {
+  if (!(config.command_timeout_s > 0.0) || !(config.speed_factor > 0.0) || config.lost_after_misses < 1) {
+    if (error) *error = "simserver: command timeout and speed factor must be > 0, lost-after-misses >= 1";
+    return nullptr;
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->sim = &simulation;
+  impl->config = config;
+  impl->roster = Roster(RosterConfig{config.lost_after_misses});
+  if (config.shared_lcm) {
+    impl->bus = config.shared_lcm;
+  } else {
+    impl->owned = std::make_unique<::lcm::LCM>(config.lcm_url);
+    impl->bus = impl->owned.get();
+  }
+  if (!impl->bus->good()) {
+    if (error) *error = "simserver: cannot open LCM at '" + config.lcm_url + "'";
+    return nullptr;
+  }
+  Impl* p = impl.get();
+  for (auto id : simulation.robot_ids()) {
+    p->roster.expect(id);
+    p->perception_channels.push_back(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::perception));
+  }
+  p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
+                    p);
+  p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::heartbeat)),
+                    &Impl::on_heartbeat, p);
+  p->bus->subscribe(std::string(lcmtypes::kBirthChannel), &Impl::on_birth, p);
+  p->bus->subscribe(std::string(lcmtypes::kDeathChannel), &Impl::on_death, p);
+  p->bus->subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);
+  return std::unique_ptr<LcmServer>(new LcmServer(std::move(impl)));
+}
+
+LcmServer::LcmServer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+LcmServer::~LcmServer() = default;
+
+bool LcmServer::wait_for_births(const std::atomic<bool>& stop) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(static_cast<int>(impl_->config.wait_births_s * 1000));
+  while (!impl_->roster.all_present() && !stop.load() && !impl_->quit && Clock::now() < deadline)
+    impl_->drain(std::min(100, ms_until(deadline)));
+  for (const auto& e : impl_->roster.entries()) {
+    if (e.liveness != RobotLiveness::expected) continue;
+    impl_->roster.on_death(e.id, "never announced itself");
+    impl_->lose(e.id, "never announced itself");
+  }
+  impl_->next_realtime_tick = Clock::now();
+  return impl_->lost.empty();
+}
+
+bool LcmServer::tick() {
+  Impl& s = *impl_;
+  if (s.quit) return false;
+  if (s.paused) {
+    if (s.steps_allowed == 0) return false;
+    --s.steps_allowed;
+  }
+  s.tick_time_s = s.sim->state().time_s;
+  s.roster.begin_tick(s.tick_index);
+  s.publish_clock();
+  s.publish_perceptions();
+  if (s.config.lockstep) {
+    const auto deadline = Clock::now() + std::chrono::microseconds(static_cast<std::int64_t>(s.config.command_timeout_s * 1e6));
+    while (!s.roster.tick_complete() && Clock::now() < deadline && !s.quit) s.drain(std::max(1, ms_until(deadline)));
+    if (!s.roster.tick_complete()) {
+      std::vector<std::int32_t> before;
+      for (const auto& e : s.roster.entries())
+        if (e.liveness != RobotLiveness::lost) before.push_back(e.id);
+      s.stats.missed_commands += static_cast<std::uint64_t>(s.roster.end_tick_timeout());
+      for (auto id : before) {
+        const auto* e = s.roster.find(id);
+        if (e->liveness == RobotLiveness::lost) s.lose(id, e->lost_reason);
+      }
+    }
+  } else {
+    // Real time: whatever commands arrive until the tick's wall-clock deadline.
+    s.next_realtime_tick += std::chrono::microseconds(
+        static_cast<std::int64_t>(1e6 * s.sim->control_period_s() / s.config.speed_factor));
+    while (Clock::now() < s.next_realtime_tick && !s.quit) s.drain(ms_until(s.next_realtime_tick));
+  }
+  s.sim->advance();
+  ++s.tick_index;
+  return true;
+}
+
+void LcmServer::spin(int timeout_ms) { impl_->drain(timeout_ms); }
+
+void LcmServer::publish_quit() {
+  lcmt_sim_control quit{};
+  quit.op = lcmt_sim_control::OP_QUIT;
+  impl_->bus->publish(std::string(lcmtypes::kSimControlChannel), &quit);
+}
+
+bool LcmServer::quit_requested() const { return impl_->quit; }
+bool LcmServer::paused() const { return impl_->paused; }
+bool LcmServer::reset_requested() const { return impl_->reset; }
+void LcmServer::set_simulation(Simulation& simulation) {
+  impl_->sim = &simulation;
+  impl_->reset = false;
+  impl_->tick_index = 0;
+}
+const Roster& LcmServer::roster() const { return impl_->roster; }
+const LcmServerStats& LcmServer::stats() const { return impl_->stats; }
+const std::vector<std::pair<std::int32_t, std::string>>& LcmServer::lost() const { return impl_->lost; }
+
+}  // namespace cohort::sim

@@ -1,0 +1,28 @@
+#include "cohort/sim/tools/check_overlay.hpp"
+
+#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/sim/odl/describe.hpp"
+#include "cohort/sim/odl/parser.hpp"
+#include "odl/read_file.hpp"
+
+#include <ostream>
+
+namespace cohort::sim::tools {
+
+int check_overlay(const std::string& path, std::ostream& out, std::ostream& err) {
+  std::string text, reason;
+  if (!odl::read_file(path, &text, &reason)) {
+    // A file-level error has no line to show, so it is written GCC's way for files.
+    err << path << ": error: cannot read '" << path << "': " << reason << "\n";
+    return kCheckUnreadable;
+  }
+  runtime::Diagnostics diags;
+  odl::Overlay overlay;
+  const bool ok = odl::parse_overlay(text, path, &overlay, diags);
+  err << diags.render();
+  if (!ok) return kCheckErrors;
+  out << odl::describe(overlay);
+  return kCheckOk;
+}
+
+}  // namespace cohort::sim::tools

@@ -1,0 +1,166 @@
+// End-to-end runs with real processes: simserver and formation_robot executables
+// over LCM multicast on loopback (ttl=0, so nothing leaves the machine), and the same
+// run in-process. The mission is example_formation's first leg: the team starts at
+// PP-Charlie (START PP-CHARLIE 0 20) and moves to PP-Delta across the random field of
+// its SET lines (2 % coverage, radii 3..15 m, seed 5052), in wedge formation.
+
+#include "child_process.hpp"
+
+#include "cohort/lcmtypes/channels.hpp"
+
+#include "cohort/lcmt_sim_clock.hpp"
+
+#include <catch2/catch.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+using cohort::test::ChildProcess;
+using cohort::test::value_after;
+
+namespace {
+
+const std::string kOverlay = std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/example_formation.ovl";
+constexpr int kSeed = 11;
+
+std::vector<std::string> server_args(const std::vector<std::string>& extra) {
+  std::vector<std::string> args{SIMSERVER_PATH, kOverlay, "--start", "PP-Charlie", "--start-offset", "0,20", "--goal",
+                                "PP-Delta", "--formation", "wedge", "--obstacle-coverage", "2", "--min-obstacle-radius",
+                                "3", "--max-obstacle-radius", "15", "--obstacle-seed", "5052", "--seed",
+                                std::to_string(kSeed), "--max-time", "400", "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+std::string log_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cohort_it_" + name + "_" + std::to_string(getpid()) + ".log"))
+      .string();
+}
+
+// Each test its own multicast port, so tests running side by side do not mix.
+std::string lcm_url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+
+std::vector<std::unique_ptr<ChildProcess>> start_robots(const std::string& url, int n, const std::string& tag) {
+  std::vector<std::unique_ptr<ChildProcess>> robots;
+  for (int id = 0; id < n; ++id)
+    robots.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{FORMATION_ROBOT_PATH, "--id", std::to_string(id), "--lcm-url", url, "--seed",
+                                 std::to_string(kSeed + id)},
+        log_path(tag + "_robot" + std::to_string(id))));
+  return robots;
+}
+
+struct RunResult {
+  int status = -1;
+  std::string output;
+};
+
+RunResult run_in_process() {
+  ChildProcess server(server_args({"--inproc"}), log_path("inproc"));
+  RunResult r;
+  r.status = server.wait(std::chrono::seconds(300));
+  r.output = server.output();
+  return r;
+}
+
+// Follows the simulator's clock until it reaches `t_s` (false after a minute without).
+bool wait_for_sim_time(lcm::LCM& bus, double t_s) {
+  struct Watch {
+    double time_s = -1;
+    void on(const lcm::ReceiveBuffer*, const std::string&, const cohort::lcmt_sim_clock* m) { time_s = m->sim_time_s; }
+  } watch;
+  auto* sub = bus.subscribe(std::string(cohort::lcmtypes::kSimClockChannel), &Watch::on, &watch);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (watch.time_s < t_s && std::chrono::steady_clock::now() < deadline) bus.handleTimeout(100);
+  bus.unsubscribe(sub);
+  return watch.time_s >= t_s;
+}
+
+bool corpus_present() {
+  if (std::filesystem::exists(kOverlay)) return true;
+  WARN("corpus not present: " << kOverlay);
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("in-process: four formation robots cross example_formation's obstacle field in wedge") {
+  if (!corpus_present()) return;
+  const RunResult r = run_in_process();
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("4 of 4 robots alive, 4 arrived") != std::string::npos);
+  CHECK(value_after(r.output, "robot-obstacle") == "0");
+  CHECK(value_after(r.output, "robot-robot") == "0");
+  // The robots keep station within the controlled zone of maintain-formation (dead
+  // zone 5 m + saturation 20 m = 25 m), where its pull is below full strength: on
+  // average a robot is well inside it, while avoiding obstacles and each other.
+  const double mean_error = std::stod(value_after(r.output, "formation error mean"));
+  CHECK(mean_error < 25.0);
+  // The same seed twice: the same trajectory, bit for bit.
+  const RunResult again = run_in_process();
+  CHECK(value_after(again.output, "trajectory hash") == value_after(r.output, "trajectory hash"));
+}
+
+TEST_CASE("a different obstacle seed gives a different obstacle field and trajectory") {
+  if (!corpus_present()) return;
+  ChildProcess a(server_args({"--inproc", "--max-time", "1"}), log_path("seed_a"));
+  ChildProcess b(server_args({"--inproc", "--max-time", "1", "--obstacle-seed", "450"}), log_path("seed_b"));
+  a.wait(std::chrono::seconds(120));
+  b.wait(std::chrono::seconds(120));
+  const std::string ha = value_after(a.output(), "trajectory hash"), hb = value_after(b.output(), "trajectory hash");
+  INFO(a.output() << b.output());
+  REQUIRE_FALSE(ha.empty());
+  CHECK(ha != hb);  // the field is part of the trajectory hash from tick 0
+}
+
+TEST_CASE("four robot processes in lockstep over LCM give the in-process run's trajectory") {
+  if (!corpus_present()) return;
+  const std::string url = lcm_url(17671);
+  ChildProcess server(server_args({"--lcm-url", url, "--wait-births", "30"}), log_path("lcm_server"));
+  auto robots = start_robots(url, 4, "lcm");
+  // Malformed traffic on the robots' channels is counted and dropped, never a crash.
+  {
+    lcm::LCM bus(url);
+    wait_for_sim_time(bus, 1.0);
+    const std::vector<std::uint8_t> junk{0xde, 0xad, 0xbe, 0xef, 1, 2, 3};
+    for (int i = 0; i < 5; ++i) {
+      bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::command), junk.data(),
+                  static_cast<unsigned>(junk.size()));
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }
+  const int status = server.wait(std::chrono::seconds(400));
+  const std::string out = server.output();
+  INFO(out);
+  REQUIRE(status == 0);
+  CHECK(out.find("4 of 4 robots alive, 4 arrived") != std::string::npos);
+  CHECK(value_after(out, "robot-obstacle") == "0");
+  std::smatch m;
+  REQUIRE(std::regex_search(out, m, std::regex(R"((\d+) malformed)")));
+  CHECK(std::stoi(m[1]) >= 5);  // the junk was counted and dropped
+  for (auto& r : robots) CHECK(r->wait(std::chrono::seconds(20)) == 0);  // they quit when told
+  const RunResult in_process = run_in_process();
+  CHECK(value_after(out, "trajectory hash") == value_after(in_process.output, "trajectory hash"));
+}
+
+TEST_CASE("killing one robot process mid-run: the simulator marks it lost and the others finish") {
+  if (!corpus_present()) return;
+  const std::string url = lcm_url(17672);
+  ChildProcess server(server_args({"--lcm-url", url, "--command-timeout", "0.5"}), log_path("kill_server"));
+  auto robots = start_robots(url, 4, "kill");
+  {
+    lcm::LCM bus(url);
+    REQUIRE(wait_for_sim_time(bus, 30.0));  // well into the run
+  }
+  robots[1]->signal(SIGKILL);
+  const int status = server.wait(std::chrono::seconds(400));
+  const std::string out = server.output();
+  INFO(out);
+  REQUIRE(status == 0);
+  CHECK(out.find("robot 1 lost") != std::string::npos);
+  CHECK(out.find("3 of 4 robots alive, 3 arrived") != std::string::npos);
+}
