@@ -3,3 +3,7 @@
 add_executable(runtime_bench runtime_bench.cpp)
 target_link_libraries(runtime_bench PRIVATE cohort::runtime benchmark::benchmark benchmark::benchmark_main)
 cohort_set_warnings(runtime_bench)
+
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE cohort::sim benchmark::benchmark benchmark::benchmark_main)
+cohort_set_warnings(sim_bench)

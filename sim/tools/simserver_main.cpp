@@ -16,6 +16,7 @@
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/tools/check_overlay.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -39,6 +40,7 @@ team and mission:
   --robots N              robots in the team (4)
   --vehicle KIND          holonomic | synchro | ackermann (holonomic)
   --start-offset DX,DY    added to the start point (0,0)
+  --start-spacing M       robots start abreast this far apart (25)
   --formation NAME        line, column, diamond, wedge, ... (wedge)
   --reference NAME        unit-center | leader | neighbor (unit-center)
   --obstacle-coverage P   percent of the area in random obstacles (0)
@@ -108,6 +110,8 @@ int main(int argc, char** argv) {
       options.start = std::string(next());
     } else if (a == "--goal") {
       options.goal = std::string(next());
+    } else if (a == "--start-spacing") {
+      number(&options.start_spacing_m);
     } else if (a == "--start-offset") {
       const std::string v(next());
       const auto comma = v.find(',');
@@ -181,9 +185,10 @@ int main(int argc, char** argv) {
 
   runtime::Diagnostics diagnostics;
   odl::Overlay overlay;
-  if (!odl::load_overlay(overlay_path, &overlay, diagnostics)) {
+  bool unreadable = false;
+  if (!odl::load_overlay(overlay_path, &overlay, diagnostics, &unreadable)) {
     std::cerr << diagnostics.render();
-    return diagnostics.all().empty() ? 2 : 1;
+    return unreadable ? 2 : 1;
   }
   std::string error;
   const auto config = make_scenario(overlay, options, &error);
@@ -199,7 +204,6 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
-  const auto wall_start = std::chrono::steady_clock::now();
   std::unique_ptr<InProcessTeam> team;
   std::unique_ptr<LcmServer> lcm_server;
   if (inproc) {
@@ -221,6 +225,8 @@ int main(int argc, char** argv) {
       for (const auto& [id, why] : lcm_server->lost()) std::cerr << "simserver: robot " << id << " lost: " << why << "\n";
   }
 
+  // Wall time counts the run itself, not the wait for robot processes to start.
+  const auto wall_start = std::chrono::steady_clock::now();
   double arrived_at = -1;
   std::size_t reported_lost = 0;
   while (!g_stop.load()) {
@@ -265,6 +271,16 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(s.perceptions_sent), static_cast<unsigned long long>(s.commands),
                 static_cast<unsigned long long>(s.late_commands), static_cast<unsigned long long>(s.malformed),
                 static_cast<unsigned long long>(s.missed_commands));
+    if (!s.latencies_us.empty()) {
+      std::vector<float> l = s.latencies_us;
+      auto at = [&](double q) {
+        const auto k = static_cast<std::size_t>(q * static_cast<double>(l.size() - 1));
+        std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(k), l.end());
+        return l[k];
+      };
+      std::printf("simserver: lockstep %.0f ticks/s; perception-to-command latency p50 %.0f us, p99 %.0f us\n",
+                  static_cast<double>(m.ticks) / wall_s, at(0.5), at(0.99));
+    }
   }
   render::RenderOptions render_options;
   render_options.title = overlay.scenario;

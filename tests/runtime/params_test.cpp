@@ -226,5 +226,5 @@ TEST_CASE("personality errors name the file, line and column with the line and a
         "traits:4:8: error: slider 'a' is defined twice\n"
         "title: a\n"
         "       ^\n");
-  CHECK(parse_error("") == "traits:1:1: error: file ends where 'Number of sliders:' was expected at the start of a personality file\n\n^\n");
+  CHECK(parse_error("") == "traits:1:1: error: file ends where 'Number of sliders:' was expected at the start of a personality file\n");
 }

@@ -14,6 +14,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -163,4 +164,26 @@ TEST_CASE("killing one robot process mid-run: the simulator marks it lost and th
   REQUIRE(status == 0);
   CHECK(out.find("robot 1 lost") != std::string::npos);
   CHECK(out.find("3 of 4 robots alive, 3 arrived") != std::string::npos);
+}
+
+TEST_CASE("simserver --check exits 0 for a valid overlay, 1 for errors, 2 for I/O and usage") {
+  if (!corpus_present()) return;
+  ChildProcess ok({SIMSERVER_PATH, "--check", kOverlay}, log_path("check_ok"));
+  CHECK(ok.wait(std::chrono::seconds(30)) == 0);
+  CHECK(ok.output().find("Charlie") != std::string::npos);
+  const std::string bad = log_path("bad_overlay") + ".ovl";
+  {
+    std::ofstream out(bad);
+    out << "CONTROL MEASURES:\nPP Charlie 50\nFROB 1 2\n";
+  }
+  ChildProcess errors({SIMSERVER_PATH, "--check", bad}, log_path("check_bad"));
+  CHECK(errors.wait(std::chrono::seconds(30)) == 1);
+  CHECK(errors.output().find(bad + ":3:1: error: unknown statement 'FROB'") != std::string::npos);
+  ChildProcess missing({SIMSERVER_PATH, "--check", "/nonexistent/world.ovl"}, log_path("check_missing"));
+  CHECK(missing.wait(std::chrono::seconds(30)) == 2);
+  ChildProcess usage({SIMSERVER_PATH, "--frobnicate"}, log_path("usage"));
+  CHECK(usage.wait(std::chrono::seconds(30)) == 2);
+  ChildProcess no_point(server_args({"--inproc", "--goal", "PP-Nowhere"}), log_path("no_point"));
+  CHECK(no_point.wait(std::chrono::seconds(30)) == 2);
+  CHECK(no_point.output().find("no point 'PP-Nowhere'") != std::string::npos);
 }

@@ -283,6 +283,10 @@ TEST_CASE("a file that cannot be read is an error naming the path and the reason
   CHECK(d.message == "cannot read '/nonexistent-cohort-dir/world.ovl': No such file or directory");
   CHECK(o.scenario.empty());
   CHECK(o.file == path);
+  bool unreadable = false;
+  Diagnostics again;
+  CHECK_FALSE(load_overlay(path, &o, again, &unreadable));
+  CHECK(unreadable);
 
   Diagnostics dir_diags;
   CHECK_FALSE(load_overlay(std::filesystem::temp_directory_path().string(), &o, dir_diags));
@@ -299,7 +303,9 @@ TEST_CASE("load_overlay reads a file and reports under its path") {
   }
   Diagnostics diags;
   Overlay o;
-  CHECK_FALSE(load_overlay(path.string(), &o, diags));
+  bool unreadable = true;
+  CHECK_FALSE(load_overlay(path.string(), &o, diags, &unreadable));
+  CHECK_FALSE(unreadable);  // Read, but with an error in it.
   CHECK(o.file == path.string());
   CHECK(o.count(MeasureKind::pp) == 1);
   REQUIRE(diags.all().size() == 1);
@@ -335,4 +341,14 @@ TEST_CASE("no input crashes or hangs the parser: every prefix of an overlay and 
     CHECK(p.diags.error_count() <= static_cast<std::size_t>(kMaxErrors));
     (void)p.diags.render();
   }
+}
+
+TEST_CASE("a word after a bare name suggests quoting; after a quoted name it is only unexpected") {
+  CHECK(errors("SITE Robot Lab\n") ==
+        "t.ovl:1:12: error: unexpected 'Lab' after the name 'Robot': a name with spaces must be quoted\n"
+        "SITE Robot Lab\n           ^\n");
+  CHECK(errors(kHead + "PP \"a\" b 1 2\n") ==
+        "t.ovl:2:8: error: unexpected 'b' in the PP statement\nPP \"a\" b 1 2\n       ^\n");
+  CHECK(errors(kHead + "PP a 1 2 b\n") ==
+        "t.ovl:2:10: error: unexpected 'b' in the PP statement\nPP a 1 2 b\n         ^\n");
 }

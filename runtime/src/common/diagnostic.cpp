@@ -7,7 +7,8 @@ std::string render_diagnostic(const SourceLocation& where, std::string_view seve
   std::string out;
   out.append(where.file).append(":").append(std::to_string(where.line)).append(":");
   out.append(std::to_string(where.column)).append(": ").append(severity).append(": ").append(message).append("\n");
-  if (source.empty() && where.line > 1) return out;
+  // No text (an unreadable or empty file): nothing to quote under the message.
+  if (source.empty()) return out;
   // Find the line.
   std::size_t start = 0;
   for (int l = 1; l < where.line && start != std::string_view::npos; ++l) {

@@ -4,9 +4,11 @@
 
 namespace cohort::sim::odl {
 
-bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags) {
+bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags, bool* unreadable) {
   std::string text, reason;
-  if (!read_file(path, &text, &reason)) {
+  const bool read = read_file(path, &text, &reason);
+  if (unreadable != nullptr) *unreadable = !read;
+  if (!read) {
     *out = Overlay{};
     out->file = path;
     diags.error({path, 1, 1}, "cannot read '" + path + "': " + reason);

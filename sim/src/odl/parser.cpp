@@ -236,7 +236,9 @@ class Parser {
     const Token& t = peek();
     if (t.type == TokenType::word && is_keyword(t.text)) {
       complain_about(t, "'" + keyword_of(t) + "' must start a new line");
-    } else if (name != nullptr && (t.type == TokenType::word || t.type == TokenType::quoted)) {
+    } else if (name != nullptr && name->type == TokenType::word &&
+               (t.type == TokenType::word || t.type == TokenType::quoted)) {
+      // A bare name and then a word: most likely a name with a blank in it.
       complain_about(t, "unexpected " + quoted(t) + " after the name " + quoted(*name) +
                             ": a name with spaces must be quoted");
     } else {

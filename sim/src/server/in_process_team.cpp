@@ -5,16 +5,16 @@ namespace cohort::sim {
 InProcessTeam::InProcessTeam(Simulation& simulation, std::vector<std::unique_ptr<runtime::Controller>> controllers)
     : simulation_(simulation),
       controllers_(std::move(controllers)),
-      perceptions_(controllers_.size()),
       commands_(controllers_.size()) {}
 
 void InProcessTeam::tick() {
   const auto& ids = simulation_.robot_ids();
-  // Sense everyone first, then step: every controller sees the same instant, as
-  // robot processes in lockstep do.
+  // The world does not move until advance(), so sensing and stepping robot by robot
+  // gives every controller the same instant, as robot processes in lockstep see it;
+  // one perception (12 KB) is reused, which keeps a large team in cache.
   for (std::size_t i = 0; i < controllers_.size() && i < ids.size(); ++i) {
-    if (!simulation_.sense(ids[i], perceptions_[i])) continue;
-    controllers_[i]->step(perceptions_[i], commands_[i]);
+    if (!simulation_.sense(ids[i], perception_)) continue;
+    controllers_[i]->step(perception_, commands_[i]);
     simulation_.set_command(ids[i], commands_[i]);
   }
   simulation_.advance();

@@ -38,6 +38,8 @@ struct LcmServer::Impl {
   LcmServerStats stats;
   std::vector<std::pair<std::int32_t, std::string>> lost;
   std::vector<std::string> perception_channels;  // by robot position
+  std::vector<Clock::time_point> sent_at;         // by robot position: this tick's perception
+  std::vector<std::int32_t> position_of_id;       // robot id -> position, -1 if none
   lcmt_perception perception_message;
   lcmt_command command_message;
   std::vector<std::uint8_t> buffer;
@@ -72,6 +74,12 @@ struct LcmServer::Impl {
     runtime::lcm::from_message(command_message, command);
     sim->set_command(id, command);
     ++stats.commands;
+    if (config.lockstep && id >= 0 && static_cast<std::size_t>(id) < position_of_id.size() &&
+        position_of_id[static_cast<std::size_t>(id)] >= 0) {
+      const auto sent = sent_at[static_cast<std::size_t>(position_of_id[static_cast<std::size_t>(id)])];
+      stats.latencies_us.push_back(
+          static_cast<float>(std::chrono::duration<double, std::micro>(Clock::now() - sent).count()));
+    }
   }
 
   void on_birth(const ::lcm::ReceiveBuffer* rb, const std::string&) {
@@ -149,6 +157,7 @@ struct LcmServer::Impl {
       const int size = perception_message.getEncodedSize();
       buffer.resize(static_cast<std::size_t>(size));
       if (perception_message.encode(buffer.data(), 0, size) != size) continue;
+      sent_at[i] = Clock::now();
       bus->publish(perception_channels[i], buffer.data(), static_cast<unsigned>(size));
       ++stats.perceptions_sent;
     }
@@ -185,7 +194,13 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
   for (auto id : simulation.robot_ids()) {
     p->roster.expect(id);
     p->perception_channels.push_back(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::perception));
+    if (id >= 0) {
+      if (p->position_of_id.size() <= static_cast<std::size_t>(id)) p->position_of_id.resize(id + 1, -1);
+      p->position_of_id[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(p->perception_channels.size() - 1);
+    }
   }
+  p->sent_at.assign(p->perception_channels.size(), Clock::now());
+  p->stats.latencies_us.reserve(1 << 20);
   p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
                     p);
   p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::heartbeat)),

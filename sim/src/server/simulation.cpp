@@ -55,10 +55,17 @@ std::unique_ptr<Simulation> Simulation::create(const odl::Overlay& overlay, cons
     if (!sim->world_->add_obstacles(field, error)) return nullptr;
   }
   std::vector<RobotSensorSetup> setups;
-  for (const auto& spec : config.robots) {
+  if (!config.robot_units.empty() && config.robot_units.size() != config.robots.size())
+    return fail("simulation: " + std::to_string(config.robot_units.size()) + " units given for " +
+                std::to_string(config.robots.size()) + " robots");
+  for (std::size_t i = 0; i < config.robots.size(); ++i) {
+    const auto& spec = config.robots[i];
     if (!sim->world_->add_robot(spec, error)) return nullptr;
+    const auto slot = static_cast<std::size_t>(spec.id);
+    if (sim->index_of_id_.size() <= slot) sim->index_of_id_.resize(slot + 1, -1);
+    sim->index_of_id_[slot] = static_cast<std::int32_t>(i);
     sim->ids_.push_back(spec.id);
-    setups.push_back({spec.id, 0, config.sensor});
+    setups.push_back({spec.id, config.robot_units.empty() ? 0 : config.robot_units[i], config.sensor});
   }
   SensorsConfig sensors_config;
   sensors_config.update_rate_hz = config.control_rate_hz;
@@ -90,11 +97,16 @@ bool Simulation::alive(std::int32_t id) const {
   return body != nullptr && body->alive;
 }
 
+std::int32_t Simulation::position_of(std::int32_t id) const {
+  if (id < 0 || static_cast<std::size_t>(id) >= index_of_id_.size()) return -1;
+  return index_of_id_[static_cast<std::size_t>(id)];
+}
+
 bool Simulation::sense(std::int32_t id, runtime::Perception& out) {
-  const auto it = std::find(ids_.begin(), ids_.end(), id);
-  if (it == ids_.end() || !alive(id)) return false;
+  const std::int32_t i = position_of(id);
+  if (i < 0 || !alive(id)) return false;
   if (!sensors_->sense(world_->state(), id, out)) return false;
-  out.mission = missions_[static_cast<std::size_t>(it - ids_.begin())];
+  out.mission = missions_[static_cast<std::size_t>(i)];
   out.teleop = teleop_;
   return true;
 }
@@ -102,8 +114,8 @@ bool Simulation::sense(std::int32_t id, runtime::Perception& out) {
 void Simulation::set_command(std::int32_t id, const runtime::Command& command) { world_->set_command(id, command); }
 
 void Simulation::set_mission(std::int32_t id, const runtime::MissionStep& step) {
-  const auto it = std::find(ids_.begin(), ids_.end(), id);
-  if (it != ids_.end()) missions_[static_cast<std::size_t>(it - ids_.begin())] = step;
+  const std::int32_t i = position_of(id);
+  if (i >= 0) missions_[static_cast<std::size_t>(i)] = step;
 }
 
 void Simulation::remove_robot(std::int32_t id) { world_->remove_robot(id); }
@@ -123,7 +135,8 @@ void Simulation::advance() {
 void Simulation::finish() { record_.finish(world_->state()); }
 
 // Arrivals and formation error from the true state: each robot's station is where
-// detect-formation-position puts it when every member's true position is known.
+// detect-formation-position puts it when every member of its unit is seen where it
+// truly is, with the heading from the unit's mean position to its goal. O(n x unit).
 void Simulation::measure() {
   const WorldState& s = world_->state();
   metrics_.time_s = s.time_s;
@@ -131,60 +144,59 @@ void Simulation::measure() {
   metrics_.obstacle_collisions = world_->obstacle_collisions();
   metrics_.robots_alive = 0;
   metrics_.robots_arrived = 0;
-  const runtime::MissionStep& step = missions_.empty() ? config_.mission : missions_.front();
-  double arrival = config_.arrival_radius_m;
-  if (arrival <= 0.0) arrival = 2.0 * config_.formation.spacing_m;
-
-  // The unit's true mean position gives the formation heading toward the goal.
-  Vec2 mean = Vec2::Zero();
-  std::size_t n_alive = 0;
-  for (const auto& r : s.robots) {
-    if (!r.alive) continue;
-    mean += r.pose.position_m;
-    ++n_alive;
-  }
-  if (n_alive == 0) return;
-  mean /= static_cast<double>(n_alive);
-  if (step.has_goal) {
-    if (!heading_known_) heading_.reset(runtime::direction_of(step.goal_m - mean));
-    heading_known_ = true;
-    heading_.update(mean, step.goal_m);
-  }
-
-  runtime::FormationConfig formation = config_.formation;
-  formation.shape = step.formation;
-  formation.reference = step.reference;
-  const std::span<const std::int32_t> members(step.unit_members.begin(), step.unit_members.size());
-  const bool keeps_formation = moving(step.command) && step.formation != runtime::FormationShape::none;
-  bool all_arrived = step.has_goal;
-  for (const auto& r : s.robots) {
-    if (!r.alive) continue;
+  const double arrival = config_.arrival_radius_m > 0.0 ? config_.arrival_radius_m : 2.0 * config_.formation.spacing_m;
+  auto body_of = [&](std::int32_t id) -> const RobotBody* {
+    if (id < 0 || static_cast<std::size_t>(id) >= index_of_id_.size() || index_of_id_[id] < 0) return nullptr;
+    const RobotBody& b = s.robots[static_cast<std::size_t>(index_of_id_[id])];
+    return b.alive ? &b : nullptr;
+  };
+  bool all_arrived = true;
+  bool any_goal = false;
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    const RobotBody* r = body_of(ids_[i]);
+    if (r == nullptr) continue;
     ++metrics_.robots_alive;
-    const bool arrived = step.has_goal && (r.pose.position_m - step.goal_m).norm() <= arrival;
+    const runtime::MissionStep& step = missions_[i];
+    any_goal = any_goal || step.has_goal;
+    const bool arrived = step.has_goal && (r->pose.position_m - step.goal_m).norm() <= arrival;
     if (arrived) ++metrics_.robots_arrived;
     all_arrived = all_arrived && arrived;
-    if (!keeps_formation || arrived) continue;
-    // The robot's view with every teammate's true position.
-    truth_.robot_id = r.id;
-    truth_.pose = r.pose;
+    if (!moving(step.command) || step.formation == runtime::FormationShape::none || arrived || !step.has_goal)
+      continue;
+    truth_.robot_id = r->id;
+    truth_.pose = r->pose;
     truth_.teammates.clear();
-    for (const auto& other : s.robots) {
-      if (!other.alive || other.id == r.id) continue;
+    Vec2 mean = Vec2::Zero();
+    std::size_t seen = 0;
+    for (auto member : step.unit_members) {
+      const RobotBody* m = body_of(member);
+      if (m == nullptr) continue;
+      mean += m->pose.position_m;
+      ++seen;
+      if (member == r->id) continue;
       runtime::TeammateReading t;
-      t.id = other.id;
-      t.offset_m = other.pose.position_m - r.pose.position_m;
+      t.id = member;
+      t.offset_m = m->pose.position_m - r->pose.position_m;
       truth_.teammates.push_back(t);
     }
-    const auto f = runtime::detect_formation_position(formation, members, truth_, heading_.heading_rad());
+    if (seen == 0) continue;
+    mean /= static_cast<double>(seen);
+    runtime::FormationConfig formation = config_.formation;
+    formation.shape = step.formation;
+    formation.reference = step.reference;
+    const std::span<const std::int32_t> members(step.unit_members.begin(), step.unit_members.size());
+    const auto f =
+        runtime::detect_formation_position(formation, members, truth_, runtime::direction_of(step.goal_m - mean));
     if (!f.has_station) continue;
-    const double e = (f.station_m - r.pose.position_m).norm();
+    const double e = (f.station_m - r->pose.position_m).norm();
     formation_error_sum_m_ += e;
     ++metrics_.formation_samples;
     metrics_.max_formation_error_m = std::max(metrics_.max_formation_error_m, e);
   }
   if (metrics_.formation_samples > 0)
     metrics_.mean_formation_error_m = formation_error_sum_m_ / static_cast<double>(metrics_.formation_samples);
-  if (all_arrived && metrics_.first_all_arrived_s < 0.0) metrics_.first_all_arrived_s = s.time_s;
+  if (any_goal && all_arrived && metrics_.robots_alive > 0 && metrics_.first_all_arrived_s < 0.0)
+    metrics_.first_all_arrived_s = s.time_s;
 }
 
 }  // namespace cohort::sim

@@ -26,7 +26,9 @@ bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, r
 /// Reads the file at `path` and parses it as `parse_overlay(text, path, out, diags)`.
 /// A file that cannot be read is reported as an error at `path:1:1` whose message
 /// names the path and the reason; the result is then false and `*out` is empty.
-bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags);
+/// `*unreadable`, when given, tells that case apart from errors in the text (a tool
+/// exits 2 for the one and 1 for the other).
+bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags, bool* unreadable = nullptr);
 
 /// After this many errors in one text the parser reports a note and stops.
 inline constexpr int kMaxErrors = 20;

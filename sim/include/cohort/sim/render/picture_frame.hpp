@@ -15,10 +15,10 @@ using runtime::Vec2;
 
 /// The layout of one picture, in pixels from the image's top-left corner.
 struct PictureFrame {
-  int width_px = 0;
+  int width_px = 0;             ///< The whole image.
   int height_px = 0;
   double title_band_px = 0.0;   ///< Height of the band holding the title, at the top.
-  double map_left_px = 0.0;     ///< The map rectangle.
+  double map_left_px = 0.0;     ///< The map rectangle (everything drawn in world units).
   double map_top_px = 0.0;
   double map_width_px = 0.0;
   double map_height_px = 0.0;

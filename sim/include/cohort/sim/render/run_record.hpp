@@ -19,14 +19,14 @@ namespace cohort::sim::render {
 
 /// One recorded pose of a robot.
 struct TrailSample {
-  double time_s = 0.0;
-  Vec2 position_m = Vec2::Zero();
-  double heading_rad = 0.0;
+  double time_s = 0.0;             ///< World time of the sample, s.
+  Vec2 position_m = Vec2::Zero();  ///< World frame, m.
+  double heading_rad = 0.0;        ///< CCW from +x (east).
 };
 
 /// Everything recorded about one robot.
 struct RobotTrack {
-  std::int32_t id = -1;
+  std::int32_t id = -1;                   ///< RobotBody::id.
   std::string name;                       ///< Shown in the legend; "robot <id>" unless named.
   double radius_m = 0.5;                  ///< Body radius, from the first state it was seen in.
   std::vector<TrailSample> trail;         ///< In time order.

@@ -25,7 +25,7 @@ class InProcessTeam {
  private:
   Simulation& simulation_;
   std::vector<std::unique_ptr<runtime::Controller>> controllers_;
-  std::vector<runtime::Perception> perceptions_;
+  runtime::Perception perception_;
   std::vector<runtime::Command> commands_;
 };
 

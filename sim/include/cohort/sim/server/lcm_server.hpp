@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lcm {
 class LCM;
@@ -41,6 +42,9 @@ struct LcmServerStats {
   std::uint64_t malformed = 0;        ///< Failed to decode (wrong type, truncated): dropped.
   std::uint64_t missed_commands = 0;  ///< Robot-ticks that timed out.
   std::uint64_t controls = 0;
+  /// Lockstep: for each command, microseconds from publishing the robot's perception
+  /// to receiving its answer (wall clock: LCM, the robot's step and the way back).
+  std::vector<float> latencies_us;
 };
 
 class LcmServer {

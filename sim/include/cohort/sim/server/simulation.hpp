@@ -31,6 +31,10 @@ struct SimulationConfig {
   double control_rate_hz = 10.0;          ///< Perception/command ticks; physics rate must be a multiple.
   SensorConfig sensor;                    ///< The same for every robot; its seed is mixed with each id.
   std::vector<RobotSpec> robots;          ///< Ids, vehicles, start poses.
+  /// The unit of each robot (same order as `robots`): unit mates hear each other's
+  /// position reports at any range, everyone else within the sensor range. Empty:
+  /// one unit for all (fine for small teams; large teams need units).
+  std::vector<std::int32_t> robot_units;
   std::optional<ObstacleFieldSpec> obstacle_field;  ///< The random field (CMDL SET ... CREATE-OBSTACLES).
   runtime::MissionStep mission;           ///< The step every robot starts on (unit members filled by the caller).
   double arrival_radius_m = 0.0;          ///< A robot has arrived within this of the goal; 0: derived.
@@ -95,6 +99,8 @@ class Simulation {
  private:
   Simulation() = default;
   void measure();
+  /// Position of robot `id` in `ids_` (and WorldState::robots), or -1.
+  std::int32_t position_of(std::int32_t id) const;
 
   SimulationConfig config_;
   std::unique_ptr<World> world_;
@@ -106,8 +112,7 @@ class Simulation {
   SimulationMetrics metrics_;
   double formation_error_sum_m_ = 0.0;
   int physics_steps_per_tick_ = 2;
-  runtime::FormationHeading heading_;
-  bool heading_known_ = false;
+  std::vector<std::int32_t> index_of_id_;  // robot id -> index in WorldState::robots
   runtime::Perception truth_;  // scratch for measuring formation error
 };
 
