@@ -236,6 +236,17 @@ int main(int argc, char** argv) {
     if (m.robots_alive == 0) break;
     if (team) {
       team->tick();
+    } else if (lcm_server->reset_requested()) {
+      // RESET: the same scenario from its start; robots already lost stay out.
+      auto fresh = Simulation::create(overlay, *config, &error);
+      if (!fresh) {
+        std::cerr << "simserver: reset failed: " << error << "\n";
+        break;
+      }
+      for (const auto& [id, why] : lcm_server->lost()) fresh->remove_robot(id);
+      lcm_server->set_simulation(*fresh);
+      simulation = std::move(fresh);
+      if (!quiet) std::cout << "simserver: reset\n";
     } else {
       if (!lcm_server->tick()) {
         if (lcm_server->quit_requested()) break;

@@ -1,5 +1,5 @@
 # Tests of the simulator, one binary per area.
-cohort_add_test(sim_server_tests SOURCES roster_test.cpp LIBS cohort::sim)
+cohort_add_test(sim_server_tests SOURCES roster_test.cpp lcm_server_test.cpp LIBS cohort::sim)
 cohort_add_test(sim_world_tests SOURCES world_vehicle_test.cpp world_field_test.cpp world_test.cpp
                 world_overlay_test.cpp LIBS cohort::sim)
 target_compile_definitions(sim_world_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}")

@@ -1,0 +1,165 @@
+// The LCM server's lockstep and control rules over memq://, with stand-in robots
+// that answer every perception from inside the same process.
+
+#include "cohort/lcmtypes/channels.hpp"
+#include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/sim/server/lcm_server.hpp"
+#include "cohort/sim/server/scenario.hpp"
+
+#include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_perception.hpp"
+#include "cohort/lcmt_robot_birth.hpp"
+#include "cohort/lcmt_sim_control.hpp"
+
+#include <catch2/catch.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+using namespace cohort;
+using namespace cohort::sim;
+
+namespace {
+
+odl::Overlay two_points() {
+  odl::Overlay o;
+  o.file = "test.ovl";
+  o.mission_area = Vec2(500, 500);
+  odl::Measure a;
+  a.kind = odl::MeasureKind::pp;
+  a.name = "A";
+  a.points = {Vec2(50, 250)};
+  odl::Measure b = a;
+  b.name = "B";
+  b.points = {Vec2(450, 250)};
+  o.measures = {a, b};
+  return o;
+}
+
+// Answers each perception with a command toward +x, unless told to be silent.
+struct StandIn {
+  ::lcm::LCM* bus = nullptr;
+  std::vector<bool> silent;
+  int answered = 0;
+  void on_perception(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_perception* p) {
+    if (silent[static_cast<std::size_t>(p->robot_id)]) return;
+    lcmt_command c{};
+    c.robot_id = p->robot_id;
+    c.perception_time_s = p->time_s;
+    c.mode = lcmt_command::MODE_VELOCITY;
+    c.velocity_mps.x = 1.0;
+    bus->publish(lcmtypes::robot_channel(p->robot_id, lcmtypes::RobotChannel::command), &c);
+    ++answered;
+  }
+};
+
+struct Fixture {
+  ::lcm::LCM bus{"memq://"};
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<LcmServer> server;
+  StandIn robots;
+  explicit Fixture(int n = 3) {
+    ScenarioOptions o;
+    o.robots = n;
+    o.start = "PP-A";
+    o.goal = "PP-B";
+    std::string error;
+    const auto overlay = two_points();
+    auto config = make_scenario(overlay, o, &error);
+    REQUIRE(config);
+    sim = Simulation::create(overlay, *config, &error);
+    REQUIRE(sim);
+    LcmServerConfig sc;
+    sc.shared_lcm = &bus;
+    sc.command_timeout_s = 0.05;
+    sc.lost_after_misses = 2;
+    sc.wait_births_s = 1.0;
+    server = LcmServer::create(*sim, sc, &error);
+    REQUIRE(server);
+    robots.bus = &bus;
+    robots.silent.assign(static_cast<std::size_t>(n), false);
+    for (int id = 0; id < n; ++id)
+      bus.subscribe(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::perception), &StandIn::on_perception, &robots);
+    for (int id = 0; id < n; ++id) {
+      lcmt_robot_birth birth{};
+      birth.robot_id = id;
+      bus.publish(std::string(lcmtypes::kBirthChannel), &birth);
+    }
+    std::atomic<bool> stop{false};
+    REQUIRE(server->wait_for_births(stop));
+  }
+  void control(std::int8_t op, double value = 0) {
+    lcmt_sim_control c{};
+    c.op = op;
+    c.value = value;
+    bus.publish(std::string(lcmtypes::kSimControlChannel), &c);
+    server->spin(0);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("lockstep server advances one tick per round of commands from every robot") {
+  Fixture f;
+  for (int t = 0; t < 5; ++t) REQUIRE(f.server->tick());
+  CHECK(f.sim->metrics().ticks == 5);
+  CHECK(f.server->stats().perceptions_sent == 15);
+  CHECK(f.server->stats().commands == 15);
+  CHECK(f.server->stats().missed_commands == 0);
+  // Commanded +x at 1 m/s: the robots have moved east.
+  CHECK(f.sim->state().robots[0].pose.position_m.x() > 50.0);
+}
+
+TEST_CASE("a silent robot is unresponsive, then lost and taken out, and the run goes on") {
+  Fixture f;
+  f.robots.silent[1] = true;
+  REQUIRE(f.server->tick());
+  CHECK(f.server->roster().find(1)->liveness == RobotLiveness::unresponsive);
+  REQUIRE(f.server->tick());
+  CHECK(f.server->roster().find(1)->liveness == RobotLiveness::lost);
+  REQUIRE(f.server->lost().size() == 1);
+  CHECK(f.server->lost()[0].first == 1);
+  CHECK(f.server->lost()[0].second == "no command for 2 ticks");
+  CHECK_FALSE(f.sim->alive(1));
+  REQUIRE(f.server->tick());  // no longer waited for
+  CHECK(f.server->stats().missed_commands == 2);
+  CHECK(f.sim->metrics().robots_alive == 2);
+}
+
+TEST_CASE("pause holds the simulation, step runs single ticks while paused, resume carries on") {
+  Fixture f;
+  f.control(lcmt_sim_control::OP_PAUSE);
+  CHECK(f.server->paused());
+  CHECK_FALSE(f.server->tick());
+  CHECK(f.sim->metrics().ticks == 0);
+  f.control(lcmt_sim_control::OP_STEP, 2);
+  CHECK(f.server->tick());
+  CHECK(f.server->tick());
+  CHECK_FALSE(f.server->tick());
+  CHECK(f.sim->metrics().ticks == 2);
+  f.control(lcmt_sim_control::OP_RESUME);
+  CHECK(f.server->tick());
+  CHECK(f.sim->metrics().ticks == 3);
+}
+
+TEST_CASE("quit stops the server; reset is reported to its owner; junk control messages are dropped") {
+  Fixture f;
+  const std::vector<std::uint8_t> junk{9, 9, 9};
+  f.bus.publish(std::string(lcmtypes::kSimControlChannel), junk.data(), static_cast<unsigned>(junk.size()));
+  f.server->spin(0);
+  CHECK(f.server->stats().malformed == 1);
+  f.control(lcmt_sim_control::OP_RESET);
+  CHECK(f.server->reset_requested());
+  f.control(lcmt_sim_control::OP_QUIT);
+  CHECK(f.server->quit_requested());
+  CHECK_FALSE(f.server->tick());
+}
+
+TEST_CASE("a command for an earlier tick is late and dropped") {
+  Fixture f;
+  REQUIRE(f.server->tick());
+  lcmt_command stale{};
+  stale.robot_id = 0;
+  stale.perception_time_s = -1.0;  // no tick had that time
+  f.bus.publish(lcmtypes::robot_channel(0, lcmtypes::RobotChannel::command), &stale);
+  REQUIRE(f.server->tick());
+  CHECK(f.server->stats().late_commands == 1);
+}
