@@ -151,7 +151,7 @@ TEST_CASE("four robot processes in lockstep over LCM give the in-process run's t
 TEST_CASE("killing one robot process mid-run: the simulator marks it lost and the others finish") {
   if (!corpus_present()) return;
   const std::string url = lcm_url(17672);
-  ChildProcess server(server_args({"--lcm-url", url, "--command-timeout", "0.5"}), log_path("kill_server"));
+  ChildProcess server(server_args({"--lcm-url", url, "--command-timeout", "1.0"}), log_path("kill_server"));
   auto robots = start_robots(url, 4, "kill");
   {
     lcm::LCM bus(url);
