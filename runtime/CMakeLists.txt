@@ -66,8 +66,6 @@ target_sources(cohort_runtime PRIVATE
 target_include_directories(cohort_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-# Private helpers shared by the areas (config_check.hpp).
-target_include_directories(cohort_runtime PRIVATE src/common)
 target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
 cohort_set_warnings(cohort_runtime)

@@ -1,7 +1,7 @@
 #include "cohort/runtime/controllers/formation_robot.hpp"
 
 #include "cohort/runtime/schemas/teleautonomy.hpp"
-#include "config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <limits>
 

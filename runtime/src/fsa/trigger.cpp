@@ -1,6 +1,6 @@
 #include "cohort/runtime/fsa/trigger.hpp"
 
-#include "config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <limits>
 

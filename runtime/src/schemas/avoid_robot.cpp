@@ -1,7 +1,7 @@
 #include "cohort/runtime/schemas/avoid_robot.hpp"
 
 #include "cohort/runtime/schemas/avoid_static_obstacle.hpp"
-#include "config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 namespace cohort::runtime {
 

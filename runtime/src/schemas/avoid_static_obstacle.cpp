@@ -1,6 +1,6 @@
 #include "cohort/runtime/schemas/avoid_static_obstacle.hpp"
 
-#include "config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 namespace cohort::runtime {
 

@@ -2,7 +2,7 @@
 
 #include "cohort/runtime/ugv/speed_arbiter.hpp"
 
-#include "config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <algorithm>
 #include <cmath>

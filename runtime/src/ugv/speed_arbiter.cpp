@@ -1,6 +1,6 @@
 #include "cohort/runtime/ugv/speed_arbiter.hpp"
 
-#include "config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <cmath>
 

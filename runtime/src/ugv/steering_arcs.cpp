@@ -1,6 +1,6 @@
 #include "cohort/runtime/ugv/steering_arcs.hpp"
 
-#include "config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #include "cohort/sim/sensors/sensor_config.hpp"
 
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <algorithm>
 #include <string_view>
@@ -13,7 +13,7 @@ namespace {
 constexpr std::size_t kMaxGridCells = std::size_t{1} << 31;
 
 bool check_sensor(const SensorConfig& c, std::string_view owner, std::string* error) {
-  ConfigCheck check(owner, error);
+  runtime::ConfigCheck check(owner, error);
   check.positive("obstacle_range_m", c.obstacle_range_m);
   check.non_negative("teammate_range_m", c.teammate_range_m);
   check.positive("object_range_m", c.object_range_m);
@@ -32,12 +32,12 @@ bool check_sensor(const SensorConfig& c, std::string_view owner, std::string* er
 bool validate(const SensorConfig& config, std::string* error) { return check_sensor(config, "sensor", error); }
 
 bool validate(const SensorsConfig& config, std::span<const RobotSensorSetup> robots, std::string* error) {
-  ConfigCheck check("sensors", error);
+  runtime::ConfigCheck check("sensors", error);
   check.positive("update_rate_hz", config.update_rate_hz);
   check.non_negative("grid_cell_m", config.grid_cell_m);
   if (check.ok() && !(config.max_grid_cells >= 1 && config.max_grid_cells <= kMaxGridCells))
     check.fail("max_grid_cells", static_cast<double>(config.max_grid_cells),
-               "must be in [1, " + ConfigCheck::number(static_cast<double>(kMaxGridCells)) + "]");
+               "must be in [1, " + runtime::ConfigCheck::number(static_cast<double>(kMaxGridCells)) + "]");
   if (!check.ok()) return false;
 
   for (std::size_t i = 0; i < robots.size(); ++i) {

@@ -1,6 +1,6 @@
 #include "cohort/sim/sensors/spatial_grid.hpp"
 
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,10 +29,10 @@ bool listed(const std::vector<SpatialGrid::Entry>& out, std::uint32_t index) {
 }  // namespace
 
 bool validate(const SpatialGridConfig& c, std::string* error) {
-  ConfigCheck check("spatial_grid", error);
+  runtime::ConfigCheck check("spatial_grid", error);
   check.positive("cell_size_m", c.cell_size_m);
   if (check.ok() && !(c.max_cells >= 1 && c.max_cells <= kCellLimit))
-    check.fail("max_cells", static_cast<double>(c.max_cells), "must be in [1, " + ConfigCheck::number(static_cast<double>(kCellLimit)) + "]");
+    check.fail("max_cells", static_cast<double>(c.max_cells), "must be in [1, " + runtime::ConfigCheck::number(static_cast<double>(kCellLimit)) + "]");
   return check.ok();
 }
 

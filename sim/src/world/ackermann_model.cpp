@@ -1,6 +1,6 @@
 #include "cohort/sim/world/ackermann_model.hpp"
 
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 namespace cohort::sim {
 
 bool validate(const AckermannConfig& config, std::string* error) {
-  ConfigCheck check("ackermann", error);
+  runtime::ConfigCheck check("ackermann", error);
   check.positive("wheelbase_m", config.wheelbase_m);
   check.in_open("max_steer_rad", config.max_steer_rad, 0.0, runtime::kPi / 2.0);
   check.positive("steer_rate_rad_s", config.steer_rate_rad_s);
@@ -27,7 +27,7 @@ bool validate(const AckermannConfig& config, std::string* error) {
     const double terminal_mps = config.throttle_accel_mps2 / config.drag_per_s;
     if (!(config.max_speed_mps < terminal_mps))
       check.fail("max_speed_mps", config.max_speed_mps,
-                 "must be below throttle_accel_mps2 / drag_per_s (" + ConfigCheck::number(terminal_mps) +
+                 "must be below throttle_accel_mps2 / drag_per_s (" + runtime::ConfigCheck::number(terminal_mps) +
                      "), the top speed at full throttle");
   }
   return check.ok();

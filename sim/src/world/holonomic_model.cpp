@@ -1,6 +1,6 @@
 #include "cohort/sim/world/holonomic_model.hpp"
 
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <cmath>
 
@@ -9,7 +9,7 @@ namespace cohort::sim {
 using runtime::Vec2;
 
 bool validate(const HolonomicConfig& config, std::string* error) {
-  ConfigCheck check("holonomic", error);
+  runtime::ConfigCheck check("holonomic", error);
   check.positive("max_speed_mps", config.max_speed_mps);
   check.positive("max_accel_mps2", config.max_accel_mps2);
   check.non_negative("heading_min_speed_mps", config.heading_min_speed_mps);

@@ -1,24 +1,24 @@
 #include "cohort/sim/world/obstacle_field.hpp"
 
 #include "cohort/runtime/rng.hpp"
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <cmath>
 
 namespace cohort::sim {
 
 bool validate(const ObstacleFieldSpec& spec, std::string* error) {
-  ConfigCheck check("obstacle_field", error);
+  runtime::ConfigCheck check("obstacle_field", error);
   check.finite("area_min_m.x", spec.area_min_m.x());
   check.finite("area_min_m.y", spec.area_min_m.y());
   check.finite("area_max_m.x", spec.area_max_m.x());
   check.finite("area_max_m.y", spec.area_max_m.y());
   if (check.ok() && !(spec.area_max_m.x() > spec.area_min_m.x()))
     check.fail("area_max_m.x", spec.area_max_m.x(),
-               "must be larger than area_min_m.x (" + ConfigCheck::number(spec.area_min_m.x()) + ")");
+               "must be larger than area_min_m.x (" + runtime::ConfigCheck::number(spec.area_min_m.x()) + ")");
   if (check.ok() && !(spec.area_max_m.y() > spec.area_min_m.y()))
     check.fail("area_max_m.y", spec.area_max_m.y(),
-               "must be larger than area_min_m.y (" + ConfigCheck::number(spec.area_min_m.y()) + ")");
+               "must be larger than area_min_m.y (" + runtime::ConfigCheck::number(spec.area_min_m.y()) + ")");
   if (check.ok() && !(spec.coverage_percent >= 0.0 && spec.coverage_percent < 100.0))
     check.fail("coverage_percent", spec.coverage_percent, "must be in [0, 100)");
   check.positive("min_radius_m", spec.min_radius_m);

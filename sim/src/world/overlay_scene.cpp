@@ -1,6 +1,6 @@
 #include "overlay_scene.hpp"
 
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 #include "walls.hpp"
 
 #include <algorithm>
@@ -39,7 +39,7 @@ class SceneBuilder {
   bool size_ok(const Measure& m, const char* what) {
     if (!m.size) return fail(m, std::string("needs a ") + what);
     if (!(*m.size > 0.0 && std::isfinite(*m.size)))
-      return fail(m, std::string("needs a ") + what + " > 0 (got " + ConfigCheck::number(*m.size) + ")");
+      return fail(m, std::string("needs a ") + what + " > 0 (got " + runtime::ConfigCheck::number(*m.size) + ")");
     return true;
   }
 
@@ -139,8 +139,8 @@ bool build_overlay_scene(const odl::Overlay& overlay, double opening_snap_m, Ove
     if (!(size.x() > 0.0 && size.y() > 0.0 && runtime::is_finite(size))) {
       if (error)
         *error = (overlay.file.empty() ? std::string("<overlay>") : overlay.file) +
-                 ": error: MISSION-AREA must be positive (got " + ConfigCheck::number(size.x()) + " " +
-                 ConfigCheck::number(size.y()) + ")";
+                 ": error: MISSION-AREA must be positive (got " + runtime::ConfigCheck::number(size.x()) + " " +
+                 runtime::ConfigCheck::number(size.y()) + ")";
       return false;
     }
     scene->area_min_m = Vec2::Zero();

@@ -1,6 +1,6 @@
 #include "cohort/sim/world/synchro_model.hpp"
 
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@ namespace cohort::sim {
 using runtime::Vec2;
 
 bool validate(const SynchroConfig& config, std::string* error) {
-  ConfigCheck check("synchro", error);
+  runtime::ConfigCheck check("synchro", error);
   check.positive("max_speed_mps", config.max_speed_mps);
   check.positive("max_accel_mps2", config.max_accel_mps2);
   check.positive("max_turn_rate_rad_s", config.max_turn_rate_rad_s);

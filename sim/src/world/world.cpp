@@ -1,6 +1,6 @@
 #include "cohort/sim/world/world.hpp"
 
-#include "common/config_check.hpp"
+#include "cohort/runtime/config_check.hpp"
 #include "contact_counter.hpp"
 #include "overlay_scene.hpp"
 
@@ -14,7 +14,7 @@
 namespace cohort::sim {
 
 bool validate(const WorldConfig& config, std::string* error) {
-  ConfigCheck check("world", error);
+  runtime::ConfigCheck check("world", error);
   check.positive("physics_rate_hz", config.physics_rate_hz);
   check.at_least("velocity_iterations", config.velocity_iterations, 1.0);
   check.at_least("position_iterations", config.position_iterations, 1.0);
@@ -31,7 +31,7 @@ b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<flo
 Vec2 from_b2(const b2Vec2& v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
 
 std::string point_text(const Vec2& p) {
-  return "(" + ConfigCheck::number(p.x()) + ", " + ConfigCheck::number(p.y()) + ")";
+  return "(" + runtime::ConfigCheck::number(p.x()) + ", " + runtime::ConfigCheck::number(p.y()) + ")";
 }
 
 // One robot's simulation-side record, parallel to WorldState::robots.
@@ -240,7 +240,7 @@ bool World::add_obstacles(std::span<const CircleObstacle> obstacles, std::string
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const CircleObstacle& o = obstacles[i];
     const std::string owner = "obstacles[" + std::to_string(i) + "]";
-    ConfigCheck check(owner, error);
+    runtime::ConfigCheck check(owner, error);
     check.finite("centre_m.x", o.centre_m.x());
     check.finite("centre_m.y", o.centre_m.y());
     check.positive("radius_m", o.radius_m);
@@ -265,7 +265,7 @@ bool World::add_robot(const RobotSpec& spec, std::string* error) {
   if (w.find(spec.id) < w.state.robots.size())
     return fail(owner + ".id = " + std::to_string(spec.id) + ": already in the world");
   {
-    ConfigCheck check(owner, error);
+    runtime::ConfigCheck check(owner, error);
     check.positive("radius_m", spec.radius_m);
     check.finite("start.position_m.x", spec.start.position_m.x());
     check.finite("start.position_m.y", spec.start.position_m.y());
@@ -280,10 +280,10 @@ bool World::add_robot(const RobotSpec& spec, std::string* error) {
     const char* kind = spec.vehicle == VehicleKind::holonomic ? "holonomic"
                        : spec.vehicle == VehicleKind::synchro ? "synchro"
                                                               : "ackermann";
-    return fail(owner + ": " + kind + ".max_speed_mps = " + ConfigCheck::number(top_speed) + ": must be at most " +
-                ConfigCheck::number(max_step_m / w.dt_s) + " (Box2D moves a body at most " +
-                ConfigCheck::number(max_step_m) + " m per step at " +
-                ConfigCheck::number(w.config.physics_rate_hz) + " Hz)");
+    return fail(owner + ": " + kind + ".max_speed_mps = " + runtime::ConfigCheck::number(top_speed) + ": must be at most " +
+                runtime::ConfigCheck::number(max_step_m / w.dt_s) + " (Box2D moves a body at most " +
+                runtime::ConfigCheck::number(max_step_m) + " m per step at " +
+                runtime::ConfigCheck::number(w.config.physics_rate_hz) + " Hz)");
   }
 
   b2CircleShape circle;
@@ -302,13 +302,13 @@ bool World::add_robot(const RobotSpec& spec, std::string* error) {
     } else if (hit->GetType() == b2Shape::e_circle) {
       const auto* c = static_cast<const b2CircleShape*>(hit->GetShape());
       what = "an obstacle at " + point_text(from_b2(c->m_p)) + " radius " +
-             ConfigCheck::number(static_cast<double>(c->m_radius));
+             runtime::ConfigCheck::number(static_cast<double>(c->m_radius));
     } else {
       const auto* e = static_cast<const b2EdgeShape*>(hit->GetShape());
       what = "a wall from " + point_text(from_b2(e->m_vertex1)) + " to " + point_text(from_b2(e->m_vertex2));
     }
     return fail(owner + ": start " + point_text(spec.start.position_m) + " radius " +
-                ConfigCheck::number(spec.radius_m) + " overlaps " + what);
+                runtime::ConfigCheck::number(spec.radius_m) + " overlaps " + what);
   }
 
   const std::size_t index = w.state.robots.size();
