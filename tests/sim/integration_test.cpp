@@ -187,3 +187,24 @@ TEST_CASE("simserver --check exits 0 for a valid overlay, 1 for errors, 2 for I/
   CHECK(no_point.wait(std::chrono::seconds(30)) == 2);
   CHECK(no_point.output().find("no point 'PP-Nowhere'") != std::string::npos);
 }
+
+TEST_CASE("the formation robot drives synchro-drive and Ackermann vehicles to the goal through simserver") {
+  if (!corpus_present()) return;
+  // Nomad 150 synchro drive at 0.6 m/s: 750 m takes about 21 minutes of simulated time.
+  ChildProcess synchro({SIMSERVER_PATH, kOverlay, "--inproc", "--start", "PP-Charlie", "--goal", "PP-Delta",
+                        "--formation", "none", "--robots", "2", "--vehicle", "synchro", "--max-time", "3000"},
+                       log_path("synchro"));
+  // Hummers (Ackermann) in wedge across the obstacle field.
+  ChildProcess ackermann({SIMSERVER_PATH, kOverlay, "--inproc", "--start", "PP-Charlie", "--goal", "PP-Delta",
+                          "--formation", "wedge", "--robots", "4", "--vehicle", "ackermann", "--obstacle-coverage",
+                          "2", "--obstacle-seed", "5052", "--max-time", "1200"},
+                         log_path("ackermann"));
+  CHECK(synchro.wait(std::chrono::seconds(120)) == 0);
+  CHECK(ackermann.wait(std::chrono::seconds(120)) == 0);
+  INFO(synchro.output() << ackermann.output());
+  CHECK(synchro.output().find("2 of 2 robots alive, 2 arrived") != std::string::npos);
+  CHECK(ackermann.output().find("4 of 4 robots alive, 4 arrived") != std::string::npos);
+  CHECK(value_after(synchro.output(), "robot-obstacle") == "0");
+  CHECK(value_after(ackermann.output(), "robot-obstacle") == "0");
+  CHECK(value_after(ackermann.output(), "robot-robot") == "0");
+}
