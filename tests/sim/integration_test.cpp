@@ -208,3 +208,28 @@ TEST_CASE("the formation robot drives synchro-drive and Ackermann vehicles to th
   CHECK(value_after(ackermann.output(), "robot-obstacle") == "0");
   CHECK(value_after(ackermann.output(), "robot-robot") == "0");
 }
+
+TEST_CASE("real-time mode ticks on the wall clock and drives robot processes that run at their own rate") {
+  if (!corpus_present()) return;
+  const std::string url = lcm_url(17673);
+  // 20 simulated seconds at 20x: about one wall second, 200 ticks.
+  ChildProcess server(server_args({"--lcm-url", url, "--realtime", "--speed-factor", "20", "--max-time", "20"}),
+                      log_path("realtime_server"));
+  std::vector<std::unique_ptr<ChildProcess>> robots;
+  for (int id = 0; id < 4; ++id)
+    robots.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{FORMATION_ROBOT_PATH, "--id", std::to_string(id), "--lcm-url", url, "--realtime",
+                                 "--rate", "200", "--seed", std::to_string(kSeed + id)},
+        log_path("realtime_robot" + std::to_string(id))));
+  const int status = server.wait(std::chrono::seconds(120));
+  const std::string out = server.output();
+  INFO(out);
+  CHECK(status == 1);  // 20 s is not enough to reach PP-Delta: the run ends at --max-time
+  CHECK(out.find("(200 ticks)") != std::string::npos);
+  CHECK(out.find("4 of 4 robots alive") != std::string::npos);
+  std::smatch m;
+  REQUIRE(std::regex_search(out, m, std::regex(R"((\d+) commands)")));
+  CHECK(std::stoi(m[1]) > 0);
+  CHECK(value_after(out, "robot-obstacle") == "0");
+  for (auto& r : robots) CHECK(r->wait(std::chrono::seconds(20)) == 0);
+}
