@@ -4,6 +4,8 @@
 #include "cohort/sim/render/robot_palette.hpp"
 
 #include <cairo/cairo.h>
+#include "render_test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,6 +20,8 @@ using namespace cohort::sim::render;
 namespace fs = std::filesystem;
 
 namespace {
+
+using render_test::body;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / "cohort_sim_render_tests" / name;
@@ -35,15 +39,6 @@ odl::Measure measure(odl::MeasureKind kind, std::string name, std::vector<Vec2> 
   m.size = size;
   m.hidden = hidden;
   return m;
-}
-
-RobotBody body(std::int32_t id, double x, double y, double heading_rad = 0.0) {
-  RobotBody b;
-  b.id = id;
-  b.pose.position_m = Vec2(x, y);
-  b.pose.heading_rad = heading_rad;
-  b.radius_m = 0.4;
-  return b;
 }
 
 WorldObject object(std::int32_t id, double x, double y, double r, const char* colour) {

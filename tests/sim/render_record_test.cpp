@@ -1,5 +1,7 @@
 #include "cohort/sim/render/run_record.hpp"
 
+#include "render_test_support.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace cohort::sim;
@@ -7,14 +9,7 @@ using namespace cohort::sim::render;
 
 namespace {
 
-RobotBody body(std::int32_t id, double x, double y, double heading_rad = 0.0) {
-  RobotBody b;
-  b.id = id;
-  b.pose.position_m = Vec2(x, y);
-  b.pose.heading_rad = heading_rad;
-  b.radius_m = 0.4;
-  return b;
-}
+using render_test::body;
 
 WorldState state_at(std::uint64_t tick, std::vector<RobotBody> robots) {
   WorldState w;
