@@ -15,6 +15,7 @@ set(COHORT_CORPUS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus/missionlab"
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CohortWarnings)
 include(CohortLcm)
+include(CohortCnl)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,6 +31,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
+add_subdirectory(cnl)
+add_subdirectory(robots)
 add_subdirectory(sim)
 
 if(COHORT_BUILD_EXAMPLES)

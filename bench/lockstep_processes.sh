@@ -13,7 +13,7 @@ url="udpm://239.255.76.67:17699?ttl=0"
 server=$!
 pids=()
 for ((i = 0; i < n; i++)); do
-  "$build/runtime/formation_robot" --id "$i" --lcm-url "$url" --seed "$((1 + i))" >/dev/null 2>&1 &
+  "$build/robots/formation_robot" --id "$i" --lcm-url "$url" --seed "$((1 + i))" >/dev/null 2>&1 &
   pids+=($!)
 done
 wait "$server" || true

@@ -80,7 +80,3 @@ add_library(cohort_runtime_lcm STATIC
 add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
 target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes)
 cohort_set_warnings(cohort_runtime_lcm)
-
-add_executable(formation_robot tools/formation_robot_main.cpp)
-target_link_libraries(formation_robot PRIVATE cohort::runtime_lcm)
-cohort_set_warnings(formation_robot)

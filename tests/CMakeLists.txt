@@ -14,4 +14,5 @@ endfunction()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
+add_subdirectory(cnl)
 add_subdirectory(sim)

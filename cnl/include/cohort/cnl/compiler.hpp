@@ -1,0 +1,38 @@
+#pragma once
+/// cnlc as a library: load a .cnl file and every file it uses, parse, check, and
+/// emit C++. The tool's main and the tests call these; nothing here prints or exits.
+
+#include "cohort/cnl/ast.hpp"
+#include "cohort/cnl/network.hpp"
+#include "cohort/cnl/source_loader.hpp"
+#include "cohort/runtime/diagnostic.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cohort::cnl {
+
+/// The version printed in banners and by `cnlc --version`.
+inline constexpr const char* kVersion = "0.1.0";
+
+struct LoadOptions {
+  /// Folders searched, in order, for `use "file.cnl";` after the using file's own folder.
+  std::vector<std::string> search_path;
+};
+
+/// Reads `main_file` and, transitively, every file it uses (each once) into
+/// `program`. False when a file could not be read or had syntax errors (all
+/// reported). `*io_failure` is set when the main file itself could not be read.
+bool load_program(const std::string& main_file, const LoadOptions& options, SourceLoader& loader, Program& program,
+                  runtime::Diagnostics& diagnostics, bool* io_failure = nullptr);
+
+/// load_program() then check().
+bool compile(const std::string& main_file, const LoadOptions& options, SourceLoader& loader, Program& program,
+             Network& network, runtime::Diagnostics& diagnostics, bool* io_failure = nullptr);
+
+/// `--dump-ast`: every declaration, one per line, with its location.
+std::string dump_ast(const Program& program);
+/// `--dump-schedule`: the nodes in run order with the sources of each input.
+std::string dump_schedule(const Program& program, const Network& network);
+
+}  // namespace cohort::cnl
