@@ -7,3 +7,8 @@ cohort_set_warnings(runtime_bench)
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE cohort::sim benchmark::benchmark benchmark::benchmark_main)
 cohort_set_warnings(sim_bench)
+
+add_executable(cnl_bench cnl_bench.cpp)
+target_link_libraries(cnl_bench PRIVATE cohort::cnl formation_robot_controller)
+target_compile_definitions(cnl_bench PRIVATE COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
+cohort_set_warnings(cnl_bench)

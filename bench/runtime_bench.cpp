@@ -6,6 +6,7 @@
 //  - one UGV arbitration step: 30 steering arcs, 6 voting behaviors.
 
 #include "cohort/runtime/controllers/formation_robot.hpp"
+#include "crowded_perception.hpp"
 #include "cohort/runtime/rng.hpp"
 #include "cohort/runtime/ugv/avoid_obstacles_steer.hpp"
 #include "cohort/runtime/ugv/goal_speed.hpp"
@@ -25,40 +26,12 @@ using namespace cohort::runtime;
 
 namespace {
 
-// A robot in the middle of a wedge of 11, with 50 obstacles within its detection range.
-Perception crowded_perception() {
-  Perception p;
-  Rng rng(99);
-  p.robot_id = 5;
-  p.pose.position_m = Vec2(1000, 1000);
-  for (int i = 0; i < 50; ++i) {
-    const double a = rng.uniform(0, 2 * kPi), d = rng.uniform(12, 55);
-    p.obstacles.push_back({unit_vector(a) * d, rng.uniform(1, 6)});
-  }
-  for (int id = 0; id < 11; ++id) {
-    if (id == p.robot_id) continue;
-    TeammateReading t;
-    t.id = id;
-    t.offset_m = Vec2(rng.uniform(-80, 80), rng.uniform(-80, 80));
-    p.teammates.push_back(t);
-  }
-  p.mission.step_index = 1;
-  p.mission.command = MissionCommand::moveto;
-  p.mission.has_goal = true;
-  p.mission.goal_m = Vec2(1500, 1200);
-  p.mission.formation = FormationShape::wedge;
-  for (int id = 0; id < 11; ++id) p.mission.unit_members.push_back(id);
-  p.teleop.active = true;
-  p.teleop.vector = Vec2(0.2, 0.1);
-  return p;
-}
-
 void BM_AuraStepSixSchemas50Obstacles10Teammates(benchmark::State& state) {
   FormationRobotConfig config;
   config.detect_obstacle_range_m = 100;  // all 50 in view
   std::string error;
   auto robot = FormationRobot::create(config, &error);
-  const Perception p = crowded_perception();
+  const Perception p = cohort::bench::crowded_perception();
   Command c;
   for (auto _ : state) {
     robot->step(p, c);

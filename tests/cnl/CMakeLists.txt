@@ -2,3 +2,15 @@
 cohort_add_test(cnl_formation_network_tests SOURCES formation_network_test.cpp
                 LIBS formation_robot_controller cohort::sim)
 target_compile_definitions(cnl_formation_network_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}")
+
+# A C++ error in a procedure body is reported by the C++ compiler at the .cnl line.
+get_target_property(COHORT_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME cnl_line_directive::a_cpp_error_in_a_procedure_body_is_reported_at_the_cnl_line
+  COMMAND ${CMAKE_COMMAND}
+    -D CNLC=$<TARGET_FILE:cnlc>
+    -D CXX=${CMAKE_CXX_COMPILER}
+    -D NETWORK=${CMAKE_CURRENT_SOURCE_DIR}/line_directive/bad_body.cnl
+    -D OUT=${CMAKE_CURRENT_BINARY_DIR}
+    -D LINE=11
+    "-D INCLUDES=${PROJECT_SOURCE_DIR}/cnl/include|${PROJECT_SOURCE_DIR}/runtime/include|${COHORT_EIGEN_INCLUDES}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/line_directive/check_line_directive.cmake)
