@@ -35,6 +35,8 @@ add_subdirectory(cnl)
 add_subdirectory(robots)
 add_subdirectory(sim)
 
+include(CohortPackage)
+
 if(COHORT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

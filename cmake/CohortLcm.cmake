@@ -98,7 +98,8 @@ function(cohort_lcm_generate target)
 
   add_library(${target} INTERFACE)
   add_dependencies(${target} ${target}_generate)
-  target_include_directories(${target} SYSTEM INTERFACE "$<BUILD_INTERFACE:${output_dir}>")
+  target_include_directories(${target} SYSTEM INTERFACE "$<BUILD_INTERFACE:${output_dir}>"
+                             "$<INSTALL_INTERFACE:include>")
   target_link_libraries(${target} INTERFACE PkgConfig::LCM)
   target_compile_features(${target} INTERFACE cxx_std_11)
 

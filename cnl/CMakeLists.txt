@@ -32,3 +32,10 @@ target_link_libraries(cohort_cnl_support INTERFACE cohort::runtime)
 # The behavior library; cohort_add_cnl_executable() makes every network depend on it.
 file(GLOB COHORT_CNL_LIBRARY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cnl)
 set(COHORT_CNL_LIBRARY_FILES ${COHORT_CNL_LIBRARY_FILES} CACHE INTERNAL "The .cnl files of the behavior library")
+
+# Installed with the tools: cnlc, what generated controllers include, the library.
+set_target_properties(cnlc PROPERTIES EXPORT_NAME cnlc)
+set_target_properties(cohort_cnl_support PROPERTIES EXPORT_NAME cnl_support)
+install(TARGETS cnlc cohort_cnl_support EXPORT CohortTargets RUNTIME DESTINATION bin)
+install(FILES include/cohort/cnl/generated_support.hpp DESTINATION include/cohort/cnl)
+install(FILES ${COHORT_CNL_LIBRARY_FILES} DESTINATION share/cohort/cnl)

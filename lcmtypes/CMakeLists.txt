@@ -33,3 +33,8 @@ target_include_directories(cohort_lcmtypes INTERFACE
   $<INSTALL_INTERFACE:include>)
 # channels.hpp uses std::span.
 target_compile_features(cohort_lcmtypes INTERFACE cxx_std_20)
+
+set_target_properties(cohort_lcmtypes PROPERTIES EXPORT_NAME lcmtypes)
+install(TARGETS cohort_lcmtypes EXPORT CohortTargets)
+install(DIRECTORY include/ DESTINATION include)
+install(DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/cohort_lcmtypes_lcmgen/" DESTINATION include)

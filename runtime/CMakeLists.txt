@@ -80,3 +80,8 @@ add_library(cohort_runtime_lcm STATIC
 add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
 target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes)
 cohort_set_warnings(cohort_runtime_lcm)
+
+set_target_properties(cohort_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(cohort_runtime_lcm PROPERTIES EXPORT_NAME runtime_lcm)
+install(TARGETS cohort_runtime cohort_runtime_lcm EXPORT CohortTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
