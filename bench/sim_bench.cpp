@@ -5,6 +5,13 @@
 // grows with the team so the density stays the same. Control at 10 Hz, physics at
 // 20 Hz. Target (issue 3): 10,000 robots at least 2x faster than real time, and the
 // cost per robot-step within 1.5x from 100 to 10,000 robots.
+//
+// Every size is timed over the same stretch of the mission: one benchmark iteration
+// (the Time column) is a fresh team, built untimed, run for kWindowTicks control
+// ticks after a short warm-up, while every unit is still on its way (the smallest
+// team's units are 42 s from their goals). Timing each size for as many ticks as fit
+// the benchmark's minimum time would compare minutes of a small team's mission, much
+// of it arrived and stopped, with seconds of a large team's.
 
 #include "cohort/runtime/controllers/formation_robot.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
@@ -13,6 +20,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
 
 using namespace cohort;
 using namespace cohort::sim;
@@ -21,6 +31,8 @@ namespace {
 
 constexpr double kSpacePerRobotM2 = 1600.0;  // 40 m x 40 m per robot
 constexpr int kUnit = 4;
+constexpr int kWarmTicks = 5;
+constexpr int kWindowTicks = 100;  // 10 s of simulated time
 
 std::unique_ptr<Simulation> make_team(int n, std::string* error) {
   const double side = std::sqrt(kSpacePerRobotM2 * n) + 200.0;
@@ -66,7 +78,11 @@ std::unique_ptr<Simulation> make_team(int n, std::string* error) {
     m.command = runtime::MissionCommand::moveto;
     m.has_goal = true;
     const Vec2 centre = unit_centre[static_cast<std::size_t>(i / kUnit)];
-    m.goal_m = Vec2(std::fmod(centre.x() + side / 2, side - 200.0) + 100.0, centre.y());
+    // Half the field's width east, wrapping round: every unit has as far to go. (The
+    // goal used to be shifted by side / 2 + 100 m, a whole field width at 100 robots:
+    // those teams started on their goals and stood still.)
+    const double width_m = side - 200.0;
+    m.goal_m = Vec2(100.0 + std::fmod(centre.x() - 100.0 + width_m / 2, width_m), centre.y());
     m.formation = runtime::FormationShape::wedge;
     for (int j = (i / kUnit) * kUnit; j < std::min(n, (i / kUnit + 1) * kUnit); ++j) m.unit_members.push_back(j);
     sim->set_mission(i, m);
@@ -74,14 +90,7 @@ std::unique_ptr<Simulation> make_team(int n, std::string* error) {
   return sim;
 }
 
-void BM_SimulatorInProcess(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  std::string error;
-  auto sim = make_team(n, &error);
-  if (!sim) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
+std::vector<std::unique_ptr<runtime::Controller>> make_controllers(int n, std::string* error) {
   std::vector<std::unique_ptr<runtime::Controller>> controllers;
   for (int i = 0; i < n; ++i) {
     runtime::FormationRobotConfig robot;
@@ -92,14 +101,34 @@ void BM_SimulatorInProcess(benchmark::State& state) {
     robot.navigation_avoid_robot = {6.0, 1.5};
     robot.formation.spacing_m = 12;
     robot.noise.seed = static_cast<std::uint64_t>(i);
-    controllers.push_back(runtime::FormationRobot::create(robot, &error));
+    controllers.push_back(runtime::FormationRobot::create(robot, error));
   }
-  InProcessTeam team(*sim, std::move(controllers));
-  for (int warm = 0; warm < 5; ++warm) team.tick();
+  return controllers;
+}
+
+void BM_SimulatorInProcess(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::string error;
   std::uint64_t ticks = 0;
+  double obstacles = 0, collisions = 0;
   for (auto _ : state) {
-    team.tick();
-    ++ticks;
+    state.PauseTiming();
+    auto sim = make_team(n, &error);
+    if (!sim) {
+      state.SkipWithError(error.c_str());
+      return;
+    }
+    auto team = std::make_unique<InProcessTeam>(*sim, make_controllers(n, &error));
+    for (int warm = 0; warm < kWarmTicks; ++warm) team->tick();
+    state.ResumeTiming();
+    for (int t = 0; t < kWindowTicks; ++t) team->tick();
+    state.PauseTiming();
+    ticks += kWindowTicks;
+    obstacles = static_cast<double>(sim->state().obstacles.size());
+    collisions = static_cast<double>(sim->metrics().robot_collisions + sim->metrics().obstacle_collisions);
+    team.reset();  // before the simulation it drives
+    sim.reset();
+    state.ResumeTiming();
   }
   const double robot_steps = static_cast<double>(ticks) * n;
   state.counters["robot_steps_per_s"] = benchmark::Counter(robot_steps, benchmark::Counter::kIsRate);
@@ -107,8 +136,8 @@ void BM_SimulatorInProcess(benchmark::State& state) {
       benchmark::Counter(robot_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   // Simulated seconds per wall second: a tick is 0.1 s of simulated time.
   state.counters["x_real_time"] = benchmark::Counter(static_cast<double>(ticks) * 0.1, benchmark::Counter::kIsRate);
-  state.counters["obstacles"] = static_cast<double>(sim->state().obstacles.size());
-  state.counters["collisions"] = static_cast<double>(sim->metrics().robot_collisions + sim->metrics().obstacle_collisions);
+  state.counters["obstacles"] = obstacles;
+  state.counters["collisions"] = collisions;
 }
 BENCHMARK(BM_SimulatorInProcess)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 

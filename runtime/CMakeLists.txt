@@ -38,6 +38,7 @@ set(COHORT_RUNTIME_FSA_SOURCES
 )
 set(COHORT_RUNTIME_PARAMS_SOURCES
   src/common/diagnostic.cpp
+  src/common/read_file.cpp
   src/params/parameter_store.cpp
   src/params/personality.cpp
 )

@@ -13,6 +13,7 @@
 #include "cohort/sim/render/render.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
+#include "cohort/sim/server/reset.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/tools/check_overlay.hpp"
 
@@ -238,14 +239,10 @@ int main(int argc, char** argv) {
       team->tick();
     } else if (lcm_server->reset_requested()) {
       // RESET: the same scenario from its start; robots already lost stay out.
-      auto fresh = Simulation::create(overlay, *config, &error);
-      if (!fresh) {
+      if (!apply_reset(*lcm_server, overlay, *config, simulation, &error)) {
         std::cerr << "simserver: reset failed: " << error << "\n";
         break;
       }
-      for (const auto& [id, why] : lcm_server->lost()) fresh->remove_robot(id);
-      lcm_server->set_simulation(*fresh);
-      simulation = std::move(fresh);
       if (!quiet) std::cout << "simserver: reset\n";
     } else {
       if (!lcm_server->tick()) {

@@ -4,15 +4,21 @@
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
+#include "cohort/sim/server/reset.hpp"
 #include "cohort/sim/server/scenario.hpp"
 
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
+#include "cohort/lcmt_sim_clock.hpp"
 #include "cohort/lcmt_sim_control.hpp"
 
 #include <catch2/catch.hpp>
 #include <lcm/lcm-cpp.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
 
 using namespace cohort;
 using namespace cohort::sim;
@@ -39,7 +45,9 @@ struct StandIn {
   ::lcm::LCM* bus = nullptr;
   std::vector<bool> silent;
   int answered = 0;
+  double last_time_s = -1.0;  // of the latest perception, any robot
   void on_perception(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_perception* p) {
+    last_time_s = p->time_s;
     if (silent[static_cast<std::size_t>(p->robot_id)]) return;
     lcmt_command c{};
     c.robot_id = p->robot_id;
@@ -53,17 +61,19 @@ struct StandIn {
 
 struct Fixture {
   ::lcm::LCM bus{"memq://"};
+  odl::Overlay overlay = two_points();
+  std::optional<SimulationConfig> config;
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<LcmServer> server;
   StandIn robots;
-  explicit Fixture(int n = 3) {
+  explicit Fixture(int n = 3, double obstacle_coverage_percent = 0.0) {
     ScenarioOptions o;
     o.robots = n;
     o.start = "PP-A";
     o.goal = "PP-B";
+    o.obstacle_coverage_percent = obstacle_coverage_percent;
     std::string error;
-    const auto overlay = two_points();
-    auto config = make_scenario(overlay, o, &error);
+    config = make_scenario(overlay, o, &error);
     REQUIRE(config);
     sim = Simulation::create(overlay, *config, &error);
     REQUIRE(sim);
@@ -162,4 +172,80 @@ TEST_CASE("a command for an earlier tick is late and dropped") {
   f.bus.publish(lcmtypes::robot_channel(0, lcmtypes::RobotChannel::command), &stale);
   REQUIRE(f.server->tick());
   CHECK(f.server->stats().late_commands == 1);
+}
+
+TEST_CASE("a reset over the control channel puts the run back at its start, and the run after it is a fresh run") {
+  Fixture f(3, 2.0);
+  const std::vector<RobotBody> start = f.sim->state().robots;
+  const std::vector<CircleObstacle> field = f.sim->state().obstacles;
+  const std::uint64_t start_hash = f.sim->metrics().trajectory_hash;
+  REQUIRE_FALSE(field.empty());
+  for (int t = 0; t < 10; ++t) REQUIRE(f.server->tick());
+  REQUIRE(f.sim->state().robots[0].pose.position_m.x() > start[0].pose.position_m.x() + 0.5);
+
+  f.control(lcmt_sim_control::OP_RESET);
+  REQUIRE(f.server->reset_requested());
+  std::string error;
+  REQUIRE(apply_reset(*f.server, f.overlay, *f.config, f.sim, &error));
+  CHECK_FALSE(f.server->reset_requested());
+  const WorldState& s = f.sim->state();
+  CHECK(s.time_s == 0.0);
+  CHECK(s.tick == 0);
+  CHECK(f.sim->metrics().ticks == 0);
+  CHECK(f.sim->metrics().trajectory_hash == start_hash);
+  REQUIRE(s.robots.size() == start.size());
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    INFO("robot " << start[i].id);
+    CHECK(s.robots[i].id == start[i].id);
+    CHECK(s.robots[i].alive);
+    CHECK(s.robots[i].pose.position_m == start[i].pose.position_m);
+    CHECK(s.robots[i].pose.heading_rad == start[i].pose.heading_rad);
+    CHECK(s.robots[i].velocity_mps == Vec2::Zero());
+  }
+  REQUIRE(s.obstacles.size() == field.size());
+  for (std::size_t i = 0; i < field.size(); ++i) {
+    CHECK(s.obstacles[i].centre_m == field[i].centre_m);
+    CHECK(s.obstacles[i].radius_m == field[i].radius_m);
+  }
+
+  // The robots hear the reset as the clock and perceptions from time 0 again, and the
+  // run that follows is bit for bit a fresh run's.
+  struct ClockWatch {
+    std::int64_t tick = -1;
+    double time_s = -1.0;
+    void on(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_sim_clock* m) {
+      tick = m->tick;
+      time_s = m->sim_time_s;
+    }
+  } clock;
+  f.bus.subscribe(std::string(lcmtypes::kSimClockChannel), &ClockWatch::on, &clock);
+  REQUIRE(f.server->tick());
+  CHECK(clock.tick == 0);
+  CHECK(clock.time_s == 0.0);
+  CHECK(f.robots.last_time_s == 0.0);
+  for (int t = 1; t < 10; ++t) REQUIRE(f.server->tick());
+  Fixture fresh(3, 2.0);
+  for (int t = 0; t < 10; ++t) REQUIRE(fresh.server->tick());
+  CHECK(f.sim->metrics().ticks == 10);
+  CHECK(f.sim->metrics().trajectory_hash == fresh.sim->metrics().trajectory_hash);
+  CHECK(f.sim->state().robots[0].pose.position_m == fresh.sim->state().robots[0].pose.position_m);
+  CHECK(f.server->stats().missed_commands == 0);
+}
+
+TEST_CASE("a robot lost before a reset stays out of the run after it") {
+  Fixture f;
+  f.robots.silent[1] = true;
+  REQUIRE(f.server->tick());
+  REQUIRE(f.server->tick());
+  REQUIRE(f.server->lost().size() == 1);
+  f.control(lcmt_sim_control::OP_RESET);
+  std::string error;
+  REQUIRE(apply_reset(*f.server, f.overlay, *f.config, f.sim, &error));
+  CHECK(f.sim->metrics().ticks == 0);
+  CHECK_FALSE(f.sim->alive(1));
+  CHECK(f.sim->alive(0));
+  CHECK(f.sim->alive(2));
+  REQUIRE(f.server->tick());  // not waited for
+  CHECK(f.sim->metrics().robots_alive == 2);
+  CHECK(f.server->stats().missed_commands == 2);
 }

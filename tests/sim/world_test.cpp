@@ -553,3 +553,46 @@ TEST_CASE("ackermann and synchro robots drive in the world as their models do in
   CHECK(world->robot(1)->speed_mps == 0.5);
   CHECK(world->vehicle_state(0)->throttle > 0.0);
 }
+
+TEST_CASE("circle obstacles far from a robot's start, or added after it, stop it as any other") {
+  auto world = make_world(area_overlay(200.0, 20.0));
+  const CircleObstacle far[] = {{Vec2(60.0, 5.0), 1.0}};
+  REQUIRE(world->add_obstacles(far));
+  add(*world, robot_at(0, Vec2(10.0, 5.0)));
+  add(*world, robot_at(1, Vec2(10.0, 15.0)));
+  // Added with the robots already in the world: 3 m ahead of robot 1.
+  const CircleObstacle late[] = {{Vec2(14.5, 15.0), 1.0}};
+  REQUIRE(world->add_obstacles(late));
+  world->set_command(0, go(Vec2(1.0, 0.0)));  // the default top speed
+  world->set_command(1, go(Vec2(1.0, 0.0)));
+  run(*world, 1400);  // 70 s: robot 0 covers the 48.5 m in 48.5 s
+  CHECK(world->robot(0)->obstacle_collisions == 1);
+  CHECK(world->robot(0)->pose.position_m.x() == Approx(60.0 - 1.5).margin(0.03));
+  CHECK(world->robot(1)->obstacle_collisions == 1);
+  CHECK(world->robot(1)->pose.position_m.x() == Approx(14.5 - 1.5).margin(0.03));
+}
+
+TEST_CASE("a robot at Box2D's top speed meets a small circle obstacle far ahead") {
+  auto world = make_world(area_overlay(200.0, 10.0));
+  const CircleObstacle post[] = {{Vec2(150.0, 5.0), 0.2}};
+  REQUIRE(world->add_obstacles(post));
+  RobotSpec fast = robot_at(0, Vec2(10.0, 5.0), 0.1);
+  fast.holonomic.max_speed_mps = 40.0;  // 2 m per step, Box2D's limit: 10 radii.
+  fast.holonomic.max_accel_mps2 = 1000.0;
+  add(*world, fast);
+  world->set_command(0, go(Vec2(40.0, 0.0)));
+  run(*world, 100);
+  CHECK(world->robot(0)->obstacle_collisions >= 1);
+  CHECK(world->robot(0)->pose.position_m.x() < 150.0);
+}
+
+TEST_CASE("a start overlapping a circle obstacle of a field is refused wherever it is") {
+  auto world = make_world(area_overlay(500.0, 500.0));
+  const CircleObstacle field[] = {{Vec2(50.0, 50.0), 2.0}, {Vec2(400.0, 420.0), 3.0}};
+  REQUIRE(world->add_obstacles(field));
+  std::string error;
+  CHECK_FALSE(world->add_robot(robot_at(0, Vec2(402.0, 421.0)), &error));
+  CHECK(error == "robot[0]: start (402, 421) radius 0.5 overlaps an obstacle at (400, 420) radius 3");
+  add(*world, robot_at(0, Vec2(405.0, 420.0)));  // Clear of it.
+  CHECK(world->state().robots.size() == 1);
+}

@@ -42,7 +42,11 @@ std::string_view to_string(Severity severity) {
 }
 
 void Diagnostics::add_source(std::string_view file, std::string_view text) {
-  sources_.insert_or_assign(std::string(file), std::string(text));
+  sources_.insert_or_assign(std::string(file), std::make_shared<const std::string>(text));
+}
+
+void Diagnostics::add_source(std::string_view file, std::shared_ptr<const std::string> text) {
+  sources_.insert_or_assign(std::string(file), std::move(text));
 }
 
 void Diagnostics::report(Severity severity, const SourceLocation& where, std::string message) {
@@ -54,7 +58,7 @@ void Diagnostics::report(Severity severity, const SourceLocation& where, std::st
 std::string Diagnostics::render(const Diagnostic& d) const {
   const auto source = sources_.find(d.file);
   return render_diagnostic({d.file, d.line, d.column}, to_string(d.severity), d.message,
-                           source == sources_.end() ? std::string_view() : std::string_view(source->second));
+                           source == sources_.end() ? std::string_view() : std::string_view(*source->second));
 }
 
 std::string Diagnostics::render() const {

@@ -82,6 +82,14 @@ Sensors::Sensors(const SensorsConfig& config, std::span<const RobotSensorSetup> 
   slot_lookup_.reserve(n);
   for (std::size_t s = 0; s < n; ++s) slot_lookup_.emplace_back(ids_[s], static_cast<std::uint32_t>(s));
   std::sort(slot_lookup_.begin(), slot_lookup_.end());
+  // Ids are usually 0..n-1: a table answers in one look instead of a binary search
+  // over the whole team (a cache miss per level at 10,000 robots). Sparse ids, whose
+  // table would be much larger than the team, keep the binary search.
+  const std::int32_t largest_id = n > 0 ? slot_lookup_.back().first : -1;
+  if (largest_id >= 0 && static_cast<std::size_t>(largest_id) < 4 * n + 64) {
+    slot_by_id_.assign(static_cast<std::size_t>(largest_id) + 1, kNoSlot);
+    for (const auto& [id, slot] : slot_lookup_) slot_by_id_[static_cast<std::size_t>(id)] = slot;
+  }
 
   // Unit members, by unit then robot id.
   std::vector<std::pair<std::pair<std::int32_t, std::int32_t>, std::uint32_t>> members;
@@ -111,6 +119,10 @@ Sensors::Sensors(const SensorsConfig& config, std::span<const RobotSensorSetup> 
 }
 
 std::uint32_t Sensors::slot_of(std::int32_t robot_id) const {
+  if (!slot_by_id_.empty())
+    return robot_id >= 0 && static_cast<std::size_t>(robot_id) < slot_by_id_.size()
+               ? slot_by_id_[static_cast<std::size_t>(robot_id)]
+               : kNoSlot;
   const auto it = std::lower_bound(slot_lookup_.begin(), slot_lookup_.end(), std::pair{robot_id, std::uint32_t{0}});
   return it != slot_lookup_.end() && it->first == robot_id ? it->second : kNoSlot;
 }
@@ -142,13 +154,19 @@ void Sensors::update(const WorldState& state) {
   robot_grid_.build();
 
   // Obstacles and walls in one index: one sweep of cells finds both. Ids are indices
-  // into their own vectors; Entry::segment tells which.
-  obstacle_grid_.clear();
-  for (std::size_t i = 0; i < state.obstacles.size(); ++i)
-    obstacle_grid_.add_point(static_cast<std::int32_t>(i), state.obstacles[i].centre_m, state.obstacles[i].radius_m);
-  for (std::size_t i = 0; i < state.walls.size(); ++i)
-    obstacle_grid_.add_segment(static_cast<std::int32_t>(i), state.walls[i].a_m, state.walls[i].b_m);
-  obstacle_grid_.build();
+  // into their own vectors; Entry::segment tells which. They are static in a run, so
+  // the index is rebuilt only when they differ from the last update's (a comparison
+  // is one pass over them; a rebuild is several, plus the copies into cells).
+  if (!same_statics(state)) {
+    obstacle_grid_.clear();
+    for (std::size_t i = 0; i < state.obstacles.size(); ++i)
+      obstacle_grid_.add_point(static_cast<std::int32_t>(i), state.obstacles[i].centre_m, state.obstacles[i].radius_m);
+    for (std::size_t i = 0; i < state.walls.size(); ++i)
+      obstacle_grid_.add_segment(static_cast<std::int32_t>(i), state.walls[i].a_m, state.walls[i].b_m);
+    obstacle_grid_.build();
+    indexed_obstacles_ = state.obstacles;
+    indexed_walls_ = state.walls;
+  }
 
   object_grid_.clear();
   object_lookup_.clear();
@@ -164,6 +182,20 @@ void Sensors::update(const WorldState& state) {
   if (history_.size() == history_.capacity() &&
       state.time_s - history_.time_s(history_.size() - 1) < required_span_s_ - kTimeTolerance_s)
     ++history_overruns_;
+}
+
+bool Sensors::same_statics(const WorldState& state) const {
+  if (!obstacle_grid_.built() || state.obstacles.size() != indexed_obstacles_.size() ||
+      state.walls.size() != indexed_walls_.size())
+    return false;
+  for (std::size_t i = 0; i < state.obstacles.size(); ++i) {
+    const CircleObstacle& a = state.obstacles[i];
+    const CircleObstacle& b = indexed_obstacles_[i];
+    if (a.centre_m != b.centre_m || a.radius_m != b.radius_m) return false;
+  }
+  for (std::size_t i = 0; i < state.walls.size(); ++i)
+    if (state.walls[i].a_m != indexed_walls_[i].a_m || state.walls[i].b_m != indexed_walls_[i].b_m) return false;
+  return true;
 }
 
 bool Sensors::sense(const WorldState& state, std::int32_t robot_id, Perception& out, SenseScratch& scratch) const {

@@ -1,6 +1,7 @@
 #include "cohort/sim/world/world.hpp"
 
 #include "cohort/runtime/config_check.hpp"
+#include "cohort/sim/sensors/spatial_grid.hpp"
 #include "contact_counter.hpp"
 #include "overlay_scene.hpp"
 
@@ -10,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <map>
+#include <vector>
 
 namespace cohort::sim {
 
@@ -26,6 +28,17 @@ bool validate(const WorldConfig& config, std::string* error) {
 namespace {
 
 using runtime::Vec2;
+
+// Circle obstacles are in Box2D only while a robot is near (see World::Impl::hold).
+// A robot holds every circle whose edge is within its radius + kHoldSlack_m +
+// kStepReach_m of its anchor, and re-anchors where it is once it has moved more than
+// kHoldSlack_m from it. Box2D moves a body at most b2_maxTranslation in a step (the
+// position correction adds at most a few b2_maxLinearCorrection), so every circle it
+// could touch in the coming step, or sweep past with continuous collision, is in
+// Box2D, with its contact, before the step.
+constexpr double kHoldSlack_m = 2.0;
+constexpr double kStepReach_m = static_cast<double>(b2_maxTranslation) + 1.0;
+constexpr double kHoldGridCell_m = 10.0;
 
 b2Vec2 to_b2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
 Vec2 from_b2(const b2Vec2& v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
@@ -46,6 +59,14 @@ struct Slot {
   b2Body* body = nullptr;  // Null once dead.
   b2Vec2 set_velocity{0.0f, 0.0f};
   std::uint64_t non_finite_commands = 0;
+  Vec2 anchor_m = Vec2::Zero();        // Where the held circles were chosen from.
+  std::vector<std::uint32_t> held;     // Indices into WorldState::obstacles.
+};
+
+// A circle obstacle's Box2D side: its own static body while any robot holds it.
+struct HeldCircle {
+  b2Body* body = nullptr;
+  std::uint32_t holders = 0;
 };
 
 double max_speed_of(const RobotSpec& spec) {
@@ -110,8 +131,12 @@ struct World::Impl {
   std::map<std::int32_t, std::size_t> slot_of_id;  // Ordered: no iteration-order effects.
   ContactCounter contacts;  // Before the b2World, which keeps a pointer to it.
   b2World world;
-  b2Body* static_body = nullptr;  // StaticBodies::one_body.
+  b2Body* static_body = nullptr;  // StaticBodies::one_body (walls).
   std::uint64_t non_finite_commands = 0;
+  std::vector<HeldCircle> circles;  // Parallel to state.obstacles.
+  SpatialGrid circle_grid{SpatialGridConfig{kHoldGridCell_m}};
+  std::vector<SpatialGrid::Entry> near;  // Scratch for circle_grid queries.
+  std::vector<std::uint32_t> new_held;   // Scratch for hold().
 
   std::size_t find(std::int32_t id) const {
     if (id >= 0 && static_cast<std::size_t>(id) < state.robots.size() &&
@@ -130,7 +155,19 @@ struct World::Impl {
     return body;
   }
 
-  void add_static_circle(const CircleObstacle& o) {
+  // Keeping 16,000 circles of a field in Box2D's one broad-phase tree for 10,000
+  // robots makes every proxy query of a moving robot walk a tree more than twice the
+  // size, out of cache; holding only the circles near robots keeps it to the robots
+  // and a few circles each (docs/performance.md). Contacts only begin when shapes
+  // touch, so a circle put in before any robot can reach it behaves as one that was
+  // always there.
+  void acquire_circle(std::uint32_t index) {
+    HeldCircle& c = circles[index];
+    if (c.holders++ > 0) return;
+    const CircleObstacle& o = state.obstacles[index];
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    c.body = world.CreateBody(&def);
     b2CircleShape shape;
     shape.m_p = to_b2(o.centre_m);
     shape.m_radius = static_cast<float>(o.radius_m);
@@ -138,7 +175,49 @@ struct World::Impl {
     fd.shape = &shape;
     fd.friction = 0.0f;
     fd.density = 0.0f;
-    body_for_static_shape()->CreateFixture(&fd);
+    c.body->CreateFixture(&fd);
+  }
+
+  void release_circle(std::uint32_t index) {
+    HeldCircle& c = circles[index];
+    if (--c.holders > 0) return;
+    world.DestroyBody(c.body);
+    c.body = nullptr;
+  }
+
+  void release(std::vector<std::uint32_t>& held) {
+    for (const std::uint32_t index : held) release_circle(index);
+    held.clear();
+  }
+
+  // Makes `held` the circles within reach of a robot of `radius_m` anchored at `at`:
+  // the new ones are put in Box2D before the old ones are let go, so a circle in both
+  // stays. Order: the grid's, then index -- the same in every run.
+  void hold(std::vector<std::uint32_t>& held, const Vec2& at, double radius_m) {
+    new_held.clear();
+    if (!circles.empty()) {
+      const double reach = radius_m + kHoldSlack_m + kStepReach_m;
+      circle_grid.query(at, reach, near);
+      for (const SpatialGrid::Entry& e : near)
+        if ((e.a_m - at).norm() - e.radius_m <= reach) new_held.push_back(static_cast<std::uint32_t>(e.id));
+    }
+    for (const std::uint32_t index : new_held) acquire_circle(index);
+    release(held);
+    held.swap(new_held);
+  }
+
+  void hold_near(std::size_t i) {
+    Slot& s = slots[i];
+    s.anchor_m = s.vehicle.pose.position_m;
+    hold(s.held, s.anchor_m, state.robots[i].radius_m);
+  }
+
+  void index_circles() {
+    circles.resize(state.obstacles.size());
+    circle_grid.clear();
+    for (std::size_t i = 0; i < state.obstacles.size(); ++i)
+      circle_grid.add_point(static_cast<std::int32_t>(i), state.obstacles[i].centre_m, state.obstacles[i].radius_m);
+    circle_grid.build();
   }
 
   void add_static_wall(const WallSegment& w) {
@@ -228,7 +307,7 @@ std::unique_ptr<World> World::create(const odl::Overlay& overlay, const WorldCon
   s.obstacles = std::move(scene.obstacles);
   s.walls = std::move(scene.walls);
   s.objects = std::move(scene.objects);
-  for (const CircleObstacle& o : s.obstacles) impl->add_static_circle(o);
+  impl->index_circles();
   for (const WallSegment& w : s.walls) impl->add_static_wall(w);
   return std::unique_ptr<World>(new World(std::move(impl)));
 }
@@ -246,11 +325,12 @@ bool World::add_obstacles(std::span<const CircleObstacle> obstacles, std::string
     check.positive("radius_m", o.radius_m);
     if (!check.ok()) return false;
   }
-  impl_->state.obstacles.reserve(impl_->state.obstacles.size() + obstacles.size());
-  for (const CircleObstacle& o : obstacles) {
-    impl_->state.obstacles.push_back(o);
-    impl_->add_static_circle(o);
-  }
+  Impl& w = *impl_;
+  w.state.obstacles.insert(w.state.obstacles.end(), obstacles.begin(), obstacles.end());
+  w.index_circles();
+  // Robots already in the world take up the new circles near them.
+  for (std::size_t i = 0; i < w.slots.size(); ++i)
+    if (w.slots[i].body) w.hold_near(i);
   return true;
 }
 
@@ -289,6 +369,11 @@ bool World::add_robot(const RobotSpec& spec, std::string* error) {
   b2CircleShape circle;
   circle.m_radius = static_cast<float>(spec.radius_m);
   const b2Transform at(to_b2(spec.start.position_m), b2Rot(0.0f));
+  // The circles near the start go into Box2D first: the overlap test sees them, and
+  // the robot holds them from its first step.
+  Slot slot;
+  slot.anchor_m = from_b2(at.p);
+  w.hold(slot.held, slot.anchor_m, spec.radius_m);
   b2AABB box;
   circle.ComputeAABB(&box, at, 0);
   OverlapQuery query(circle, at);
@@ -307,6 +392,7 @@ bool World::add_robot(const RobotSpec& spec, std::string* error) {
       const auto* e = static_cast<const b2EdgeShape*>(hit->GetShape());
       what = "a wall from " + point_text(from_b2(e->m_vertex1)) + " to " + point_text(from_b2(e->m_vertex2));
     }
+    w.release(slot.held);
     return fail(owner + ": start " + point_text(spec.start.position_m) + " radius " +
                 runtime::ConfigCheck::number(spec.radius_m) + " overlaps " + what);
   }
@@ -326,7 +412,6 @@ bool World::add_robot(const RobotSpec& spec, std::string* error) {
   fd.userData.pointer = index + 1;
   body->CreateFixture(&fd);
 
-  Slot slot;
   slot.kind = spec.vehicle;
   slot.holonomic = HolonomicModel(spec.holonomic);
   slot.synchro = SynchroModel(spec.synchro);
@@ -336,7 +421,7 @@ bool World::add_robot(const RobotSpec& spec, std::string* error) {
   slot.vehicle.pose.position_m = from_b2(at.p);
   slot.body = body;
   if (spec.vehicle == VehicleKind::ackermann) slot.command.mode = runtime::CommandMode::steer_speed;
-  w.slots.push_back(slot);
+  w.slots.push_back(std::move(slot));
 
   RobotBody robot;
   robot.id = spec.id;
@@ -356,6 +441,7 @@ bool World::remove_robot(std::int32_t id) {
   w.drop(robot);
   w.world.DestroyBody(w.slots[i].body);
   w.slots[i].body = nullptr;
+  w.release(w.slots[i].held);
   robot.alive = false;
   robot.velocity_mps = Vec2::Zero();
   robot.speed_mps = 0.0;
@@ -389,6 +475,7 @@ void World::step() {
   for (std::size_t i = 0; i < n; ++i) {
     Slot& s = w.slots[i];
     if (!s.body) continue;
+    if ((s.vehicle.pose.position_m - s.anchor_m).squaredNorm() > kHoldSlack_m * kHoldSlack_m) w.hold_near(i);
     if (s.action_pending) {
       w.act(i);
       s.action_pending = false;

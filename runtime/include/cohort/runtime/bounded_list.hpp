@@ -2,6 +2,7 @@
 /// A list with a fixed capacity, stored inline: filling it never allocates, so
 /// perception can be refilled every cycle inside the executive's loop.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -15,6 +16,22 @@ class BoundedList {
   using value_type = T;
   using iterator = T*;
   using const_iterator = const T*;
+
+  BoundedList() : items_{} {}
+  // A copy takes the values in use, not the whole capacity: a perception with a few
+  // obstacles copies a few, not 128 (the simulator copies one per robot per tick).
+  BoundedList(const BoundedList& other) : size_(other.size_), dropped_(other.dropped_) {
+    std::copy(other.begin(), other.end(), items_.begin());
+  }
+  BoundedList& operator=(const BoundedList& other) {
+    if (this != &other) {
+      std::copy(other.begin(), other.end(), items_.begin());
+      size_ = other.size_;
+      dropped_ = other.dropped_;
+    }
+    return *this;
+  }
+  ~BoundedList() = default;
 
   static constexpr std::size_t capacity() { return Capacity; }
   std::size_t size() const { return size_; }
@@ -45,7 +62,7 @@ class BoundedList {
   const T* end() const { return items_.data() + size_; }
 
  private:
-  std::array<T, Capacity> items_{};
+  std::array<T, Capacity> items_;
   std::size_t size_ = 0;
   std::size_t dropped_ = 0;
 };

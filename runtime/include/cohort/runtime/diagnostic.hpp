@@ -5,6 +5,7 @@
 /// collector; only a tool's main prints.
 
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,8 @@ class Diagnostics {
  public:
   /// Registers the text of `file` for rendering (a copy is kept).
   void add_source(std::string_view file, std::string_view text);
+  /// Registers shared text without copying it (a compiler that keeps its files).
+  void add_source(std::string_view file, std::shared_ptr<const std::string> text);
 
   void report(Severity severity, const SourceLocation& where, std::string message);
   void error(const SourceLocation& where, std::string message) { report(Severity::error, where, std::move(message)); }
@@ -62,7 +65,7 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> diagnostics_;
-  std::map<std::string, std::string, std::less<>> sources_;
+  std::map<std::string, std::shared_ptr<const std::string>, std::less<>> sources_;
   std::size_t errors_ = 0;
   std::size_t warnings_ = 0;
 };

@@ -118,9 +118,10 @@ class Sensors {
   const std::string& config_error() const { return config_error_; }
 
   /// Once per control tick, before `sense`: indexes the state's robots, obstacles,
-  /// walls and objects and records the robots' reports. A state whose time is before
-  /// the last update's (the world was reset) first forgets every report. Does nothing
-  /// when invalid.
+  /// walls and objects and records the robots' reports. Obstacles and walls are
+  /// re-indexed only when they differ from the last update's (compared each time). A
+  /// state whose time is before the last update's (the world was reset) first forgets
+  /// every report. Does nothing when invalid.
   void update(const WorldState& state);
 
   /// Fills `out`'s sensed fields for robot `robot_id` from `state` (the state last
@@ -151,6 +152,8 @@ class Sensors {
  private:
   static constexpr std::uint32_t kNoSlot = 0xffffffffu;
   std::uint32_t slot_of(std::int32_t robot_id) const;
+  // True when the state's obstacles and walls are those obstacle_grid_ was built from.
+  bool same_statics(const WorldState& state) const;
   void sense_obstacles(std::size_t slot, const Vec2& own_m, std::uint64_t time_key, runtime::Perception& out,
                        SenseScratch& scratch) const;
   void sense_teammates(const WorldState& state, std::size_t slot, const Vec2& own_m, const Vec2& perceived_m,
@@ -169,6 +172,7 @@ class Sensors {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> unit_range_;  // into unit_slots_
   std::vector<std::uint32_t> unit_slots_;                    // by unit, then robot id
   std::vector<std::pair<std::int32_t, std::uint32_t>> slot_lookup_;  // (id, slot), by id
+  std::vector<std::uint32_t> slot_by_id_;                    // id -> slot or kNoSlot; empty: sparse ids
   std::vector<std::int32_t> state_index_;                    // slot -> index in the last state, or -1
 
   double required_span_s_ = 0.0;
@@ -178,6 +182,8 @@ class Sensors {
 
   SpatialGrid robot_grid_;
   SpatialGrid obstacle_grid_;  // circle obstacles and walls
+  std::vector<CircleObstacle> indexed_obstacles_;  // what obstacle_grid_ holds
+  std::vector<WallSegment> indexed_walls_;
   SpatialGrid object_grid_;
   std::vector<std::pair<std::int32_t, std::uint32_t>> object_lookup_;  // (object id, index), by id
 

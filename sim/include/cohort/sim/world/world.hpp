@@ -18,11 +18,12 @@
 
 namespace cohort::sim {
 
-/// How the static circles and walls are held in Box2D. Measured with 1,000 to
-/// 10,000 obstacles and 10,000 robots (docs/simulator.md): equal up to a few
-/// thousand obstacles, one body carrying every static fixture 8-16 % faster at
-/// 10,000 (Box2D's solver walks and sizes its scratch by the body count), so it is
-/// the default; one body each is kept for re-measuring.
+/// How the walls are held in Box2D. Measured with 1,000 to 10,000 static shapes and
+/// 10,000 robots (docs/simulator.md): equal up to a few thousand, one body carrying
+/// every fixture 8-16 % faster at 10,000 (Box2D's solver walks and sizes its scratch
+/// by the body count), so it is the default; one body each is kept for re-measuring.
+/// Circle obstacles are not affected: each is in Box2D, as a static body of its own,
+/// only while a robot is near it (see World::step).
 enum class StaticBodies : std::uint8_t { one_body, body_per_shape };
 
 struct WorldConfig {
@@ -98,7 +99,19 @@ class World {
   /// One physics step: each live robot's pending action, then its vehicle model turns
   /// its latched command into a velocity set on its body; Box2D steps with the fixed
   /// iterations; contacts that begin are counted; WorldState is rewritten. O(robots)
-  /// plus Box2D's broad phase; no allocation in this code.
+  /// plus Box2D's broad phase; no allocation in this code once every robot has held
+  /// its busiest neighbourhood.
+  ///
+  /// Circle obstacles are in Box2D only near robots: each robot holds the circles
+  /// whose edge is within its radius + 5 m of where it last re-anchored, and
+  /// re-anchors once it is 2 m from there, before Box2D steps. Box2D moves a body at
+  /// most 2 m a step, so every circle a robot could touch (or sweep past with
+  /// continuous collision) is in Box2D before it could. Contacts begin only when
+  /// shapes touch, so the same contacts begin at the same steps as with every circle
+  /// always there (only the order Box2D solves contacts found in the same step may
+  /// differ), and Box2D's broad-phase tree holds the robots and a few circles each
+  /// instead of the whole field. Which circles are held, and when, follows from the
+  /// robots' positions alone, in robot order: the same in every run of the same scene.
   void step();
 
   /// The state after the last step (or after the last add/remove).
