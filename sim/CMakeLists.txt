@@ -10,7 +10,6 @@ set(COHORT_SIM_ODL_SOURCES
   src/odl/number.cpp
   src/odl/parser.cpp
   src/odl/load_overlay.cpp
-  src/odl/read_file.cpp
   src/odl/describe.cpp
   src/odl/diagnostic_kinds.cpp
   src/tools/check_overlay.cpp

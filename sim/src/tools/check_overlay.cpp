@@ -3,7 +3,7 @@
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/describe.hpp"
 #include "cohort/sim/odl/parser.hpp"
-#include "odl/read_file.hpp"
+#include "cohort/runtime/read_file.hpp"
 
 #include <ostream>
 
@@ -11,7 +11,7 @@ namespace cohort::sim::tools {
 
 int check_overlay(const std::string& path, std::ostream& out, std::ostream& err) {
   std::string text, reason;
-  if (!odl::read_file(path, &text, &reason)) {
+  if (!runtime::read_file(path, &text, &reason)) {
     // A file-level error has no line to show, so it is written GCC's way for files.
     err << path << ": error: cannot read '" << path << "': " << reason << "\n";
     return kCheckUnreadable;
