@@ -7,7 +7,6 @@
 // overlay is valid; 1 the run did not finish or the overlay has errors; 2 usage or
 // I/O errors.
 
-#include "cohort/runtime/controllers/formation_robot.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/render/render.hpp"
@@ -16,6 +15,7 @@
 #include "cohort/sim/server/reset.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/tools/check_overlay.hpp"
+#include "formation_robot.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -209,11 +209,10 @@ int main(int argc, char** argv) {
   std::unique_ptr<LcmServer> lcm_server;
   if (inproc) {
     std::vector<std::unique_ptr<runtime::Controller>> controllers;
-    for (auto id : simulation->robot_ids()) {
-      runtime::FormationRobotConfig robot;
-      robot.noise.seed = options.seed + static_cast<std::uint64_t>(id);
-      controllers.push_back(runtime::FormationRobot::create(robot, &error));
-    }
+    // The formation robot compiled from robots/formation_robot.cnl: the same
+    // controller the formation_robot executable runs, seeded as it would be.
+    for (auto id : simulation->robot_ids())
+      controllers.push_back(generated::formation_robot::make_controller(options.seed + static_cast<std::uint64_t>(id), &error));
     team = std::make_unique<InProcessTeam>(*simulation, std::move(controllers));
   } else {
     lcm_server = LcmServer::create(*simulation, server, &error);
