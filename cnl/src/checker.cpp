@@ -1,7 +1,10 @@
 #include "cohort/cnl/checker.hpp"
 
+#include "cohort/cnl/emitter.hpp"
+
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <map>
 #include <string>
 #include <string_view>
@@ -41,7 +44,10 @@ class Checker {
     publics();
     unused();
     network_.name = program_.network.present ? program_.network.name : default_name();
-    if (program_.network.present) cpp_name(program_.network.where, network_.name, "network");
+    if (program_.network.present) {
+      cpp_name(program_.network.where, network_.name, "network");
+      namespace_name(program_.network.where, network_.name, "network");
+    }
     return !failed();
   }
 
@@ -70,9 +76,23 @@ class Checker {
         "unsigned",
         "using", "virtual", "void", "volatile", "wchar_t", "while",
         "xor", "xor_eq", "main"};
-    const bool keyword = std::find(std::begin(kKeywords), std::end(kKeywords), name) != std::end(kKeywords);
+    // A name C++ reserves starts with a lowercase letter (or is main): most names are
+    // rejected or passed on their first letter and length before any comparison.
+    bool keyword = false;
+    if (!name.empty() && name[0] >= 'a' && name[0] <= 'z' && name.size() <= 16)
+      for (const auto k : kKeywords)
+        if (k.size() == name.size() && k[0] == name[0] && k == name) keyword = true;
     const bool reserved = name.find("__") != std::string::npos || (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z');
     if (keyword || reserved) error(w, std::string(what) + " '" + name + "' is a name C++ reserves; choose another");
+  }
+
+  // The generated C++ names std:: and cohort:: from inside the network's namespace and
+  // the procedures' structs: a struct or namespace of either name there would hide them.
+  void namespace_name(const Where& w, const std::string& name, const char* what) {
+    if (name == "std" || name == "cohort") {
+      error(w, std::string(what) + " '" + name + "' would hide namespace '" + name +
+                   "' from the generated C++; choose another");
+    }
   }
 
   std::string default_name() const {
@@ -105,12 +125,17 @@ class Checker {
                            show(program_.procedures[static_cast<std::size_t>(it->second)].where) + ")");
       }
       cpp_name(p.where, p.name, "procedure");
+      if (p.name == "step" || p.name == "output" || p.name == "check" ||
+          (p.name == "start" && p.start.present && !p.start.text.empty())) {
+        error(p.where, "a procedure cannot be called '" + p.name + "': the C++ it becomes has a member of that name");
+      }
+      namespace_name(p.where, p.name, "procedure");
       if (!known_type(p.type)) error(p.type_where, "unknown type '" + p.type + "' for the output of procedure '" + p.name + "'");
       std::map<std::string, const InputDecl*, std::less<>> inputs;
       for (const auto& in : p.inputs) {
         if (!known_type(in.type)) error(in.type_where, "unknown type '" + in.type + "' for input '" + in.name + "' of procedure '" + p.name + "'");
         cpp_name(in.where, in.name, "input");
-        if (in.name == "output" || in.name == "perception" || in.name == "check" || in.name == "seed") {
+        if (in.name == "output" || in.name == "perception" || in.name == "check" || in.name == "seed" || in.name == "error") {
           error(in.where, "'" + in.name + "' is a name the procedure's C++ sections already use; call the input something else");
         }
         const auto [jt, new_input] = inputs.emplace(in.name, &in);
@@ -149,6 +174,11 @@ class Checker {
                           n.name == "validate" || n.name == "visit_public" || n.name == "bind_parameters")) {
         error(n.where, "a public node cannot be called '" + n.name + "': every controller has a method of that name");
       }
+      if (n.is_public && (n.name.back() == '_' || n.name == class_name(program_.network.present ? program_.network.name
+                                                                                                 : default_name()))) {
+        error(n.where, "a public node cannot be called '" + n.name +
+                           "': the controller class uses that name (its own, or a member's: names ending in '_')");
+      }
       const auto [it, fresh] = sources_.emplace(n.name, Named{false, static_cast<int>(i), n.where});
       if (!fresh) error(n.where, "'" + n.name + "' is declared twice (first at " + show(it->second.where) + ")");
     }
@@ -179,21 +209,18 @@ class Checker {
       }
       if (p.has_range && !(p.min <= p.max)) {
         error(p.range_where, "parameter '" + p.name + "' has an empty range [" + number(p.min) + ", " + number(p.max) + "]");
-      } else if (p.value < p.min || p.value > p.max) {
+      } else if (p.has_range && (p.value < p.min || p.value > p.max)) {
         error(p.value_where, "parameter '" + p.name + "' = " + number(p.value) + " is outside its range [" +
                                  number(p.min) + ", " + number(p.max) + "]");
       }
     }
   }
 
+  // The shortest text that reads back as `v` (1e-07, 0.5, 1e+300).
   static std::string number(double v) {
-    std::string s = std::to_string(v);
-    while (s.find('.') != std::string::npos && (s.back() == '0' || s.back() == '.')) {
-      const bool dot = s.back() == '.';
-      s.pop_back();
-      if (dot) break;
-    }
-    return s;
+    char buffer[32];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, r.ptr);
   }
 
   // The type a source produces ("" for a constant, which takes the input's type).

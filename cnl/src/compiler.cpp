@@ -21,31 +21,127 @@ std::string join(const std::string& folder, const std::string& file) {
 
 }  // namespace
 
+const ParseCache::Entry* ParseCache::find(const std::string& path) const {
+  const auto it = entries_.find(path);
+  return it == entries_.end() ? nullptr : &it->second;
+}
+
+const ParseCache::Entry& ParseCache::add(const std::string& path, Entry entry) {
+  return entries_.insert_or_assign(path, std::move(entry)).first->second;
+}
+
+namespace {
+
+// Appends a file parsed alone (its Where::file all 0) to `into` as its next file.
+void append_fragment(const Program& fragment, Program& into, runtime::Diagnostics& diagnostics) {
+  const int file = static_cast<int>(into.files.size());
+  into.files.push_back(fragment.files.front());
+  into.texts.push_back(fragment.texts.front());
+  auto fix = [file](Where w) {
+    w.file = file;
+    return w;
+  };
+  for (CppText c : fragment.inits) {
+    c.where = fix(c.where);
+    into.inits.push_back(c);
+  }
+  for (TypeDecl t : fragment.types) {
+    t.where = fix(t.where);
+    into.types.push_back(std::move(t));
+  }
+  for (ProcedureDecl p : fragment.procedures) {
+    p.where = fix(p.where);
+    p.type_where = fix(p.type_where);
+    for (auto& w : p.checked_where) w = fix(w);
+    for (CppText* c : {&p.header, &p.start, &p.check, &p.body}) c->where = fix(c->where);
+    for (auto& in : p.inputs) {
+      in.where = fix(in.where);
+      in.type_where = fix(in.type_where);
+      in.matches_where = fix(in.matches_where);
+    }
+    into.procedures.push_back(std::move(p));
+  }
+  for (ParamDecl p : fragment.params) {
+    p.where = fix(p.where);
+    p.type_where = fix(p.type_where);
+    p.value_where = fix(p.value_where);
+    p.range_where = fix(p.range_where);
+    into.params.push_back(std::move(p));
+  }
+  for (NodeDecl n : fragment.nodes) {
+    n.where = fix(n.where);
+    n.procedure_where = fix(n.procedure_where);
+    for (auto& w : n.wirings) {
+      w.where = fix(w.where);
+      for (auto& src : w.sources) src.where = fix(src.where);
+    }
+    into.nodes.push_back(std::move(n));
+  }
+  for (UseDecl u : fragment.uses) {
+    u.where = fix(u.where);
+    into.uses.push_back(std::move(u));
+  }
+  if (fragment.network.present) {
+    if (into.network.present) {
+      diagnostics.error({into.files.back(), fragment.network.where.line, fragment.network.where.column},
+                        "the network is named twice (first '" + into.network.name + "')");
+    } else {
+      into.network = fragment.network;
+      into.network.where = fix(into.network.where);
+    }
+  }
+}
+
+}  // namespace
+
 bool load_program(const std::string& main_file, const LoadOptions& options, SourceLoader& loader, Program& program,
                   runtime::Diagnostics& diagnostics, bool* io_failure) {
   if (io_failure != nullptr) *io_failure = false;
   const std::size_t errors_before = diagnostics.error_count();
   std::set<std::string> seen{main_file};
   std::vector<std::string> queue{main_file};
-  std::map<std::string, std::string> read_ahead;  // used files, read when their use was resolved
+  std::map<std::string, std::pair<std::string, Where>> used_at;  // file -> where it was first used
   for (std::size_t next = 0; next < queue.size(); ++next) {
     const std::string path = queue[next];
-    std::string text;
-    std::string error;
-    if (next == 0) {
-      if (!loader.load(path, &text, &error)) {
-        diagnostics.error({path, 1, 1}, "cannot read: " + error);
-        if (io_failure != nullptr) *io_failure = true;
-        return false;
-      }
-    } else {
-      text = std::move(read_ahead[path]);
-    }
-    const int index = static_cast<int>(program.files.size());
-    program.files.push_back(path);
-    diagnostics.add_source(path, text);
     const std::size_t uses_before = program.uses.size();
-    parse(text, index, program, diagnostics);
+    const ParseCache::Entry* cached = next > 0 && options.cache != nullptr ? options.cache->find(path) : nullptr;
+    if (cached == nullptr) {
+      std::string text;
+      std::string error;
+      if (!loader.load(path, &text, &error)) {
+        if (next == 0) {
+          diagnostics.error({path, 1, 1}, "cannot read: " + error);
+          if (io_failure != nullptr) *io_failure = true;
+          return false;
+        }
+        const auto& [from, w] = used_at[path];
+        diagnostics.error({from, w.line, w.column}, "cannot read \"" + path + "\": " + error);
+        continue;
+      }
+      auto shared = std::make_shared<const std::string>(std::move(text));
+      if (next > 0 && options.cache != nullptr) {
+        // Parsed alone, once; its diagnostics are kept to be reported at every use.
+        ParseCache::Entry entry;
+        entry.fragment.files.push_back(path);
+        entry.fragment.texts.push_back(shared);
+        runtime::Diagnostics alone;
+        parse(*shared, 0, entry.fragment, alone);
+        entry.diagnostics = alone.all();
+        cached = &options.cache->add(path, std::move(entry));
+      } else {
+        const int index = static_cast<int>(program.files.size());
+        program.files.push_back(path);
+        program.texts.push_back(shared);
+        diagnostics.add_source(path, shared);
+        parse(*shared, index, program, diagnostics);
+      }
+    }
+    if (cached != nullptr) {
+      diagnostics.add_source(path, cached->fragment.texts.front());
+      for (const auto& d : cached->diagnostics)
+        diagnostics.report(d.severity, {path, d.line, d.column}, d.message);
+      append_fragment(cached->fragment, program, diagnostics);
+    }
     // Each `use` is looked for beside the using file, then on the search path.
     for (std::size_t u = uses_before; u < program.uses.size(); ++u) {
       const UseDecl& use = program.uses[u];
@@ -58,22 +154,17 @@ bool load_program(const std::string& main_file, const LoadOptions& options, Sour
           break;
         }
       }
-      const runtime::SourceLocation where{program.files[static_cast<std::size_t>(use.where.file)], use.where.line,
-                                          use.where.column};
       if (found.empty()) {
         std::string looked;
         for (const auto& c : candidates) looked += (looked.empty() ? "" : ", ") + c;
+        const runtime::SourceLocation where{program.files[static_cast<std::size_t>(use.where.file)], use.where.line,
+                                            use.where.column};
         diagnostics.error(where, "cannot find \"" + use.path + "\" (looked for " + looked + ")");
-        continue;
-      }
-      std::string probe;
-      if (!loader.load(found, &probe, &error)) {
-        diagnostics.error(where, "cannot read \"" + found + "\": " + error);
         continue;
       }
       if (seen.insert(found).second) {
         queue.push_back(found);
-        read_ahead[found] = std::move(probe);
+        used_at[found] = {program.files[static_cast<std::size_t>(use.where.file)], use.where};
       }
     }
   }

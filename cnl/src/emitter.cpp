@@ -1,6 +1,8 @@
 #include "cohort/cnl/emitter.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,8 +41,7 @@ class Writer {
   explicit Writer(std::string path) : path_(std::move(path)) {}
 
   Writer& operator<<(std::string_view text) {
-    for (char c : text)
-      if (c == '\n') ++line_;
+    line_ += static_cast<int>(std::count(text.begin(), text.end(), '\n'));
     text_.append(text);
     return *this;
   }
@@ -79,7 +80,9 @@ class Emitter {
         network_(network),
         options_(options),
         class_(class_name(network.name)),
-        namespace_(options.cpp_namespace.empty() ? "cohort::generated::" + network.name : options.cpp_namespace) {}
+        namespace_(options.cpp_namespace.empty() ? "cohort::generated::" + network.name : options.cpp_namespace) {
+    for (const auto& t : program.types) cpp_types_.emplace(t.name, t.cpp);
+  }
 
   EmittedFiles run() {
     EmittedFiles out;
@@ -91,7 +94,11 @@ class Emitter {
 
  private:
   const std::string& file(const Where& w) const { return program_.files[static_cast<std::size_t>(w.file)]; }
-  std::string cpp(const std::string& type) const { return cpp_type(program_, type); }
+  const std::string& cpp(const std::string& type) const {
+    static const std::string none;
+    const auto it = cpp_types_.find(type);
+    return it == cpp_types_.end() ? none : it->second;
+  }
   const ResolvedNode& node(int i) const { return network_.nodes[static_cast<std::size_t>(i)]; }
   static std::string member(const std::string& node_name) { return "n_" + node_name + "_"; }
 
@@ -159,6 +166,12 @@ class Emitter {
     w << "  /// Binds the parameters, checks every node's configuration and runs the start\n"
          "  /// sections; nullptr with the message when a check fails.\n";
     w << "  static std::unique_ptr<" << class_ << "> create(std::uint64_t seed, std::string* error);\n\n";
+    w << "  /// Neither copied nor moved: the parameter store and its validator point into\n"
+         "  /// the object.\n";
+    w << "  " << class_ << "(const " << class_ << "&) = delete;\n";
+    w << "  " << class_ << "& operator=(const " << class_ << "&) = delete;\n";
+    w << "  " << class_ << "(" << class_ << "&&) = delete;\n";
+    w << "  " << class_ << "& operator=(" << class_ << "&&) = delete;\n\n";
     w << "  void step(const cohort::runtime::Perception& perception, cohort::runtime::Command& command) override;\n";
     w << "  cohort::runtime::ParameterStore& parameters() override { return store_; }\n";
     w << "  std::string_view name() const override { return \"" << network_.name << "\"; }\n\n";
@@ -362,6 +375,7 @@ class Emitter {
   const EmitOptions& options_;
   std::string class_;
   std::string namespace_;
+  std::map<std::string, std::string, std::less<>> cpp_types_;
 };
 
 }  // namespace

@@ -152,7 +152,7 @@ Token Lexer::lex_string(int line, int column) {
   for (;;) {
     const char c = peek();
     if (pos_ >= text_.size() || c == '\n') {
-      diagnostics_.error(location(line, column), "unterminated string: a string ends with '\"' on its own line");
+      diagnostics_.error(location(line, column), "unterminated string: a string ends with '\"' on the line it starts");
       token.kind = TokenKind::invalid;
       return token;
     }
@@ -245,7 +245,7 @@ CppText Lexer::section(std::initializer_list<std::string_view> ends, std::string
     const std::string_view line = text_.substr(pos_, end - pos_);
     for (const std::string_view keyword : ends) {
       if (line_is_keyword(line, keyword)) {
-        cpp.text = std::string(text_.substr(begin, pos_ - begin));
+        cpp.text = text_.substr(begin, pos_ - begin);
         *found = std::string(keyword);
         const std::size_t offset = line.find(keyword);
         while (pos_ < text_.size() && pos_ < end - line.size() + offset + keyword.size()) advance();
@@ -256,7 +256,7 @@ CppText Lexer::section(std::initializer_list<std::string_view> ends, std::string
     while (pos_ < end) advance();
     advance();
   }
-  cpp.text = std::string(text_.substr(begin));
+  cpp.text = text_.substr(begin);
   *found_where = where(line_, column_);
   return cpp;
 }

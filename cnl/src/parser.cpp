@@ -116,7 +116,7 @@ class Parser {
     if (at("public") || at("node")) return node();
     if (at("network")) return network();
     if (is_section_keyword(token_) || at("pend") || at("iend")) {
-      error_here("'" + token_.text + "' outside a " + (at("iend") ? "init block" : "procedure"));
+      error_here("'" + token_.text + "' outside " + (at("iend") ? "an init block" : "a procedure"));
     } else if (at("nend")) {
       error_here("'nend' without a node");
       take();
@@ -182,6 +182,10 @@ class Parser {
     }
     if (!name(&in.type, &in.type_where, "an input's type")) return false;
     if (!name(&in.name, &in.where, "the input's name")) return false;
+    if (std::find(kTopLevel.begin(), kTopLevel.end(), in.name) != kTopLevel.end()) {
+      diagnostics_.error(lexer_.location(in.where.line, in.where.column),
+                         "an input cannot be called '" + in.name + "': a node could not wire it (it starts a statement)");
+    }
     if (token_.kind == TokenKind::equals) {
       take();
       if (token_.kind == TokenKind::constant || token_.kind == TokenKind::number) {
@@ -404,6 +408,11 @@ class Parser {
       if (!expect_keyword("node", "after 'public'")) return recover();
     } else {
       take();
+    }
+    // `node is stop;` lacks the name; "is" read as one would only blame "stop".
+    if (at("is")) {
+      error_here("expected the node's name, found 'is'");
+      return recover();
     }
     if (!name(&n.name, &n.where, "the node's name")) return recover();
     if (!expect_keyword("is", "after the node's name (node NAME is PROCEDURE ...)")) return recover();

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <unistd.h>
@@ -19,8 +20,10 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: cnlc [options] network.cnl\n"
+    "usage: cnlc [options] network.cnl [network.cnl ...]\n"
     "  -o BASE           write BASE.hpp (the controller class), BASE.cpp and BASE_main.cpp\n"
+    "  --out-dir DIR     write each network's files to DIR/<file stem>.* (several networks\n"
+    "                    in one run share one parse of the library)\n"
     "  -I DIR            look for used files in DIR too (repeatable)\n"
     "  --namespace NS    C++ namespace of the output (default cohort::generated::<network>)\n"
     "  --no-library      do not look in Cohort's behavior library\n"
@@ -63,10 +66,21 @@ bool write_file(const std::string& path, const std::string& text) {
   return true;
 }
 
+struct Settings {
+  std::string cpp_namespace;
+  std::string depfile;
+  cohort::cnl::LoadOptions options;
+  bool dump_ast = false;
+  bool dump_schedule = false;
+};
+
+int compile(const std::string& input, const std::string& output, const Settings& settings);
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string input;
+  std::vector<std::string> inputs;
+  std::string out_dir;
   std::string output;
   std::string cpp_namespace;
   std::string depfile;
@@ -81,10 +95,11 @@ int main(int argc, char** argv) {
       (void)what;
       return argv[++i];
     };
-    if (arg == "-o" || arg == "-I" || arg == "--namespace" || arg == "--depfile") {
+    if (arg == "-o" || arg == "-I" || arg == "--namespace" || arg == "--depfile" || arg == "--out-dir") {
       const char* v = value(arg.c_str());
       if (v == nullptr) return usage(("missing value after " + arg).c_str());
       if (arg == "-o") output = v;
+      if (arg == "--out-dir") out_dir = v;
       if (arg == "-I") options.search_path.emplace_back(v);
       if (arg == "--namespace") cpp_namespace = v;
       if (arg == "--depfile") depfile = v;
@@ -102,17 +117,42 @@ int main(int argc, char** argv) {
       return 0;
     } else if (!arg.empty() && arg[0] == '-') {
       return usage(("unknown option " + arg).c_str());
-    } else if (input.empty()) {
-      input = arg;
     } else {
-      return usage("one network per run");
+      inputs.push_back(arg);
     }
   }
-  if (input.empty()) return usage("no input file");
+  if (inputs.empty()) return usage("no input file");
+  if (inputs.size() > 1 && !output.empty()) return usage("-o names one network's output; use --out-dir for several");
+  if (!depfile.empty() && (output.empty() || inputs.size() > 1)) return usage("--depfile goes with -o and one network");
   if (library) {
     const std::string dir = library_dir();
     if (!dir.empty()) options.search_path.push_back(dir);
   }
+  Settings settings{cpp_namespace, depfile, options, dump_ast, dump_schedule};
+  // Several networks share one parse of the files they use (the library).
+  cohort::cnl::ParseCache cache;
+  if (inputs.size() > 1) settings.options.cache = &cache;
+  int status = 0;
+  for (const auto& input : inputs) {
+    std::string base = output;
+    if (!out_dir.empty()) {
+      std::string stem = input.substr(input.find_last_of('/') + 1);
+      stem = stem.substr(0, stem.find('.'));
+      base = out_dir + "/" + stem;
+    }
+    status = std::max(status, compile(input, base, settings));
+  }
+  return status;
+}
+
+namespace {
+
+int compile(const std::string& input, const std::string& output, const Settings& settings) {
+  const auto& options = settings.options;
+  const auto& cpp_namespace = settings.cpp_namespace;
+  const auto& depfile = settings.depfile;
+  const bool dump_ast = settings.dump_ast;
+  const bool dump_schedule = settings.dump_schedule;
 
   cohort::cnl::FileLoader loader;
   cohort::cnl::Program program;
@@ -162,3 +202,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+}  // namespace

@@ -22,3 +22,20 @@ add_test(NAME cnl_install::an_outside_project_builds_a_robot_from_cnl_with_find_
     -D SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/outside_project
     -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside_project
     -P ${CMAKE_CURRENT_SOURCE_DIR}/outside_project/check_outside_project.cmake)
+add_subdirectory(library)
+
+# The golden files (testdata/, scripts/regen-cnl-golden): every ok_*.cnl compiled by
+# cnlc into a controller library cnl_golden_<name>_controller (the robot executables
+# are left out of the default build), all linked into the golden test.
+file(GLOB cnl_golden_ok_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/testdata/ok_*.cnl)
+set(cnl_golden_controllers "")
+foreach(ok_file IN LISTS cnl_golden_ok_files)
+  get_filename_component(stem "${ok_file}" NAME_WE)
+  string(REGEX REPLACE "^ok_" "cnl_golden_" target "${stem}")
+  cohort_add_cnl_executable(${target} "${ok_file}")
+  set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  list(APPEND cnl_golden_controllers ${target}_controller)
+endforeach()
+cohort_add_test(cnl_golden_tests SOURCES golden_test.cpp LIBS cohort::cnl ${cnl_golden_controllers})
+target_compile_definitions(cnl_golden_tests PRIVATE COHORT_CNL_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+cohort_add_test(cnl_diagnostic_kinds_tests SOURCES diagnostic_kinds_test.cpp LIBS cohort::cnl)

@@ -5,7 +5,10 @@
 /// procedures and wire each input to its sources. Plain structs: the checker and the
 /// emitter read them, nothing here knows C++ or files.
 
+#include <limits>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cohort::cnl {
@@ -20,7 +23,7 @@ struct Where {
 /// C++ text copied from a .cnl file (an init block or a procedure section), with the
 /// line its first line was on (for `#line`).
 struct CppText {
-  std::string text;
+  std::string_view text;  ///< Into the file's text, which Program::texts keeps.
   Where where;  ///< The first line of `text`.
   bool present = false;
 };
@@ -67,8 +70,10 @@ struct ParamDecl {
   std::string name;
   std::string alias_of;  ///< Non-empty for an alias.
   double value = 0.0;
-  double min = -1e300;
-  double max = 1e300;
+  /// Without a range, every finite double: any value cnlc reads fits, so the
+  /// parameter store binds it.
+  double min = -std::numeric_limits<double>::max();
+  double max = std::numeric_limits<double>::max();
   bool has_range = false;
   std::string units;
   std::string description;
@@ -120,6 +125,7 @@ struct UseDecl {
 /// Everything read from one compilation: the main file and every file it uses.
 struct Program {
   std::vector<std::string> files;  ///< Display names; Where::file indexes them.
+  std::vector<std::shared_ptr<const std::string>> texts;  ///< Each file's text (C++ sections point into them).
   std::vector<CppText> inits;
   std::vector<TypeDecl> types;
   std::vector<ProcedureDecl> procedures;

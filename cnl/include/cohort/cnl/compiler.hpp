@@ -7,6 +7,7 @@
 #include "cohort/cnl/source_loader.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,28 @@ namespace cohort::cnl {
 /// The version printed in banners and by `cnlc --version`.
 inline constexpr const char* kVersion = "0.1.0";
 
+class ParseCache;
+
 struct LoadOptions {
   /// Folders searched, in order, for `use "file.cnl";` after the using file's own folder.
   std::vector<std::string> search_path;
+  /// When set, a used file is read and parsed once and then taken from here (a tool
+  /// compiling many networks against one library; the files must not change meanwhile).
+  ParseCache* cache = nullptr;
+};
+
+/// Used files already parsed, by path: their declarations and their diagnostics.
+class ParseCache {
+ public:
+  struct Entry {
+    Program fragment;  ///< The file alone (files[0] is it).
+    std::vector<runtime::Diagnostic> diagnostics;
+  };
+  const Entry* find(const std::string& path) const;
+  const Entry& add(const std::string& path, Entry entry);
+
+ private:
+  std::map<std::string, Entry> entries_;
 };
 
 /// Reads `main_file` and, transitively, every file it uses (each once) into
