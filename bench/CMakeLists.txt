@@ -12,3 +12,9 @@ add_executable(cnl_bench cnl_bench.cpp)
 target_link_libraries(cnl_bench PRIVATE cohort::cnl formation_robot_controller)
 target_compile_definitions(cnl_bench PRIVATE COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
 cohort_set_warnings(cnl_bench)
+
+add_executable(cdl_bench cdl_bench.cpp)
+target_link_libraries(cdl_bench PRIVATE cohort::cdl cohort::cnl)
+target_compile_definitions(cdl_bench PRIVATE COHORT_CDL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cdl/lib"
+                                             COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
+cohort_set_warnings(cdl_bench)

@@ -8,4 +8,4 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/CohortConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/CohortConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/CohortConfig.cmake ${PROJECT_BINARY_DIR}/CohortConfigVersion.cmake
-  ${CMAKE_CURRENT_LIST_DIR}/CohortCnl.cmake DESTINATION ${COHORT_CMAKE_DIR})
+  ${CMAKE_CURRENT_LIST_DIR}/CohortCnl.cmake ${CMAKE_CURRENT_LIST_DIR}/CohortCdl.cmake DESTINATION ${COHORT_CMAKE_DIR})

@@ -1,1 +1,6 @@
 add_subdirectory(formation_run)
+add_subdirectory(scouts)
+add_subdirectory(trash_collector)
+add_subdirectory(hummer_platoon)
+add_subdirectory(two_robots)
+add_subdirectory(forager)

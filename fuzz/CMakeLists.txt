@@ -24,3 +24,40 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 target_link_options(odl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 cohort_set_warnings(odl_fuzz)
+
+# cnlc's load, parse, check and emit on any main file, with the behavior library read
+# from cnl/lib at start and served from memory. Built from cohort_cnl's own sources.
+get_target_property(cohort_cnl_sources cohort_cnl SOURCES)
+list(TRANSFORM cohort_cnl_sources PREPEND "${PROJECT_SOURCE_DIR}/cnl/")
+add_executable(cnl_fuzz cnl_fuzz.cpp ${cohort_cnl_sources} ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
+target_include_directories(cnl_fuzz PRIVATE
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include)
+target_compile_definitions(cnl_fuzz PRIVATE COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
+target_compile_options(cnl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(cnl_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(cnl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(cnl_fuzz)
+
+# cdlc's load, parse and elaborate on any main file, with the CDL library (cdl/lib, and
+# the golden files' golden_arch.cdl) and the CNL library (cnl/lib) read at start and
+# served from memory; every accepted binding's network must compile with cnlc. Built
+# from cohort_cdl's and cohort_cnl's own sources.
+get_target_property(cohort_cdl_sources cohort_cdl SOURCES)
+list(TRANSFORM cohort_cdl_sources PREPEND "${PROJECT_SOURCE_DIR}/cdl/")
+add_executable(cdl_fuzz cdl_fuzz.cpp ${cohort_cdl_sources} ${cohort_cnl_sources}
+  ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
+target_include_directories(cdl_fuzz PRIVATE
+  ${PROJECT_SOURCE_DIR}/cdl/include ${PROJECT_SOURCE_DIR}/cdl/src
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include)
+target_compile_definitions(cdl_fuzz PRIVATE COHORT_CDL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cdl/lib"
+  COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib"
+  COHORT_CDL_GOLDEN_ARCH="${PROJECT_SOURCE_DIR}/tests/cdl/testdata/golden_arch.cdl")
+target_compile_options(cdl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(cdl_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(cdl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(cdl_fuzz)

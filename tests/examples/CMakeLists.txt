@@ -1,0 +1,21 @@
+# The examples run in the simulator, each compiled from its .cdl file in the build.
+cohort_add_test(example_scouts_tests SOURCES scouts_test.cpp LIBS scouts_controller cohort::sim)
+target_compile_definitions(example_scouts_tests PRIVATE
+  COHORT_EXAMPLES_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+cohort_add_test(example_trash_collector_tests SOURCES trash_collector_test.cpp LIBS trash_collector_controller cohort::sim)
+target_compile_definitions(example_trash_collector_tests PRIVATE
+  COHORT_EXAMPLES_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+
+# The Hummer platoon (ugv architecture) on the course of testdata/hummer_course.ovl.
+cohort_add_test(example_hummer_platoon_tests SOURCES hummer_platoon_test.cpp LIBS hummer_platoon_controller cohort::sim)
+target_compile_definitions(example_hummer_platoon_tests PRIVATE
+  COHORT_EXAMPLES_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+
+# One assemblage (examples/two_robots) built for a holonomic team (aura) and a Hummer team (ugv).
+cohort_add_test(example_two_robots_tests SOURCES two_robots_test.cpp
+  LIBS two_robots_holonomic_controller two_robots_hummer_controller cohort::sim)
+target_compile_definitions(example_two_robots_tests PRIVATE
+  COHORT_EXAMPLES_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+cohort_add_test(example_forager_tests SOURCES forager_test.cpp LIBS forager_controller cohort::sim)
+target_compile_definitions(example_forager_tests PRIVATE
+  COHORT_EXAMPLES_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
