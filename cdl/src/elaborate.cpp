@@ -7,6 +7,7 @@
 #include "cohort/cdl/compiler.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -108,8 +109,23 @@ class Elaborator {
     for (const auto& b : p_.bindings) ++bindings_per_agent[b.agent];
     for (const auto& b : p_.bindings) {
       CompiledRobot r;
-      if (bind(b, robot_override, bindings_per_agent[b.agent] > 1, r)) out.push_back(std::move(r));
+      if (!bind(b, robot_override, bindings_per_agent[b.agent] > 1, r)) continue;
+      // Each network is a file (--out-dir) and an executable: two of one name overwrite each other.
+      for (const auto& earlier : out)
+        if (earlier.network == r.network) {
+          error(b.where, "this binding makes network '" + r.network + "', as an earlier one does (agent '" + earlier.agent +
+                             "' on robot '" + earlier.robot + "'): bind each agent once per robot type, and give agents names "
+                             "that differ in more than case and '_'");
+          break;
+        }
+      out.push_back(std::move(r));
     }
+    for (const auto& s : p_.societies)
+      for (const auto& part : s.parts) {
+        const Definition* d = definition(part.agent);
+        if (d == nullptr || !d->is_agent)
+          error(part.where, "society '" + s.name + "' counts '" + part.agent + "', which is not an agent");
+      }
     definitions_unused();
     return d_.error_count() == errors_before;
   }
@@ -134,7 +150,9 @@ class Elaborator {
     for (const auto& a : p_.architectures) first(architectures_, a.name, a.where, "architecture", &a);
     for (const auto& r : p_.robots) {
       first(robots_, r.name, r.where, "robot type", &r);
-      if (r.drive != "holonomic" && r.drive != "synchro" && r.drive != "ackermann")
+      if (r.drive.empty())
+        error(r.where, "robot '" + r.name + "' has no drive (drive holonomic;, synchro or ackermann)");
+      else if (r.drive != "holonomic" && r.drive != "synchro" && r.drive != "ackermann")
         error(r.drive_where, "unknown drive '" + r.drive + "' for robot '" + r.name + "': holonomic, synchro or ackermann");
     }
     for (const auto& d : p_.definitions) first(definitions_, d.name, d.where, "definition", &d);
@@ -145,6 +163,16 @@ class Elaborator {
         if (!fresh) {
           error(prim.where, "architecture '" + a.name + "' defines '" + prim.name + "' twice");
           note(it->second->where, "first defined here");
+        }
+        // A behavior's parts go to the coordination by channel, a trigger's to the fsa:
+        // a part of another channel would be dropped (or wired to nothing).
+        for (const auto& part : prim.parts) {
+          const std::string& c = part.channel;
+          const bool known = prim.is_trigger ? (c == "trigger" || c == "bool")
+                                             : (c == "vector" || c == "steer" || c == "speed" || c == "action");
+          if (!known)
+            error(part.where, "unknown channel '" + c + "' for " + (prim.is_trigger ? "trigger '" : "behavior '") + prim.name +
+                                  (prim.is_trigger ? "': trigger or bool" : "': vector, steer, speed or action"));
         }
       }
     }
@@ -209,6 +237,8 @@ class Elaborator {
     keys_.clear();
     open_memo_.clear();
     counter_ = 0;
+    missing_keys_.clear();
+    abandoned_ = false;
     state_node_.clear();
     uses_fsa_ = false;
     fsa_claimed_ = false;
@@ -243,6 +273,15 @@ class Elaborator {
     if (!state_node_.empty())
       for (auto& n : nodes_)
         if (n.name == state_node_) n.is_public = true;
+    // A robot's parameter key and a node of the network share CNL's one namespace.
+    for (const auto& [key, k] : keys_)
+      for (const auto& n : nodes_)
+        if (n.name == key) {
+          error(k.where, "parameter '" + key + "' has the name of a node cdlc makes in the network ('command', 'state', "
+                         "s_..., nN_...): call it something else");
+          break;
+        }
+    if (d_.error_count() > errors_before) return false;
 
     out.agent = agent->name;
     out.architecture = arch_->name;
@@ -275,6 +314,9 @@ class Elaborator {
     if (memo != open_memo_.end()) return memo->second;
     auto& open = open_memo_[&d];
     if (std::find(open_stack_.begin(), open_stack_.end(), &d) != open_stack_.end()) return open;  // reported by expression()
+    // The agent and kMaxAssemblageDepth assemblages: deeper is reported by assemblage_call(),
+    // which abandons the binding before any call could see the open parameters cut off here.
+    if (open_stack_.size() > kMaxAssemblageDepth) return open;
     open_stack_.push_back(&d);
     auto add = [&](const std::string& name, const OpenParam& param) {
       for (const auto& declared : d.params)
@@ -498,7 +540,7 @@ class Elaborator {
       keys_.emplace(key, Key{value, ap.where});
       return key;
     }
-    error(where, "architecture '" + arch_->name + "' has no parameter '" + key + "'");
+    if (missing_keys_.insert(key).second) error(where, "architecture '" + arch_->name + "' has no parameter '" + key + "'");
     return key;
   }
 
@@ -531,7 +573,8 @@ class Elaborator {
     const bool ka = is_number(a, &x), kb = is_number(b, &y);
     if (ka && x == 1) return b;
     if (kb && y == 1) return a;
-    if (ka && kb) return {number_text(x * y), Type::number};
+    // Folded only while finite: "inf" would be read as a node's name.
+    if (ka && kb && std::isfinite(x * y)) return {number_text(x * y), Type::number};
     const std::string name = fresh("gain");
     nodes_.push_back({name, "product", {{"a", a.cnl}, {"b", b.cnl}}, false});
     return {name, Type::number};
@@ -577,6 +620,7 @@ class Elaborator {
       if (given.count(q.name) != 0) continue;
       if (!q.has_default) {
         error(c.where, what + " '" + c.name + "' needs parameter '" + q.name + "' (" + to_string(q.type) + ")");
+        values[q.name] = Src{"{}", Type::unknown};  // reported: no second error where it is used
         continue;
       }
       Scope none;
@@ -619,10 +663,17 @@ class Elaborator {
       out.ok = false;
       return out;
     }
+    if (stack_.size() >= kMaxAssemblageDepth) {
+      error(c.where, "assemblages nested more than " + std::to_string(kMaxAssemblageDepth) + " deep (at '" + def.name + "')");
+      abandoned_ = true;
+      out.ok = false;
+      return out;
+    }
     if (std::find(stack_.begin(), stack_.end(), &def) != stack_.end()) {
       std::string path;
       for (const auto* d : stack_) path += d->name + " -> ";
       error(c.where, "assemblage '" + def.name + "' uses itself: " + path + def.name);
+      abandoned_ = true;  // the open parameters of a cycle's assemblages are cut at the cycle
       out.ok = false;
       return out;
     }
@@ -649,7 +700,12 @@ class Elaborator {
         Scope none;
         scope.params[name] = literal(open.default_value, open.type, none, name, &open.default_value);
       } else {
-        error(c.where, "'" + c.name + "' needs parameter '" + name + "', pushed up from inside it");
+        // Not reached: bind() reports an open parameter without a default at the agent,
+        // a caller that declares the parameter has it in scope (a missing argument too,
+        // as unknown), and a cycle or too deep a nesting, which cut open_params() short,
+        // abandon the binding first. Fail closed rather than make a network without it.
+        out.ok = false;
+        return out;
       }
     }
     stack_.push_back(&def);
@@ -659,6 +715,19 @@ class Elaborator {
   }
 
   Compiled call(const Call& c, const Scope& scope, const Src& gain) {
+    // After a cycle, assemblages nested too deep or too many nodes, the binding is
+    // abandoned: what follows would only repeat the error (or follow from it).
+    // Assemblages called many times over multiply: 2 calls a level, 30 levels, 2^30 nodes.
+    if (!abandoned_ && nodes_.size() > kMaxNodes) {
+      error(binding_->where, "agent '" + binding_->agent + "' makes more than " + std::to_string(kMaxNodes) +
+                                 " CNL nodes (assemblages calling assemblages many times over)");
+      abandoned_ = true;
+    }
+    if (abandoned_) {
+      Compiled out;
+      out.ok = false;
+      return out;
+    }
     if (const Primitive* prim = primitive(c.name)) return primitive_call(c, *prim, scope, gain);
     if (const Definition* def = definition(c.name)) return assemblage_call(c, *def, scope, gain);
     error(c.where, "unknown behavior '" + c.name + "': architecture '" + arch_->name +
@@ -961,8 +1030,10 @@ class Elaborator {
     std::vector<std::string> commands;
     for (const auto& s : e.states) {
       Compiled c = expression(*s.behavior, scope, Src{"1", Type::number}, false);
-      if (!c.ok) return {};
-      commands.push_back(c.command.empty() ? finish(c.parts) : c.command);
+      if (abandoned_) return {};
+      // A failed state was reported; the others and the transitions are still
+      // checked, so one run reports them all.
+      commands.push_back(!c.ok ? std::string("{}") : c.command.empty() ? finish(c.parts) : c.command);
     }
     // Transitions in the order written, then each `any` for every other state.
     std::vector<std::string> from, to, transitions;
@@ -1048,6 +1119,10 @@ class Elaborator {
   bool uses_fsa_ = false;
   bool fsa_claimed_ = false;
   int counter_ = 0;
+  std::set<std::string> missing_keys_;
+  bool abandoned_ = false;  ///< the binding met an error after which cdlc stops elaborating it
+  static constexpr std::size_t kMaxAssemblageDepth = 256;
+  static constexpr std::size_t kMaxNodes = 100000;
 };
 
 }  // namespace

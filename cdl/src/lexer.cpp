@@ -110,7 +110,7 @@ Token Lexer::next() {
     for (;;) {
       const char d = peek();
       if (pos_ >= text_.size() || d == '\n') {
-        diagnostics_.error(location(t.line, t.column), "unterminated string: a string ends with '\"' on its own line");
+        diagnostics_.error(location(t.line, t.column), "unterminated string: a string ends with '\"' on the line it starts");
         t.kind = TokenKind::invalid;
         return t;
       }

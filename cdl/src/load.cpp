@@ -38,9 +38,9 @@ class Loader {
     for (std::size_t u = first_import; u < program_.imports.size(); ++u) {
       const Import im = program_.imports[u];
       const std::string& from = program_.files[static_cast<std::size_t>(im.where.file)];
-      std::string found = find(im.path, folder_of(from));
+      std::string found = find(im.path, folder_of(from), true);
       if (found.empty()) {
-        diagnostics_.error(where(im.where), "cannot find \"" + im.path + "\"" + looked(im.path, folder_of(from)));
+        diagnostics_.error(where(im.where), "cannot find \"" + im.path + "\"" + looked(im.path, folder_of(from), true));
         continue;
       }
       if (!seen_.insert(found).second) continue;
@@ -55,9 +55,9 @@ class Loader {
 
   // A library file the bindings need (robots.cdl, aura.cdl), from the search path.
   void library(const std::string& file, const Where& needed_at) {
-    const std::string found = find(file, "");
+    const std::string found = find(file, "", false);
     if (found.empty()) {
-      diagnostics_.error(where(needed_at), "cannot find the library file \"" + file + "\"" + looked(file, ""));
+      diagnostics_.error(where(needed_at), "cannot find the library file \"" + file + "\"" + looked(file, "", false));
       return;
     }
     if (!seen_.insert(found).second) return;
@@ -75,16 +75,18 @@ class Loader {
   runtime::SourceLocation where(const Where& w) const {
     return {program_.files[static_cast<std::size_t>(w.file)], w.line, w.column};
   }
-  std::string find(const std::string& file, const std::string& folder) {
-    if (!folder.empty() && loader_.exists(join(folder, file))) return join(folder, file);
-    if (folder.empty() && loader_.exists(file) && file.find('/') != std::string::npos) return file;
+  // An import (`beside`) is looked for first in the importing file's folder, which is
+  // "" for a file named without one (cdlc team.cdl); a library file only on the path.
+  std::string find(const std::string& file, const std::string& folder, bool beside) {
+    if (beside && loader_.exists(join(folder, file))) return join(folder, file);
+    if (!beside && loader_.exists(file) && file.find('/') != std::string::npos) return file;
     for (const auto& dir : options_.search_path)
       if (loader_.exists(join(dir, file))) return join(dir, file);
     return {};
   }
-  std::string looked(const std::string& file, const std::string& folder) const {
+  std::string looked(const std::string& file, const std::string& folder, bool beside) const {
     std::string s;
-    if (!folder.empty()) s += join(folder, file);
+    if (beside) s += join(folder, file);
     for (const auto& dir : options_.search_path) s += (s.empty() ? "" : ", ") + join(dir, file);
     return s.empty() ? "" : " (looked for " + s + ")";
   }

@@ -63,6 +63,7 @@ class Parser {
   void run() {
     while (token_.kind != TokenKind::end) {
       try {
+        braces_ = 0;
         statement();
       } catch (const SyntaxError&) {
         depth_ = 0;
@@ -72,7 +73,12 @@ class Parser {
   }
 
  private:
-  void take() { token_ = lexer_.next(); }
+  // Counts the braces the statement has opened, for recover().
+  void take() {
+    if (token_.kind == TokenKind::left_brace) ++braces_;
+    if (token_.kind == TokenKind::right_brace && braces_ > 0) --braces_;
+    token_ = lexer_.next();
+  }
   Where here() const { return {file_index_, token_.line, token_.column}; }
   bool at(std::string_view keyword) const { return token_.kind == TokenKind::identifier && token_.text == keyword; }
   bool at(TokenKind kind) const { return token_.kind == kind; }
@@ -101,12 +107,13 @@ class Parser {
     return n;
   }
 
-  // To the end of the statement (past its ';' or its closing '}'), or to the next
-  // top-level keyword.
+  // To the end of the statement (past its ';' or the '}' that closes the braces it
+  // opened before the error), or to the next top-level keyword (inside an unclosed
+  // block, one at the start of a line).
   void recover() {
-    int depth = 0;
+    int depth = braces_;
     while (token_.kind != TokenKind::end) {
-      if (depth == 0 && is_top_level(token_)) return;
+      if (is_top_level(token_) && (depth == 0 || token_.column == 1)) return;
       if (token_.kind == TokenKind::left_brace) ++depth;
       if (token_.kind == TokenKind::right_brace) {
         if (--depth <= 0) {
@@ -311,6 +318,7 @@ class Parser {
   };
   static constexpr int kMaxDepth = 64;
   int depth_ = 0;
+  int braces_ = 0;
 
   Condition unary() {
     const Depth depth(*this);

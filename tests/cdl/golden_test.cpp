@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kTestData(COHORT_CDL_TESTDATA_DIR);
-// The folders regen-cdl-golden searches, named from inside testdata: the golden
-// architecture (golden_arch.cdl) beside the files, then Cohort's library.
-const std::vector<std::string> kSearchPath{".", "../../../cdl/lib"};
+// The folder regen-cdl-golden searches, named from inside testdata: Cohort's library.
+// The golden architecture (golden_arch.cdl) is imported, so found beside the files.
+const std::vector<std::string> kSearchPath{"../../../cdl/lib"};
 
 std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -78,7 +78,7 @@ struct Elaborated {
   std::string dump_cnl;     ///< What cdlc --dump-cnl would print on stdout.
 };
 
-// What `cdlc --no-library -I . -I ../../../cdl/lib [--dump-cnl] <name>` does, run in testdata.
+// What `cdlc --no-library -I ../../../cdl/lib [--dump-cnl] <name>` does, run in testdata.
 void elaborate_file(const std::string& name, Elaborated& e) {
   TestDataLoader loader;
   cohort::cdl::LoadOptions options;
