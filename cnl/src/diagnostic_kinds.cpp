@@ -190,35 +190,11 @@ constexpr std::array kKinds{
                    "a node nothing reads that is not public"},
 };
 
-// Glob match of the whole text, `*` matching any run of characters.
-bool glob(std::string_view pattern, std::string_view text) {
-  std::size_t p = 0;
-  std::size_t t = 0;
-  std::size_t star = std::string_view::npos;
-  std::size_t resume = 0;
-  while (t < text.size()) {
-    if (p < pattern.size() && pattern[p] == '*') {
-      star = p++;
-      resume = t;
-    } else if (p < pattern.size() && pattern[p] == text[t]) {
-      ++p;
-      ++t;
-    } else if (star != std::string_view::npos) {
-      p = star + 1;
-      t = ++resume;
-    } else {
-      return false;
-    }
-  }
-  while (p < pattern.size() && pattern[p] == '*') ++p;
-  return p == pattern.size();
-}
-
 }  // namespace
 
 std::span<const DiagnosticKind> diagnostic_kinds() { return kKinds; }
 
-bool matches(const DiagnosticKind& kind, std::string_view message) { return glob(kind.pattern, message); }
+bool matches(const DiagnosticKind& kind, std::string_view message) { return runtime::matches_pattern(kind.pattern, message); }
 
 const DiagnosticKind* kind_of(const runtime::Diagnostic& diagnostic) {
   const DiagnosticKind* found = nullptr;

@@ -26,6 +26,10 @@ std::string render_diagnostic(const SourceLocation& where, std::string_view seve
 
 enum class Severity { error, warning, note };
 
+/// Whether `text` is all of `pattern`, where `*` stands for any run of characters:
+/// how a catalogue of diagnostic kinds recognises each message.
+bool matches_pattern(std::string_view pattern, std::string_view text);
+
 std::string_view to_string(Severity severity);
 
 /// One reported problem. Owns its strings, so it outlives the parser that made it.
