@@ -8,6 +8,7 @@ add_library(cohort_cdl STATIC
   src/dump.cpp
   src/diagnostic_kinds.cpp
   src/dot.cpp
+  src/verify_cnl.cpp
 )
 add_library(cohort::cdl ALIAS cohort_cdl)
 target_include_directories(cohort_cdl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -17,7 +18,8 @@ cohort_set_warnings(cohort_cdl)
 add_executable(cdlc tools/cdlc_main.cpp)
 add_executable(cohort::cdlc ALIAS cdlc)
 target_link_libraries(cdlc PRIVATE cohort::cdl)
-target_compile_definitions(cdlc PRIVATE COHORT_CDL_LIBRARY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lib")
+target_compile_definitions(cdlc PRIVATE COHORT_CDL_LIBRARY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lib"
+                                       COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
 cohort_set_warnings(cdlc)
 
 file(GLOB COHORT_CDL_LIBRARY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cdl)

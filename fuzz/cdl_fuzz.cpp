@@ -117,7 +117,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)ast;
 
   std::vector<cdl::CompiledRobot> robots;
-  const bool elaborated = loaded && cdl::elaborate(program, "", robots, diags);
+  bool elaborated = loaded && cdl::elaborate(program, "", robots, diags);
+  if (elaborated) {
+    // cdlc's last check, as the tool makes it: the networks compile with cnlc.
+    cnl::MemoryLoader cnl_loader;
+    for (const auto& [path, text] : cnl_library()) cnl_loader.add(path, text);
+    cnl::LoadOptions cnl_options;
+    cnl_options.search_path.push_back("cnl");
+    elaborated = cdl::verify_cnl(program, robots, cnl_options, cnl_loader, diags);
+  }
   require(elaborated == !diags.has_errors());
   check_diagnostics(diags);
   if (!elaborated) return 0;

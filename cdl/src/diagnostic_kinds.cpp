@@ -273,6 +273,10 @@ constexpr std::array kKinds{
     DiagnosticKind{"assemblage_uses_itself", E, elab, "assemblage '*' uses itself: *", "assemblages that call each other in a cycle"},
     DiagnosticKind{"assemblages_nested_too_deep", E, elab, "assemblages nested more than * deep (at '*')",
                    "a chain of assemblages calling assemblages more than 256 long"},
+    DiagnosticKind{"cnl_refused", E, elab,
+                   "the CNL network made for agent '*' under '*' does not compile (is architecture '*' right?): * "
+                   "(cdlc --dump-cnl shows the network)",
+                   "an architecture library naming a CNL procedure or input that does not exist (cnlc refuses the network)"},
     DiagnosticKind{"network_too_big", E, elab,
                    "agent '*' makes more than * CNL nodes (assemblages calling assemblages many times over)",
                    "a binding whose network passes 100000 nodes"},

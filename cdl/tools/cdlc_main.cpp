@@ -12,6 +12,9 @@
 #include <unistd.h>
 #include <vector>
 
+#ifndef COHORT_CNL_LIBRARY_DIR
+#define COHORT_CNL_LIBRARY_DIR ""
+#endif
 #ifndef COHORT_CDL_LIBRARY_DIR
 #define COHORT_CDL_LIBRARY_DIR ""
 #endif
@@ -49,6 +52,19 @@ std::string library_dir() {
     if (cohort::cnl::FileLoader().exists(installed + "/robots.cdl")) return installed;
   }
   return COHORT_CDL_LIBRARY_DIR;
+}
+
+// cnlc's library, to check the networks with: beside an installed cdlc, else the
+// source tree's.
+std::string cnl_library_dir() {
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    std::string exe(self, static_cast<std::size_t>(n));
+    const std::string installed = exe.substr(0, exe.find_last_of('/')) + "/../share/cohort/cnl";
+    if (cohort::cnl::FileLoader().exists(installed + "/core.cnl")) return installed;
+  }
+  return COHORT_CNL_LIBRARY_DIR;
 }
 
 bool write_file(const std::string& path, const std::string& text) {
@@ -126,7 +142,14 @@ int main(int argc, char** argv) {
   for (const auto& b : program.bindings)
     if (!robot.empty() && !agent.empty() && b.robot == robot && b.agent == agent) robot_selects = true;
   std::vector<cohort::cdl::CompiledRobot> robots;
-  const bool ok = loaded && cohort::cdl::elaborate(program, robot_selects ? std::string() : robot, robots, diagnostics);
+  bool ok = loaded && cohort::cdl::elaborate(program, robot_selects ? std::string() : robot, robots, diagnostics);
+  // Last, every network must compile with cnlc's library (when it is there).
+  const std::string cnl_library = cnl_library_dir();
+  if (ok && !cnl_library.empty()) {
+    cohort::cnl::LoadOptions cnl_options;
+    cnl_options.search_path.push_back(cnl_library);
+    ok = cohort::cdl::verify_cnl(program, robots, cnl_options, loader, diagnostics);
+  }
   std::fputs(diagnostics.render().c_str(), stderr);
   if (!ok) {
     std::fprintf(stderr, "%zu error%s, %zu warning%s\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s",

@@ -85,6 +85,12 @@ void elaborate_file(const std::string& name, Elaborated& e) {
   options.search_path = kSearchPath;
   const bool loaded = cohort::cdl::load_program(name, options, loader, e.program, e.diagnostics, &e.io_failure);
   e.ok = loaded && cohort::cdl::elaborate(e.program, "", e.robots, e.diagnostics);
+  if (e.ok) {
+    // cdlc's last check: the networks compile with cnlc's library.
+    cohort::cnl::LoadOptions cnl_options;
+    cnl_options.search_path.push_back(COHORT_CNL_LIBRARY_DIR);
+    e.ok = cohort::cdl::verify_cnl(e.program, e.robots, cnl_options, loader, e.diagnostics);
+  }
   e.stderr_text = e.diagnostics.render();
   if (!e.ok && !e.io_failure) {
     const auto errors = e.diagnostics.error_count();

@@ -5,6 +5,7 @@
 /// arbiters). The tool's main and the tests call these; nothing here prints or exits.
 
 #include "cohort/cdl/ast.hpp"
+#include "cohort/cnl/compiler.hpp"
 #include "cohort/cnl/source_loader.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 
@@ -42,6 +43,13 @@ bool load_program(const std::string& main_file, const LoadOptions& options, cnl:
 /// False when an error was reported.
 bool elaborate(const Program& program, const std::string& robot_override, std::vector<CompiledRobot>& robots,
                runtime::Diagnostics& diagnostics);
+
+/// Compiles each robot's CNL with cnlc's library (`cnl_options`' search path, files
+/// through `loader`) and reports, at its binding, any network cnlc would refuse: an
+/// architecture library naming a CNL procedure or input that does not exist, or
+/// wiring a type to another. False when one was refused.
+bool verify_cnl(const Program& program, const std::vector<CompiledRobot>& robots,
+                const cnl::LoadOptions& cnl_options, cnl::SourceLoader& loader, runtime::Diagnostics& diagnostics);
 
 /// `--dump-ast`: every definition, one per line, with its location.
 std::string dump_ast(const Program& program);
