@@ -141,6 +141,10 @@ TEST_CASE("the scouts follow MOVETO, OCCUPY, STOP, MOVETO at a set speed in line
     arrived = (t.centre() - t.point("PP-Home")).norm() < 20;
   }
   REQUIRE(arrived);
+  // In formation over both moving legs (wedge, then line): the simulator measures each
+  // robot against its station in the step's own shape while the unit moves.
+  CHECK(t.simulation->metrics().mean_formation_error_m < 25.0);
+  CHECK(t.simulation->metrics().obstacle_collisions == 0);
   CHECK(fastest < 4.0);
   CHECK(fastest > 1.0);
 
