@@ -279,7 +279,7 @@ constexpr std::array kKinds{
                    "an architecture library naming a CNL procedure or input that does not exist (cnlc refuses the network)"},
     DiagnosticKind{"network_too_big", E, elab,
                    "agent '*' makes more than * CNL nodes (assemblages calling assemblages many times over)",
-                   "a binding whose network passes 100000 nodes"},
+                   "a binding whose network passes 20000 nodes"},
     DiagnosticKind{"unknown_behavior", E, elab,
                    "unknown behavior '*': architecture '*' has no behavior of that name, and no assemblage is called so",
                    "a call of a name that is neither a behavior nor an assemblage"},

@@ -1122,7 +1122,7 @@ class Elaborator {
   std::set<std::string> missing_keys_;
   bool abandoned_ = false;  ///< the binding met an error after which cdlc stops elaborating it
   static constexpr std::size_t kMaxAssemblageDepth = 256;
-  static constexpr std::size_t kMaxNodes = 100000;
+  static constexpr std::size_t kMaxNodes = 20000;  // one robot's controller; the formation robot has 34
 };
 
 }  // namespace
