@@ -9,6 +9,7 @@ add_library(cohort_cnl STATIC
   src/dump.cpp
   src/compiler.cpp
   src/source_loader.cpp
+  src/tool_support.cpp
   src/diagnostic_kinds.cpp
 )
 add_library(cohort::cnl ALIAS cohort_cnl)

@@ -3,13 +3,11 @@
 // has errors, 2 usage or I/O.
 
 #include "cohort/cdl/compiler.hpp"
+#include "cohort/cnl/tool_support.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #ifndef COHORT_CNL_LIBRARY_DIR
@@ -43,42 +41,16 @@ int usage(const std::string& message) {
   return 2;
 }
 
-std::string library_dir() {
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n > 0) {
-    std::string exe(self, static_cast<std::size_t>(n));
-    const std::string installed = exe.substr(0, exe.find_last_of('/')) + "/../share/cohort/cdl";
-    if (cohort::cnl::FileLoader().exists(installed + "/robots.cdl")) return installed;
-  }
-  return COHORT_CDL_LIBRARY_DIR;
-}
+std::string library_dir() { return cohort::cnl::installed_library_dir("cdl", "robots.cdl", COHORT_CDL_LIBRARY_DIR); }
 
-// cnlc's library, to check the networks with: beside an installed cdlc, else the
-// source tree's.
-std::string cnl_library_dir() {
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n > 0) {
-    std::string exe(self, static_cast<std::size_t>(n));
-    const std::string installed = exe.substr(0, exe.find_last_of('/')) + "/../share/cohort/cnl";
-    if (cohort::cnl::FileLoader().exists(installed + "/core.cnl")) return installed;
-  }
-  return COHORT_CNL_LIBRARY_DIR;
-}
+// cnlc's library, to check the networks with.
+std::string cnl_library_dir() { return cohort::cnl::installed_library_dir("cnl", "core.cnl", COHORT_CNL_LIBRARY_DIR); }
 
 bool write_file(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) {
-    std::fprintf(stderr, "cdlc: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
-    return false;
-  }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) {
-    std::fprintf(stderr, "cdlc: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
-    return false;
-  }
-  return true;
+  std::string error;
+  if (cohort::cnl::write_text_file(path, text, &error)) return true;
+  std::fprintf(stderr, "cdlc: cannot write %s: %s\n", path.c_str(), error.c_str());
+  return false;
 }
 
 }  // namespace
@@ -175,17 +147,8 @@ int main(int argc, char** argv) {
     }
     if (!write_file(output, selected.front()->cnl)) return 2;
     if (!depfile.empty()) {
-      auto escape = [](const std::string& path) {
-        std::string out;
-        for (char c : path) {
-          if (c == ' ' || c == '#' || c == '\\') out.push_back('\\');
-          out.push_back(c);
-        }
-        return out;
-      };
-      std::string rule = escape(output) + ":";
-      for (const auto& file : program.files) rule += " " + escape(file);
-      if (!write_file(depfile, rule + "\n")) return 2;
+      const std::string rule = cohort::cnl::make_rule({output}, program.files);
+      if (!write_file(depfile, rule)) return 2;
     }
   }
   if (!out_dir.empty())

@@ -4,13 +4,11 @@
 #include "cohort/cnl/checker.hpp"
 #include "cohort/cnl/compiler.hpp"
 #include "cohort/cnl/emitter.hpp"
+#include "cohort/cnl/tool_support.hpp"
 
-#include <cerrno>
 #include <cstdio>
 #include <algorithm>
-#include <cstring>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #ifndef COHORT_CNL_LIBRARY_DIR
@@ -40,30 +38,13 @@ int usage(const char* message) {
 
 // The library beside an installed cnlc (<prefix>/bin/../share/cohort/cnl), else the
 // source tree's, compiled in.
-std::string library_dir() {
-  char self[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n > 0) {
-    std::string exe(self, static_cast<std::size_t>(n));
-    const auto slash = exe.find_last_of('/');
-    const std::string installed = exe.substr(0, slash) + "/../share/cohort/cnl";
-    if (cohort::cnl::FileLoader().exists(installed + "/aura.cnl")) return installed;
-  }
-  return COHORT_CNL_LIBRARY_DIR;
-}
+std::string library_dir() { return cohort::cnl::installed_library_dir("cnl", "aura.cnl", COHORT_CNL_LIBRARY_DIR); }
 
 bool write_file(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) {
-    std::fprintf(stderr, "cnlc: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
-    return false;
-  }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) {
-    std::fprintf(stderr, "cnlc: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
-    return false;
-  }
-  return true;
+  std::string error;
+  if (cohort::cnl::write_text_file(path, text, &error)) return true;
+  std::fprintf(stderr, "cnlc: cannot write %s: %s\n", path.c_str(), error.c_str());
+  return false;
 }
 
 struct Settings {
@@ -187,18 +168,9 @@ int compile(const std::string& input, const std::string& output, const Settings&
       !write_file(output + "_main.cpp", files.main))
     return 2;
   if (!depfile.empty()) {
-    // Paths in a Makefile rule escape spaces.
-    auto escape = [](const std::string& path) {
-      std::string out;
-      for (char c : path) {
-        if (c == ' ' || c == '#' || c == '\\') out.push_back('\\');
-        out.push_back(c);
-      }
-      return out;
-    };
-    std::string rule = escape(output + ".hpp") + " " + escape(output + ".cpp") + " " + escape(output + "_main.cpp") + ":";
-    for (const auto& file : program.files) rule += " " + escape(file);
-    if (!write_file(depfile, rule + "\n")) return 2;
+    const std::string rule =
+        cohort::cnl::make_rule({output + ".hpp", output + ".cpp", output + "_main.cpp"}, program.files);
+    if (!write_file(depfile, rule)) return 2;
   }
   return 0;
 }
