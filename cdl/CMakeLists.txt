@@ -8,6 +8,7 @@ add_library(cohort_cdl STATIC
   src/dump.cpp
   src/diagnostic_kinds.cpp
   src/dot.cpp
+  src/source_text.cpp
   src/verify_cnl.cpp
 )
 add_library(cohort::cdl ALIAS cohort_cdl)

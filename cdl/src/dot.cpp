@@ -4,7 +4,8 @@
 
 #include "cohort/cdl/compiler.hpp"
 
-#include <cstdio>
+#include "source_text.hpp"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -19,51 +20,6 @@ std::string escape(const std::string& s) {
     out.push_back(c);
   }
   return out;
-}
-
-std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
-std::string value(const Value& v) {
-  switch (v.kind) {
-    case Value::Kind::number: return number(v.number);
-    case Value::Kind::boolean: return v.number != 0 ? "true" : "false";
-    case Value::Kind::label: return "\"" + v.text + "\"";
-    case Value::Kind::point: return "(" + number(v.number) + ", " + number(v.y) + ")";
-    case Value::Kind::word: return v.text;
-    case Value::Kind::push_up: return "^" + v.text + (v.push_default ? " = " + value(*v.push_default) : "");
-    case Value::Kind::mission: return "mission." + v.text;
-  }
-  return "?";
-}
-
-std::string call_text(const Call& c) {
-  std::string out = c.name + "(";
-  for (std::size_t k = 0; k < c.arguments.size(); ++k) {
-    if (k > 0) out += ", ";
-    if (!c.arguments[k].name.empty()) out += c.arguments[k].name + ": ";
-    out += value(c.arguments[k].value);
-  }
-  return out + ")";
-}
-
-std::string condition_text(const Condition& c) {
-  switch (c.kind) {
-    case Condition::Kind::call: return call_text(c.call);
-    case Condition::Kind::negation: return "not " + condition_text(c.operands[0]);
-    default: {
-      std::string out;
-      for (std::size_t k = 0; k < c.operands.size(); ++k) {
-        if (k > 0) out += c.kind == Condition::Kind::conjunction ? " and " : " or ";
-        const bool group = c.operands[k].kind == Condition::Kind::conjunction || c.operands[k].kind == Condition::Kind::disjunction;
-        out += group ? "(" + condition_text(c.operands[k]) + ")" : condition_text(c.operands[k]);
-      }
-      return out;
-    }
-  }
 }
 
 class Dot {
@@ -127,7 +83,7 @@ class Dot {
       case Expression::Kind::compete: {
         const std::string id = node(e.kind == Expression::Kind::coop ? "coop" : "compete", "diamond", "");
         edge(parent, id);
-        for (const auto& m : e.members) call(m.call, id, m.has_gain ? "gain " + value(m.gain) : "", path);
+        for (const auto& m : e.members) call(m.call, id, m.has_gain ? "gain " + value_text(m.gain) : "", path);
         return;
       }
       case Expression::Kind::fsa: {

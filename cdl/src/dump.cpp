@@ -1,6 +1,7 @@
 #include "cohort/cdl/compiler.hpp"
 
-#include <cstdio>
+#include "source_text.hpp"
+
 #include <string>
 
 namespace cohort::cdl {
@@ -10,60 +11,14 @@ std::string at(const Program& p, const Where& w) {
   return p.files[static_cast<std::size_t>(w.file)] + ":" + std::to_string(w.line) + ":" + std::to_string(w.column);
 }
 
-std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
-std::string value(const Value& v) {
-  switch (v.kind) {
-    case Value::Kind::number: return number(v.number);
-    case Value::Kind::boolean: return v.number != 0 ? "true" : "false";
-    case Value::Kind::label: return "\"" + v.text + "\"";
-    case Value::Kind::point: return "(" + number(v.number) + ", " + number(v.y) + ")";
-    case Value::Kind::word: return v.text;
-    case Value::Kind::push_up: return "^" + v.text + (v.push_default ? " = " + value(*v.push_default) : "");
-    case Value::Kind::mission: return "mission." + v.text;
-  }
-  return "?";
-}
-
-std::string call(const Call& c) {
-  std::string out = c.name + "(";
-  for (std::size_t k = 0; k < c.arguments.size(); ++k) {
-    if (k > 0) out += ", ";
-    if (!c.arguments[k].name.empty()) out += c.arguments[k].name + ": ";
-    out += value(c.arguments[k].value);
-  }
-  return out + ")";
-}
-
-std::string condition(const Condition& c) {
-  switch (c.kind) {
-    case Condition::Kind::call: return call(c.call);
-    case Condition::Kind::negation: return "not " + condition(c.operands[0]);
-    case Condition::Kind::conjunction:
-    case Condition::Kind::disjunction: {
-      std::string out = "(";
-      for (std::size_t k = 0; k < c.operands.size(); ++k) {
-        if (k > 0) out += c.kind == Condition::Kind::conjunction ? " and " : " or ";
-        out += condition(c.operands[k]);
-      }
-      return out + ")";
-    }
-  }
-  return "?";
-}
-
 void expression(const Program& p, const Expression& e, const std::string& indent, std::string& out) {
   switch (e.kind) {
-    case Expression::Kind::call: out += indent + at(p, e.where) + " " + call(e.call) + "\n"; return;
+    case Expression::Kind::call: out += indent + at(p, e.where) + " " + call_text(e.call) + "\n"; return;
     case Expression::Kind::coop:
     case Expression::Kind::compete:
       out += indent + at(p, e.where) + (e.kind == Expression::Kind::coop ? " coop\n" : " compete\n");
       for (const auto& m : e.members)
-        out += indent + "  " + at(p, m.where) + " " + call(m.call) + (m.has_gain ? " gain " + value(m.gain) : "") + "\n";
+        out += indent + "  " + at(p, m.where) + " " + call_text(m.call) + (m.has_gain ? " gain " + value_text(m.gain) : "") + "\n";
       return;
     case Expression::Kind::fsa:
       out += indent + at(p, e.where) + " fsa\n";
@@ -72,7 +27,7 @@ void expression(const Program& p, const Expression& e, const std::string& indent
         if (s.behavior) expression(p, *s.behavior, indent + "    ", out);
       }
       for (const auto& t : e.transitions)
-        out += indent + "  " + at(p, t.where) + " " + t.from + " -> " + t.to + " when " + condition(t.condition) + "\n";
+        out += indent + "  " + at(p, t.where) + " " + t.from + " -> " + t.to + " when " + condition_text(t.condition) + "\n";
       return;
   }
 }
@@ -91,7 +46,7 @@ std::string dump_ast(const Program& p) {
     out += at(p, d.where) + (d.is_agent ? " agent " : " assemblage ") + d.name + "(";
     for (std::size_t k = 0; k < d.params.size(); ++k) {
       const auto& q = d.params[k];
-      out += (k > 0 ? ", " : "") + q.name + ": " + q.type_name + (q.has_default ? " = " + value(q.default_value) : "");
+      out += (k > 0 ? ", " : "") + q.name + ": " + q.type_name + (q.has_default ? " = " + value_text(q.default_value) : "");
     }
     out += ")\n";
     expression(p, d.body, "  ", out);
