@@ -36,6 +36,7 @@ add_subdirectory(cnl)
 add_subdirectory(cdl)
 add_subdirectory(robots)
 add_subdirectory(sim)
+add_subdirectory(mlab)
 
 include(CohortPackage)
 

@@ -61,3 +61,28 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 target_link_options(cdl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 cohort_set_warnings(cdl_fuzz)
+
+# mlab's CMDL parser and make_plan on any script, the overlay (the golden files'
+# world.ovl) served from memory, and describe_plan on every plan. Built from
+# cohort_mlab's CMDL sources, the ODL parser, sim::find_point's file and the runtime
+# files they use.
+get_target_property(cohort_mlab_sources cohort_mlab SOURCES)
+set(cmdl_sources ${cohort_mlab_sources})
+list(FILTER cmdl_sources INCLUDE REGEX "^src/(cmdl|plan|tools)/")
+list(TRANSFORM cmdl_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
+add_executable(cmdl_fuzz cmdl_fuzz.cpp ${cmdl_sources} ${odl_sources}
+  ${PROJECT_SOURCE_DIR}/sim/src/server/scenario.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/formation/shape.cpp ${PROJECT_SOURCE_DIR}/runtime/src/formation/stations.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
+target_include_directories(cmdl_fuzz PRIVATE
+  ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src
+  ${PROJECT_SOURCE_DIR}/sim/include ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/runtime/include)
+target_compile_definitions(cmdl_fuzz PRIVATE
+  COHORT_CMDL_FUZZ_OVERLAY="${PROJECT_SOURCE_DIR}/tests/mlab/testdata/cmdl/world.ovl")
+target_link_libraries(cmdl_fuzz PRIVATE Eigen3::Eigen)
+target_compile_options(cmdl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(cmdl_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(cmdl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(cmdl_fuzz)

@@ -24,6 +24,11 @@ set(COHORT_LCM_FILES
   # Simulator.
   lcmt_sim_control.lcm
   lcmt_sim_clock.lcm
+  lcmt_sim_robot.lcm
+  lcmt_sim_state.lcm
+  # The console.
+  lcmt_mission_progress.lcm
+  lcmt_run_info.lcm
 )
 
 cohort_lcm_generate(cohort_lcmtypes FILES ${COHORT_LCM_FILES})

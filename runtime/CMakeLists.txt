@@ -14,6 +14,7 @@ set(COHORT_RUNTIME_SCHEMA_SOURCES
   src/schemas/avoid_robot.cpp
   src/schemas/maintain_formation.cpp
   src/schemas/noise.cpp
+  src/schemas/avoid_past.cpp
 )
 set(COHORT_RUNTIME_AURA_SOURCES
   src/aura/cooperative.cpp
@@ -39,6 +40,7 @@ set(COHORT_RUNTIME_FSA_SOURCES
 set(COHORT_RUNTIME_PARAMS_SOURCES
   src/common/diagnostic.cpp
   src/common/read_file.cpp
+  src/common/parse_number.cpp
   src/params/parameter_store.cpp
   src/params/personality.cpp
 )

@@ -59,6 +59,7 @@ set(COHORT_SIM_SERVER_SOURCES
   src/server/in_process_team.cpp
   src/server/lcm_server.cpp
   src/server/reset.cpp
+  src/server/sim_state_message.cpp
 )
 
 target_sources(cohort_sim PRIVATE

@@ -239,6 +239,10 @@ constexpr std::array kKinds{
                    "a command value that names no mission command"},
     DiagnosticKind{"unknown_name", E, elab, "unknown name '*': not a parameter of *",
                    "a bare name that is no parameter of the enclosing definition"},
+    DiagnosticKind{"alias_never_reaches_value", E, elab,
+                   "parameter '*' of agent '*' aliases '*' in a chain of aliases that never reaches a value: give one of "
+                   "them a number",
+                   "agent parameters whose defaults name each other round in a circle (a: number = b, b: number = a)"},
     DiagnosticKind{"push_up_nowhere", E, elab, "'^*' has nowhere to go: no enclosing definition takes '*'",
                    "^ whose parameter reaches no definition"},
     DiagnosticKind{"mission_goal_type", E, elab, "'*' takes * but mission.goal is a point",
@@ -321,13 +325,7 @@ std::span<const DiagnosticKind> diagnostic_kinds() { return kKinds; }
 bool matches(const DiagnosticKind& kind, std::string_view message) { return runtime::matches_pattern(kind.pattern, message); }
 
 const DiagnosticKind* kind_of(const runtime::Diagnostic& diagnostic) {
-  const DiagnosticKind* found = nullptr;
-  for (const auto& k : kKinds) {
-    if (k.severity != diagnostic.severity || !matches(k, diagnostic.message)) continue;
-    if (found != nullptr) return nullptr;
-    found = &k;
-  }
-  return found;
+  return runtime::unique_kind_of<DiagnosticKind>(kKinds, diagnostic);
 }
 
 }  // namespace cohort::cdl

@@ -64,6 +64,12 @@ struct Key {
   Where where;
 };
 
+// A second name for a key (an agent parameter whose default names another).
+struct Alias {
+  std::string key;
+  Where where;
+};
+
 // What a part's `@turn_steer` input holds until finish() makes the turn arbiter.
 const char* const kTurnSteerPending = "<turn_steer>";
 
@@ -235,6 +241,7 @@ class Elaborator {
     nodes_.clear();
     shared_.clear();
     keys_.clear();
+    aliases_.clear();
     open_memo_.clear();
     counter_ = 0;
     missing_keys_.clear();
@@ -247,10 +254,15 @@ class Elaborator {
     // robot's parameter keys (numbers) or constants (other types, from their defaults).
     Scope scope;
     scope.definition = agent;
+    std::vector<const ParamDecl*> aliases;
     for (const auto& param : agent->params) {
       if (!param.has_default) {
         error(param.where, "parameter '" + param.name + "' of agent '" + agent->name +
                                "' has no default: an agent's parameters are its robot's settings");
+        continue;
+      }
+      if (param.default_value.kind == Value::Kind::word) {
+        aliases.push_back(&param);
         continue;
       }
       scope.params[param.name] = agent_value(param.name, param.type, param.default_value, param.where);
@@ -263,6 +275,7 @@ class Elaborator {
       }
       scope.params[name] = agent_value(name, open.type, open.default_value, open.where);
     }
+    agent_aliases(*agent, aliases, scope);
     if (d_.error_count() > errors_before) return false;
 
     Compiled body = expression(agent->body, scope, Src{"1", Type::number}, true);
@@ -274,13 +287,16 @@ class Elaborator {
       for (auto& n : nodes_)
         if (n.name == state_node_) n.is_public = true;
     // A robot's parameter key and a node of the network share CNL's one namespace.
-    for (const auto& [key, k] : keys_)
+    auto clash = [&](const std::string& key, const Where& where) {
       for (const auto& n : nodes_)
         if (n.name == key) {
-          error(k.where, "parameter '" + key + "' has the name of a node cdlc makes in the network ('command', 'state', "
-                         "s_..., nN_...): call it something else");
+          error(where, "parameter '" + key + "' has the name of a node cdlc makes in the network ('command', 'state', "
+                       "s_..., nN_...): call it something else");
           break;
         }
+    };
+    for (const auto& [key, k] : keys_) clash(key, k.where);
+    for (const auto& [alias, other] : aliases_) clash(alias, other.where);
     if (d_.error_count() > errors_before) return false;
 
     out.agent = agent->name;
@@ -302,6 +318,39 @@ class Elaborator {
     }
     Scope empty;
     return literal(v, type, empty, name, nullptr);
+  }
+
+  // Agent parameters whose default names another of its parameters: `name: number =
+  // other` makes `name` a second key for `other`'s value (CNL's alias; the original's
+  // robots answered to two names for some settings). A parameter of another type takes
+  // the other's value. An alias of an alias is an alias of the key at the end of the
+  // chain, so they may come in any order; a chain that comes back on itself has no key.
+  void agent_aliases(const Definition& agent, const std::vector<const ParamDecl*>& aliases, Scope& scope) {
+    std::vector<const ParamDecl*> pending = aliases;
+    while (!pending.empty()) {
+      std::vector<const ParamDecl*> waiting;
+      for (const ParamDecl* param : pending) {
+        const bool target_pending = std::any_of(pending.begin(), pending.end(), [&](const ParamDecl* other) {
+          return other->name == param->default_value.text;
+        });
+        if (target_pending) {
+          waiting.push_back(param);
+          continue;
+        }
+        const Src target = literal(param->default_value, param->type, scope, param->name, nullptr);
+        scope.params[param->name] = target;
+        if (target.type == Type::number && keys_.count(target.cnl) != 0)
+          aliases_.emplace(param->name, Alias{target.cnl, param->where});
+      }
+      if (waiting.size() == pending.size()) {
+        for (const ParamDecl* param : waiting)
+          error(param->default_value.where, "parameter '" + param->name + "' of agent '" + agent.name + "' aliases '" +
+                                                param->default_value.text +
+                                                "' in a chain of aliases that never reaches a value: give one of them a number");
+        return;
+      }
+      pending = std::move(waiting);
+    }
   }
 
   std::string fresh(const std::string& what) { return "n" + std::to_string(++counter_) + "_" + what; }
@@ -1084,6 +1133,7 @@ class Elaborator {
     for (const auto& f : arch_->cnl_files) out += "use \"" + f + "\";\n";
     out += "\nnetwork " + r.network + ";\n\n";
     for (const auto& [key, k] : keys_) out += "param number " + key + " = " + number_text(k.value) + ";\n";
+    for (const auto& [alias, a] : aliases_) out += "param number " + alias + " = " + a.key + ";\n";
     out += "\n";
     for (const auto& n : nodes_) {
       out += std::string(n.is_public ? "public " : "") + "node " + n.name + " is " + n.procedure;
@@ -1111,6 +1161,7 @@ class Elaborator {
   std::vector<NodeText> nodes_;
   std::map<std::string, std::string> shared_;
   std::map<std::string, Key> keys_;
+  std::map<std::string, Alias> aliases_;
   std::map<const Definition*, std::map<std::string, OpenParam>> open_memo_;
   std::vector<const Definition*> open_stack_;
   std::vector<const Definition*> stack_;

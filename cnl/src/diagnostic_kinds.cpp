@@ -197,13 +197,7 @@ std::span<const DiagnosticKind> diagnostic_kinds() { return kKinds; }
 bool matches(const DiagnosticKind& kind, std::string_view message) { return runtime::matches_pattern(kind.pattern, message); }
 
 const DiagnosticKind* kind_of(const runtime::Diagnostic& diagnostic) {
-  const DiagnosticKind* found = nullptr;
-  for (const auto& k : kKinds) {
-    if (k.severity != diagnostic.severity || !matches(k, diagnostic.message)) continue;
-    if (found != nullptr) return nullptr;
-    found = &k;
-  }
-  return found;
+  return runtime::unique_kind_of<DiagnosticKind>(kKinds, diagnostic);
 }
 
 }  // namespace cohort::cnl

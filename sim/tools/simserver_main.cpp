@@ -8,6 +8,7 @@
 // I/O errors.
 
 #include "cohort/runtime/diagnostic.hpp"
+#include "cohort/runtime/parse_number.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/render/render.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
@@ -67,14 +68,6 @@ int usage(const std::string& why) {
   return 2;
 }
 
-bool to_double(std::string_view s, double* out) {
-  if (s.empty()) return false;
-  const std::string t(s);
-  char* end = nullptr;
-  *out = std::strtod(t.c_str(), &end);
-  return *end == '\0' && std::isfinite(*out);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,7 +81,7 @@ int main(int argc, char** argv) {
     auto next = [&]() -> std::string_view { return i + 1 < argc ? std::string_view(argv[++i]) : std::string_view(); };
     auto number = [&](double* out) {
       const auto v = next();
-      if (!to_double(v, out)) {
+      if (!cohort::runtime::parse_finite_number(v, out)) {
         usage(std::string(a) + " needs a number, got '" + std::string(v) + "'");
         std::exit(2);
       }
@@ -117,7 +110,7 @@ int main(int argc, char** argv) {
       const std::string v(next());
       const auto comma = v.find(',');
       double dx = 0, dy = 0;
-      if (comma == std::string::npos || !to_double(v.substr(0, comma), &dx) || !to_double(v.substr(comma + 1), &dy))
+      if (comma == std::string::npos || !cohort::runtime::parse_finite_number(v.substr(0, comma), &dx) || !cohort::runtime::parse_finite_number(v.substr(comma + 1), &dy))
         return usage("--start-offset needs DX,DY");
       options.start_offset_m = Vec2(dx, dy);
     } else if (a == "--formation") {
@@ -274,10 +267,12 @@ int main(int argc, char** argv) {
   std::printf("simserver: trajectory hash %016llx\n", static_cast<unsigned long long>(m.trajectory_hash));
   if (lcm_server) {
     const auto& s = lcm_server->stats();
-    std::printf("simserver: lcm: %llu perceptions, %llu commands, %llu late, %llu malformed, %llu missed\n",
+    std::printf("simserver: lcm: %llu perceptions, %llu commands, %llu late, %llu malformed, %llu missed, "
+                "%llu mission steps (%llu for unknown robots)\n",
                 static_cast<unsigned long long>(s.perceptions_sent), static_cast<unsigned long long>(s.commands),
                 static_cast<unsigned long long>(s.late_commands), static_cast<unsigned long long>(s.malformed),
-                static_cast<unsigned long long>(s.missed_commands));
+                static_cast<unsigned long long>(s.missed_commands), static_cast<unsigned long long>(s.missions),
+                static_cast<unsigned long long>(s.unknown_missions));
     if (!s.latencies_us.empty()) {
       std::vector<float> l = s.latencies_us;
       auto at = [&](double q) {

@@ -13,7 +13,7 @@ add_test(NAME cdlc_tool::exit_statuses_outputs_and_a_dot_graph_graphviz_renders
   COMMAND ${CMAKE_COMMAND}
     -D CDLC=$<TARGET_FILE:cdlc>
     -D DOT=${COHORT_DOT_EXECUTABLE}
-    -D SCOUTS=${PROJECT_SOURCE_DIR}/examples/scouts/scouts.cdl
+    -D SCOUTS=${PROJECT_SOURCE_DIR}/robots/scouts.cdl
     -D BAD=${CMAKE_CURRENT_SOURCE_DIR}/tool/bad_team.cdl
     -D OUT=${CMAKE_CURRENT_BINARY_DIR}/tool
     -P ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_cdlc.cmake)

@@ -19,3 +19,7 @@ target_compile_definitions(example_two_robots_tests PRIVATE
 cohort_add_test(example_forager_tests SOURCES forager_test.cpp LIBS forager_controller cohort::sim)
 target_compile_definitions(example_forager_tests PRIVATE
   COHORT_EXAMPLES_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")
+# The scouts robot's parameter keys: in process, and the built executable started with them.
+cohort_add_test(example_scouts_keys_tests SOURCES scouts_keys_test.cpp LIBS scouts_controller cohort::lcmtypes)
+target_compile_definitions(example_scouts_keys_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
+add_dependencies(example_scouts_keys_tests scouts)

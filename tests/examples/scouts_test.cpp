@@ -1,16 +1,25 @@
-// The formation scouts (examples/scouts/scouts.cdl, compiled CDL -> CNL -> C++ in
+// The formation scouts (robots/scouts.cdl, compiled CDL -> CNL -> C++ in
 // the build) following a console's mission steps in the simulator: MOVETO in wedge,
-// OCCUPY, STOP, MOVETO in line at a set SPEED, TELOP.
+// OCCUPY, STOP, MOVETO in line at a set SPEED, TELOP; a lone scout's speed in open
+// space under a step's SPEED; a scout hosted on LCM reporting its state and step.
 
+#include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/diagnostic.hpp"
+#include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/robot_host.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
 #include "scouts.hpp"
 
-#include <catch2/catch.hpp>
+#include "cohort/lcmt_robot_status.hpp"
 
+#include <catch2/catch.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace {
@@ -155,4 +164,126 @@ TEST_CASE("the scouts follow MOVETO, OCCUPY, STOP, MOVETO at a set speed in line
   t.run_for(10);
   CHECK(t.centre().x() - before.x() > 10);
   CHECK(std::abs(t.centre().y() - before.y()) < 10);
+}
+
+namespace {
+
+// One scout in open space (no obstacles, no teammates), sent 800 m east by a MOVETO
+// whose SPEED is `step_speed_mps` (0: none). With `unit_sum` its navigation gains are
+// the corpus's slow robots' (move-to-goal 1, noise 0), so the vector sum has length 1
+// and the robot's speed is the drive's speed itself. Returns the mean speed over 20 s,
+// after 5 s to get going.
+double open_space_speed_mps(double step_speed_mps, bool unit_sum) {
+  cohort::sim::odl::Overlay overlay;
+  overlay.file = "open.ovl";
+  overlay.mission_area = Vec2(1000, 1000);
+  cohort::sim::odl::Measure a;
+  a.kind = cohort::sim::odl::MeasureKind::pp;
+  a.name = "West";
+  a.points = {Vec2(100, 500)};
+  cohort::sim::odl::Measure b = a;
+  b.name = "East";
+  b.points = {Vec2(900, 500)};
+  overlay.measures = {a, b};
+  cohort::sim::ScenarioOptions options;
+  options.robots = 1;
+  options.start = "PP-West";
+  options.goal = "PP-East";
+  options.seed = 5;
+  std::string error;
+  const auto config = cohort::sim::make_scenario(overlay, options, &error);
+  INFO(error);
+  REQUIRE(config);
+  auto simulation = cohort::sim::Simulation::create(overlay, *config, &error);
+  INFO(error);
+  REQUIRE(simulation);
+  auto scout = Scout::create(options.seed, &error);
+  INFO(error);
+  REQUIRE(scout);
+  if (unit_sum) {
+    REQUIRE(scout->parameters().set("navigation_move_to_goal_gain", 1.0, &error));
+    REQUIRE(scout->parameters().set("navigation_noise_gain", 0.0, &error));
+  }
+  std::vector<std::unique_ptr<cohort::runtime::Controller>> controllers;
+  controllers.push_back(std::move(scout));
+  cohort::sim::InProcessTeam team(*simulation, std::move(controllers));
+  MissionStep m;
+  m.step_index = 1;
+  m.command = MissionCommand::moveto;
+  m.has_goal = true;
+  m.goal_m = Vec2(900, 500);
+  m.formation = FormationShape::none;
+  m.speed_mps = step_speed_mps;
+  m.unit_members.push_back(simulation->robot_ids()[0]);
+  simulation->set_mission(simulation->robot_ids()[0], m);
+  auto x = [&] { return simulation->state().robots[0].pose.position_m.x(); };
+  while (simulation->metrics().time_s < 5.0) team.tick();
+  const double x0 = x(), t0 = simulation->metrics().time_s;
+  while (simulation->metrics().time_s < t0 + 20.0) team.tick();
+  const double speed = (x() - x0) / (simulation->metrics().time_s - t0);
+  std::printf("scout in open space, step SPEED %.1f m/s, %s: %.3f m/s\n", step_speed_mps,
+              unit_sum ? "unit sum" : "Balch's gains", speed);
+  return speed;
+}
+
+}  // namespace
+
+TEST_CASE("a scout drives at the step's SPEED in place of base_velocity, up to max_velocity") {
+  // base_velocity 5 m/s without a SPEED; the step's 2 m/s with one; 10 m/s is clipped
+  // to max_velocity, 7 m/s.
+  CHECK(open_space_speed_mps(0.0, true) == Approx(5.0).epsilon(0.01));
+  CHECK(open_space_speed_mps(2.0, true) == Approx(2.0).epsilon(0.01));
+  CHECK(open_space_speed_mps(10.0, true) == Approx(7.0).epsilon(0.01));
+  // With Balch's gains the sum is move-to-goal's 0.8 plus a little noise: SPEED is the
+  // speed for a unit-length sum, so about 0.8 * 2 m/s.
+  CHECK(open_space_speed_mps(2.0, false) == Approx(1.6).margin(0.15));
+}
+
+TEST_CASE("a scout hosted on LCM reports its position, its mission step and its FSA state in its status") {
+  ::lcm::LCM bus{"memq://"};
+  std::string error;
+  auto scout = Scout::create(2, &error);
+  REQUIRE(scout);
+  cohort::runtime::lcm::RobotHostConfig config;
+  config.id = 2;
+  config.shared_lcm = &bus;
+  config.status_period_s = 0;  // sent by hand below
+  auto host = cohort::runtime::lcm::RobotHost::create(*scout, config, &error);
+  INFO(error);
+  REQUIRE(host);
+  struct Watch {
+    std::vector<cohort::lcmt_robot_status> statuses;
+    void on(const ::lcm::ReceiveBuffer*, const std::string&, const cohort::lcmt_robot_status* m) { statuses.push_back(*m); }
+  } watch;
+  bus.subscribe(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::status), &Watch::on, &watch);
+
+  cohort::runtime::Perception p;
+  p.robot_id = 2;
+  p.pose.position_m = Vec2(40, 60);
+  p.mission.step_index = 3;
+  p.mission.step_label = "2b";
+  p.mission.command = MissionCommand::moveto;
+  p.mission.has_goal = true;
+  p.mission.goal_m = Vec2(400, 60);
+  p.mission.unit_members.push_back(2);
+  // Two steps: the first sees the MOVETO, after which the fsa is in Move.
+  cohort::lcmt_perception message;
+  for (const double t : {12.4, 12.5}) {
+    p.time_s = t;
+    cohort::runtime::lcm::to_message(p, message);
+    bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::perception), &message);
+    host->spin_once(0);
+  }
+  host->publish_status();
+  while (bus.handleTimeout(0) > 0) {
+  }
+  REQUIRE(watch.statuses.size() == 1);
+  const auto& s = watch.statuses[0];
+  CHECK(s.fsa_state_name == "Move");
+  CHECK(s.fsa_state == 1);
+  CHECK(s.mission_step_index == 3);
+  CHECK(s.mission_step_label == "2b");
+  CHECK(s.pose.position_m.x == 40.0);
+  CHECK(s.pose.position_m.y == 60.0);
+  CHECK(s.perception_time_s == 12.5);
 }

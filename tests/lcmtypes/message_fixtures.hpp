@@ -206,6 +206,11 @@ inline lcmt_robot_status make<lcmt_robot_status>() {
   lcmt_robot_status m{};
   m.utime = 1'700'000'060'000'003LL;
   m.robot_id = 8;
+  m.pose = make<lcmt_pose2>();
+  m.speed_mps = 1.875;
+  m.perception_time_s = 93.4;
+  m.mission_step_index = 5;
+  m.mission_step_label = "2a";
   m.fsa_state = 2;
   m.fsa_state_name = "Advance";
   m.active_behaviors = {"move_to_goal", "avoid_static_obstacle", "maintain_formation"};
@@ -387,6 +392,11 @@ inline void check_same(const lcmt_command& a, const lcmt_command& b) {
 inline void check_same(const lcmt_robot_status& a, const lcmt_robot_status& b) {
   CHECK(a.utime == b.utime);
   CHECK(a.robot_id == b.robot_id);
+  check_same(a.pose, b.pose);
+  CHECK(a.speed_mps == b.speed_mps);
+  CHECK(a.perception_time_s == b.perception_time_s);
+  CHECK(a.mission_step_index == b.mission_step_index);
+  CHECK(a.mission_step_label == b.mission_step_label);
   CHECK(a.fsa_state == b.fsa_state);
   CHECK(a.fsa_state_name == b.fsa_state_name);
   CHECK(a.num_active_behaviors == b.num_active_behaviors);

@@ -7,6 +7,7 @@
 #include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
 #include "cohort/lcmt_robot_death.hpp"
+#include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmt_sim_control.hpp"
 
 #include <catch2/catch.hpp>
@@ -24,9 +25,11 @@ struct Peer {
   std::vector<lcmt_command> commands;
   std::vector<lcmt_robot_birth> births;
   std::vector<lcmt_robot_death> deaths;
+  std::vector<lcmt_robot_status> statuses;
   void on_command(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_command* m) { commands.push_back(*m); }
   void on_birth(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_robot_birth* m) { births.push_back(*m); }
   void on_death(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_robot_death* m) { deaths.push_back(*m); }
+  void on_status(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_robot_status* m) { statuses.push_back(*m); }
 };
 
 Perception perception_at(double t) {
@@ -55,7 +58,8 @@ struct Fixture {
   std::unique_ptr<FormationRobot> robot;
   std::unique_ptr<FormationRobot> twin;  // stepped directly, for comparison
   std::unique_ptr<rl::RobotHost> host;
-  Fixture() {
+  // `status_period_s` 0: the tests ask for each status (no timing in tests).
+  explicit Fixture(double status_period_s = 0.0) {
     std::string error;
     FormationRobotConfig config;
     config.noise.seed = 77;
@@ -64,11 +68,17 @@ struct Fixture {
     rl::RobotHostConfig host_config;
     host_config.id = 3;
     host_config.shared_lcm = &bus;
+    host_config.status_period_s = status_period_s;
     host = rl::RobotHost::create(*robot, host_config, &error);
     REQUIRE(host);
     bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::command), &Peer::on_command, &peer);
     bus.subscribe(std::string(lcmtypes::kBirthChannel), &Peer::on_birth, &peer);
     bus.subscribe(std::string(lcmtypes::kDeathChannel), &Peer::on_death, &peer);
+    bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::status), &Peer::on_status, &peer);
+  }
+  void deliver() {
+    while (bus.handleTimeout(0) > 0) {
+    }
   }
   void send(const Perception& p) {
     lcmt_perception m;
@@ -207,4 +217,77 @@ TEST_CASE("perception, mission step and command convert to their messages and ba
   cm.mode = 42;  // from a newer peer
   rl::from_message(cm, cb);
   CHECK(cb.mode == CommandMode::velocity);
+}
+
+TEST_CASE("robot host reports where the robot was and which step it carried out in its status") {
+  Fixture f;
+  // Before any step: nothing stepped on yet.
+  f.host->publish_status();
+  f.deliver();
+  REQUIRE(f.peer.statuses.size() == 1);
+  CHECK(f.peer.statuses[0].robot_id == 3);
+  CHECK(f.peer.statuses[0].loop.cycles == 0);
+  CHECK(f.peer.statuses[0].mission_step_index == -1);
+  CHECK(f.peer.statuses[0].mission_step_label.empty());
+  CHECK(f.peer.statuses[0].fsa_state == -1);
+
+  Perception p = perception_at(4.25);
+  p.pose.position_m = Vec2(112.5, -7.25);
+  p.pose.heading_rad = 0.625;
+  p.speed_mps = 1.75;
+  p.mission.step_index = 4;
+  p.mission.step_label = "2a";
+  f.send(p);
+  f.host->spin_once(0);
+  f.deliver();
+  f.host->publish_status();
+  f.deliver();
+  REQUIRE(f.peer.statuses.size() == 2);
+  const lcmt_robot_status& s = f.peer.statuses[1];
+  CHECK(s.robot_id == 3);
+  CHECK(s.pose.position_m.x == 112.5);
+  CHECK(s.pose.position_m.y == -7.25);
+  CHECK(s.pose.heading_rad == 0.625);
+  CHECK(s.speed_mps == 1.75);
+  CHECK(s.perception_time_s == 4.25);  // exactly the perception's time
+  CHECK(s.mission_step_index == 4);
+  CHECK(s.mission_step_label == "2a");
+  // The formation robot has no FSA: its commands carry -1, and so does its status.
+  REQUIRE(f.peer.commands.size() == 1);
+  CHECK(s.fsa_state == f.peer.commands[0].fsa_state);
+  CHECK(s.fsa_state == -1);
+  CHECK(s.fsa_state_name.empty());
+  CHECK(s.num_active_behaviors == 0);
+  CHECK(s.loop.cycles == 1);
+  CHECK(s.loop.rate_hz == 10.0);
+  CHECK(f.host->stats().statuses == 2);
+}
+
+TEST_CASE("robot host publishes its status on its own while it spins, and not at all with a period of 0") {
+  Fixture periodic(1e-6);
+  // The first status is due at once; later ones every microsecond of wall time. Spin
+  // until two have gone out (a bound, not a timing claim).
+  for (int i = 0; i < 100000 && periodic.host->stats().statuses < 2; ++i) periodic.host->spin_once(0);
+  periodic.deliver();
+  CHECK(periodic.host->stats().statuses >= 2);
+  CHECK(periodic.peer.statuses.size() == periodic.host->stats().statuses);
+
+  Fixture silent(0.0);
+  for (int i = 0; i < 1000; ++i) silent.host->spin_once(0);
+  silent.deliver();
+  CHECK(silent.host->stats().statuses == 0);
+  CHECK(silent.peer.statuses.empty());
+}
+
+TEST_CASE("robot host refuses a negative status period") {
+  ::lcm::LCM bus{"memq://"};
+  std::string error;
+  auto robot = FormationRobot::create(FormationRobotConfig{}, &error);
+  REQUIRE(robot);
+  rl::RobotHostConfig config;
+  config.id = 1;
+  config.shared_lcm = &bus;
+  config.status_period_s = -0.5;
+  CHECK_FALSE(rl::RobotHost::create(*robot, config, &error));
+  CHECK(error == "robot.status_period_s = -0.500000: must be >= 0 (0: no status)");
 }

@@ -8,6 +8,7 @@
 #include "cohort/sim/server/scenario.hpp"
 
 #include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
 #include "cohort/lcmt_sim_clock.hpp"
@@ -46,8 +47,10 @@ struct StandIn {
   std::vector<bool> silent;
   int answered = 0;
   double last_time_s = -1.0;  // of the latest perception, any robot
+  std::vector<lcmt_mission_step> missions;  // by robot id: the step its latest perception carried
   void on_perception(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_perception* p) {
     last_time_s = p->time_s;
+    missions[static_cast<std::size_t>(p->robot_id)] = p->mission;
     if (silent[static_cast<std::size_t>(p->robot_id)]) return;
     lcmt_command c{};
     c.robot_id = p->robot_id;
@@ -86,6 +89,7 @@ struct Fixture {
     REQUIRE(server);
     robots.bus = &bus;
     robots.silent.assign(static_cast<std::size_t>(n), false);
+    robots.missions.resize(static_cast<std::size_t>(n));
     for (int id = 0; id < n; ++id)
       bus.subscribe(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::perception), &StandIn::on_perception, &robots);
     for (int id = 0; id < n; ++id) {
@@ -248,4 +252,73 @@ TEST_CASE("a robot lost before a reset stays out of the run after it") {
   REQUIRE(f.server->tick());  // not waited for
   CHECK(f.sim->metrics().robots_alive == 2);
   CHECK(f.server->stats().missed_commands == 2);
+}
+
+TEST_CASE("a mission step from the console reaches its robot in the next perception, and only that robot") {
+  Fixture f;
+  REQUIRE(f.server->tick());
+  const std::int32_t first_index = f.robots.missions[1].step_index;
+
+  runtime::MissionStep step;
+  step.step_index = first_index + 7;
+  step.step_label = "2a";
+  step.command = runtime::MissionCommand::occupy;
+  step.has_goal = true;
+  step.goal_m = Vec2(300.5, 120.25);
+  step.formation = runtime::FormationShape::line;
+  step.speed_mps = 2.5;
+  step.timeout_s = 30;
+  for (std::int32_t id : {0, 1, 2}) step.unit_members.push_back(id);
+  lcmt_mission_step message;
+  runtime::lcm::to_message(step, message);
+  message.unit_name = "scouts";
+  f.bus.publish(lcmtypes::robot_channel(1, lcmtypes::RobotChannel::mission), &message);
+  f.server->spin(0);
+  CHECK(f.server->stats().missions == 1);
+
+  // The perceptions of the tick that follows: robot 1's carries the step exactly.
+  REQUIRE(f.server->tick());
+  const lcmt_mission_step& got = f.robots.missions[1];
+  CHECK(got.step_index == step.step_index);
+  CHECK(got.step_label == "2a");
+  CHECK(got.command == lcmt_mission_step::COMMAND_OCCUPY);
+  CHECK(got.has_goal);
+  CHECK(got.goal_m.x == 300.5);
+  CHECK(got.goal_m.y == 120.25);
+  CHECK(got.formation == lcmt_mission_step::FORMATION_LINE);
+  CHECK(got.speed_mps == 2.5);
+  CHECK(got.timeout_s == 30.0);
+  CHECK(got.unit_members == std::vector<std::int32_t>{0, 1, 2});
+  // The others keep theirs.
+  CHECK(f.robots.missions[0].step_index == first_index);
+  CHECK(f.robots.missions[2].step_index == first_index);
+  CHECK(f.server->stats().malformed == 0);
+}
+
+TEST_CASE("a mission step for a robot the world lacks, or one that does not decode, is counted and dropped") {
+  Fixture f;
+  REQUIRE(f.server->tick());
+  const std::int32_t first_index = f.robots.missions[2].step_index;
+  lcmt_mission_step message;
+  runtime::MissionStep step;
+  step.step_index = first_index + 1;
+  step.command = runtime::MissionCommand::stop;
+  runtime::lcm::to_message(step, message);
+  f.bus.publish(lcmtypes::robot_channel(9, lcmtypes::RobotChannel::mission), &message);
+  f.bus.publish(lcmtypes::robot_channel(123456, lcmtypes::RobotChannel::mission), &message);
+  const std::vector<std::uint8_t> junk{1, 2, 3, 4, 5};
+  f.bus.publish(lcmtypes::robot_channel(2, lcmtypes::RobotChannel::mission), junk.data(),
+                static_cast<unsigned>(junk.size()));
+  // A step cut short.
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  f.bus.publish(lcmtypes::robot_channel(2, lcmtypes::RobotChannel::mission), bytes.data(),
+                static_cast<unsigned>(bytes.size() - 3));
+  f.server->spin(0);
+  CHECK(f.server->stats().unknown_missions == 2);
+  CHECK(f.server->stats().malformed == 2);
+  CHECK(f.server->stats().missions == 0);
+  REQUIRE(f.server->tick());
+  CHECK(f.robots.missions[2].step_index == first_index);
+  CHECK(f.server->stats().missed_commands == 0);
 }

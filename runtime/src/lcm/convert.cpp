@@ -22,6 +22,13 @@ E enum_from(std::int8_t value, E last) {
 
 }  // namespace
 
+void to_message(const Pose2& pose, lcmt_pose2& out) {
+  put(pose.position_m, out.position_m);
+  out.heading_rad = pose.heading_rad;
+}
+
+Pose2 from_message(const lcmt_pose2& m) { return {get(m.position_m), m.heading_rad}; }
+
 void to_message(const MissionStep& s, lcmt_mission_step& out) {
   out.num_unit_members = static_cast<std::int32_t>(s.unit_members.size());
   out.unit_members.assign(s.unit_members.begin(), s.unit_members.end());
@@ -59,8 +66,7 @@ void from_message(const lcmt_mission_step& m, MissionStep& out) {
 void to_message(const Perception& p, lcmt_perception& out) {
   out.time_s = p.time_s;
   out.robot_id = p.robot_id;
-  put(p.pose.position_m, out.pose.position_m);
-  out.pose.heading_rad = p.pose.heading_rad;
+  to_message(p.pose, out.pose);
   out.speed_mps = p.speed_mps;
   out.steer_rad = p.steer_rad;
   out.num_obstacles = static_cast<std::int32_t>(p.obstacles.size());
@@ -101,8 +107,7 @@ void to_message(const Perception& p, lcmt_perception& out) {
 void from_message(const lcmt_perception& m, Perception& out) {
   out.time_s = m.time_s;
   out.robot_id = m.robot_id;
-  out.pose.position_m = get(m.pose.position_m);
-  out.pose.heading_rad = m.pose.heading_rad;
+  out.pose = from_message(m.pose);
   out.speed_mps = m.speed_mps;
   out.steer_rad = m.steer_rad;
   out.obstacles.clear();

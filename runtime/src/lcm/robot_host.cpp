@@ -12,6 +12,7 @@
 #include "cohort/lcmt_robot_birth.hpp"
 #include "cohort/lcmt_robot_death.hpp"
 #include "cohort/lcmt_robot_heartbeat.hpp"
+#include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmt_sim_control.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -19,6 +20,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string_view>
 
 namespace cohort::runtime::lcm {
 namespace {
@@ -51,18 +53,31 @@ struct RobotHost::Impl {
   exec::ExternalTickClock tick_clock;
   exec::SteadyClock steady_clock;
   exec::Executive executive;
-  std::string perception_channel, command_channel, heartbeat_channel;
+  std::string perception_channel, command_channel, heartbeat_channel, status_channel;
   lcmt_perception perception_message;  // decoded into, storage reused
   lcmt_command command_message;
+  lcmt_robot_status status_message;    // filled in place, storage reused
   std::vector<std::uint8_t> encode_buffer;
   Perception perception;
   Command command;
+  // What the status reports: the perception last stepped on and the command that
+  // answered it (copied at each step; no allocation).
+  struct Stepped {
+    Pose2 pose;
+    double speed_mps = 0.0;
+    double time_s = 0.0;
+    std::int32_t step_index = -1;
+    Label step_label;
+    std::int32_t fsa_state = -1;
+    Label fsa_state_name;
+  } stepped;
   bool have_perception = false;
   bool fresh_perception = false;
   bool quit = false;
   RobotHostStats stats;
   std::int64_t heartbeat_sequence = 0;
   std::chrono::steady_clock::time_point next_heartbeat = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point next_status = std::chrono::steady_clock::now();
 
   void on_perception(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
     if (perception_message.decode(buffer->data, 0, buffer->data_size) < 0) {
@@ -106,6 +121,13 @@ struct RobotHost::Impl {
   void control_step() {
     if (!have_perception) return;
     controller.step(perception, command);
+    stepped.pose = perception.pose;
+    stepped.speed_mps = perception.speed_mps;
+    stepped.time_s = perception.time_s;
+    stepped.step_index = perception.mission.step_index;
+    stepped.step_label = perception.mission.step_label;
+    stepped.fsa_state = command.fsa_state;
+    stepped.fsa_state_name = command.fsa_state_name;
     to_message(command, config.id, perception.time_s, command_message);
     const int size = command_message.getEncodedSize();
     encode_buffer.resize(static_cast<std::size_t>(size));
@@ -113,6 +135,49 @@ struct RobotHost::Impl {
       lcm.publish(command_channel, encode_buffer.data(), static_cast<unsigned>(size));
       ++stats.commands;
     }
+  }
+
+  void fill_loop_stats(lcmt_loop_stats& loop) const {
+    const exec::Stats s = executive.stats();
+    loop.rate_hz = config.rate_hz;
+    loop.cycles = static_cast<std::int64_t>(s.cycles);
+    loop.overruns = static_cast<std::int64_t>(s.overrun_cycles);
+    loop.slips = static_cast<std::int64_t>(s.slips);
+    loop.last_step_us = static_cast<std::int32_t>(s.last_step_us);
+    loop.max_step_us = static_cast<std::int32_t>(s.max_step_us);
+  }
+
+  void publish_status() {
+    lcmt_robot_status& m = status_message;
+    m.utime = wall_utime();
+    m.robot_id = config.id;
+    to_message(stepped.pose, m.pose);
+    m.speed_mps = stepped.speed_mps;
+    m.perception_time_s = stepped.time_s;
+    m.mission_step_index = stepped.step_index;
+    const std::string_view label = stepped.step_label.view();
+    m.mission_step_label.assign(label.data(), label.size());
+    m.fsa_state = stepped.fsa_state;
+    const std::string_view state = stepped.fsa_state_name.view();
+    m.fsa_state_name.assign(state.data(), state.size());
+    // The controller contract does not say which behaviors a state runs.
+    m.num_active_behaviors = 0;
+    m.active_behaviors.clear();
+    fill_loop_stats(m.loop);
+    const int size = m.getEncodedSize();
+    encode_buffer.resize(static_cast<std::size_t>(size));
+    if (m.encode(encode_buffer.data(), 0, size) == size) {
+      lcm.publish(status_channel, encode_buffer.data(), static_cast<unsigned>(size));
+      ++stats.statuses;
+    }
+  }
+
+  void status_if_due() {
+    if (config.status_period_s == 0.0) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_status) return;
+    next_status = now + std::chrono::microseconds(static_cast<std::int64_t>(config.status_period_s * 1e6));
+    publish_status();
   }
 
   void heartbeat_if_due() {
@@ -123,13 +188,7 @@ struct RobotHost::Impl {
     beat.utime = wall_utime();
     beat.robot_id = config.id;
     beat.sequence = heartbeat_sequence++;
-    const exec::Stats s = executive.stats();
-    beat.loop.rate_hz = config.rate_hz;
-    beat.loop.cycles = static_cast<std::int64_t>(s.cycles);
-    beat.loop.overruns = static_cast<std::int64_t>(s.overrun_cycles);
-    beat.loop.slips = static_cast<std::int64_t>(s.slips);
-    beat.loop.last_step_us = static_cast<std::int32_t>(s.last_step_us);
-    beat.loop.max_step_us = static_cast<std::int32_t>(s.max_step_us);
+    fill_loop_stats(beat.loop);
     lcm.publish(heartbeat_channel, &beat);
     ++stats.heartbeats;
   }
@@ -142,6 +201,7 @@ struct RobotHost::Impl {
     }
     if (!config.lockstep) executive.poll(steady_clock.now_ns());
     heartbeat_if_due();
+    status_if_due();
   }
 
   void after_message() {
@@ -166,6 +226,10 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
     if (error) *error = "robot.heartbeat_period_s = " + std::to_string(config.heartbeat_period_s) + ": must be > 0";
     return nullptr;
   }
+  if (!(config.status_period_s >= 0.0) || !std::isfinite(config.status_period_s)) {
+    if (error) *error = "robot.status_period_s = " + std::to_string(config.status_period_s) + ": must be >= 0 (0: no status)";
+    return nullptr;
+  }
   auto impl = std::make_unique<Impl>(controller, config);
   if (!impl->lcm.good()) {
     if (error) *error = "cannot open LCM at '" + config.lcm_url + "'";
@@ -184,6 +248,10 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
   p->perception_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::perception);
   p->command_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::command);
   p->heartbeat_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::heartbeat);
+  p->status_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::status);
+  // Room for any label (31 characters), so filling the status never allocates.
+  p->status_message.mission_step_label.reserve(Label::kMaxLength + 1);
+  p->status_message.fsa_state_name.reserve(Label::kMaxLength + 1);
   if (p->config.name.empty()) p->config.name = std::string(controller.name());
   p->lcm.subscribe(p->perception_channel, &Impl::on_perception, p);
   p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);
@@ -215,6 +283,7 @@ void RobotHost::announce_death(const std::string& reason) {
 }
 
 void RobotHost::spin_once(int timeout_ms) { impl_->spin(timeout_ms); }
+void RobotHost::publish_status() { impl_->publish_status(); }
 
 int RobotHost::run(const std::atomic<bool>& stop) {
   announce_birth();

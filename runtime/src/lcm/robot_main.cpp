@@ -1,4 +1,5 @@
 #include "cohort/runtime/lcm/robot_host.hpp"
+#include "cohort/runtime/parse_number.hpp"
 
 #include <csignal>
 #include <cstdio>
@@ -19,22 +20,6 @@ constexpr const char* kUsage =
     "usage: %s --id N [--lcm-url URL] [--rate HZ] [--realtime] [--seed N]\n"
     "          [--personality FILE] [--param key=value ...] [--name S] [--robot-type S]\n";
 
-bool parse_int(std::string_view text, long long* out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  const std::string s(text);
-  *out = std::strtoll(s.c_str(), &end, 10);
-  return end && *end == '\0';
-}
-
-bool parse_double(std::string_view text, double* out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  const std::string s(text);
-  *out = std::strtod(s.c_str(), &end);
-  return end && *end == '\0';
-}
-
 }  // namespace
 
 int robot_main(int argc, char** argv, ControllerFactory make) {
@@ -54,18 +39,18 @@ int robot_main(int argc, char** argv, ControllerFactory make) {
     long long n = 0;
     double x = 0;
     if (arg == "--id") {
-      if (!parse_int(value(), &n) || n < 0 || n > 2147483647) return usage("--id needs a robot id >= 0");
+      if (!parse_whole_number(value(), &n) || n < 0 || n > 2147483647) return usage("--id needs a robot id >= 0");
       config.id = static_cast<std::int32_t>(n);
       have_id = true;
     } else if (arg == "--lcm-url") {
       config.lcm_url = std::string(value());
     } else if (arg == "--rate") {
-      if (!parse_double(value(), &x) || !(x > 0)) return usage("--rate needs a rate in Hz > 0");
+      if (!parse_finite_number(value(), &x) || !(x > 0)) return usage("--rate needs a rate in Hz > 0");
       config.rate_hz = x;
     } else if (arg == "--realtime") {
       config.lockstep = false;
     } else if (arg == "--seed") {
-      if (!parse_int(value(), &n) || n < 0) return usage("--seed needs a whole number >= 0");
+      if (!parse_whole_number(value(), &n) || n < 0) return usage("--seed needs a whole number >= 0");
       seed = static_cast<std::uint64_t>(n);
     } else if (arg == "--personality") {
       personality_path = std::string(value());
@@ -76,7 +61,7 @@ int robot_main(int argc, char** argv, ControllerFactory make) {
     } else if (arg == "--param") {
       const std::string_view kv = value();
       const auto eq = kv.find('=');
-      if (eq == std::string_view::npos || !parse_double(kv.substr(eq + 1), &x))
+      if (eq == std::string_view::npos || !parse_finite_number(kv.substr(eq + 1), &x))
         return usage("--param needs key=value with a number, got '" + std::string(kv) + "'");
       params.emplace_back(std::string(kv.substr(0, eq)), x);
     } else if (arg == "--help" || arg == "-h") {

@@ -116,15 +116,37 @@ struct Number {
   const Token* token = nullptr;
 };
 
+// Where the text stands in its file and how many errors it may report: a whole
+// overlay starts at 1:1 with kMaxErrors; statements inside another file (CMDL) start
+// where they stand there, with the measures already open.
+struct Placement {
+  int line = 1;
+  int column = 1;
+  int max_errors = kMaxErrors;
+  bool embedded = false;
+};
+
 class Parser {
  public:
-  Parser(std::string_view text, std::string_view file, Overlay& out, runtime::Diagnostics& diags)
-      : tokens_(tokenize(text)), file_(file), out_(out), diags_(diags) {}
+  Parser(std::string_view text, std::string_view file, Overlay& out, runtime::Diagnostics& diags,
+         const Placement& at = {})
+      : tokens_(tokenize(text)), file_(file), out_(out), diags_(diags), max_errors_(at.max_errors) {
+    if (at.line != 1 || at.column != 1) {
+      for (Token& t : tokens_) {
+        if (t.line == 1) t.column += at.column - 1;
+        t.line += at.line - 1;
+      }
+    }
+    if (at.embedded) control_line_ = at.line;
+  }
 
   bool run() {
     while (peek().type != TokenType::end && !stopped_) statement();
     return errors_ == 0;
   }
+
+  int errors() const { return errors_; }
+  bool stopped() const { return stopped_; }
 
  private:
   // --- tokens ---------------------------------------------------------------------
@@ -155,7 +177,7 @@ class Parser {
   void report(runtime::Severity severity, int line, int column, std::string message) {
     if (stopped_) return;
     if (severity == runtime::Severity::error) {
-      if (errors_ == kMaxErrors) {
+      if (errors_ >= max_errors_) {
         diags_.note({file_, line, column}, "too many errors, stopping here");
         stopped_ = true;
         return;
@@ -524,6 +546,7 @@ class Parser {
   std::string_view file_;
   Overlay& out_;
   runtime::Diagnostics& diags_;
+  int max_errors_ = kMaxErrors;
   int errors_ = 0;
   bool stopped_ = false;
   int control_line_ = 0;  // Line of CONTROL MEASURES:, 0 before it.
@@ -539,6 +562,17 @@ bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, r
   out->file = std::string(file);
   Parser parser(text, out->file, *out, diags);
   return parser.run();
+}
+
+bool parse_measures(std::string_view text, const runtime::SourceLocation& start, int max_errors,
+                    std::vector<Measure>* out, runtime::Diagnostics& diags, bool* stopped) {
+  Overlay overlay;
+  overlay.file = std::string(start.file);
+  Parser parser(text, overlay.file, overlay, diags, {start.line, start.column, max_errors, true});
+  const bool ok = parser.run();
+  for (auto& m : overlay.measures) out->push_back(std::move(m));
+  if (stopped != nullptr) *stopped = parser.stopped();
+  return ok;
 }
 
 }  // namespace cohort::sim::odl

@@ -4,6 +4,7 @@
 #include "cohort/runtime/lcm/convert.hpp"
 
 #include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
 #include "cohort/lcmt_robot_death.hpp"
@@ -42,9 +43,11 @@ struct LcmServer::Impl {
   std::vector<std::int32_t> position_of_id;       // robot id -> position, -1 if none
   lcmt_perception perception_message;
   lcmt_command command_message;
+  lcmt_mission_step mission_message;  // decoded into, storage reused
   std::vector<std::uint8_t> buffer;
   runtime::Perception perception;
   runtime::Command command;
+  runtime::MissionStep mission;
   bool quit = false, paused = false, reset = false;
   std::uint64_t steps_allowed = 0;  // single steps while paused
   std::uint64_t tick_index = 0;
@@ -80,6 +83,23 @@ struct LcmServer::Impl {
       stats.latencies_us.push_back(
           static_cast<float>(std::chrono::duration<double, std::micro>(Clock::now() - sent).count()));
     }
+  }
+
+  // A mission step from the console for one robot: the robot's id is the channel's.
+  void on_mission(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+    const auto name = lcmtypes::parse_robot_channel(channel);
+    if (!name || mission_message.decode(rb->data, 0, rb->data_size) < 0) {
+      ++stats.malformed;
+      return;
+    }
+    const std::int32_t id = name->robot_id;
+    if (static_cast<std::size_t>(id) >= position_of_id.size() || position_of_id[static_cast<std::size_t>(id)] < 0) {
+      ++stats.unknown_missions;
+      return;
+    }
+    runtime::lcm::from_message(mission_message, mission);
+    sim->set_mission(id, mission);
+    ++stats.missions;
   }
 
   void on_birth(const ::lcm::ReceiveBuffer* rb, const std::string&) {
@@ -205,6 +225,8 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
                     p);
   p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::heartbeat)),
                     &Impl::on_heartbeat, p);
+  p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::mission)), &Impl::on_mission,
+                    p);
   p->bus->subscribe(std::string(lcmtypes::kBirthChannel), &Impl::on_birth, p);
   p->bus->subscribe(std::string(lcmtypes::kDeathChannel), &Impl::on_death, p);
   p->bus->subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);

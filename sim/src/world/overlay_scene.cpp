@@ -62,7 +62,8 @@ WorldObject make_object(const Measure& m, std::int32_t id, const char* kind, boo
 
 }  // namespace
 
-bool build_overlay_scene(const odl::Overlay& overlay, double opening_snap_m, OverlayScene* scene, std::string* error) {
+bool build_overlay_scene(const odl::Overlay& overlay, double opening_snap_m, bool solid_boundaries, OverlayScene* scene,
+                         std::string* error) {
   SceneBuilder b(overlay, error);
   std::vector<WallSegment> walls;
   std::vector<Opening> openings;
@@ -107,6 +108,9 @@ bool build_overlay_scene(const odl::Overlay& overlay, double opening_snap_m, Ove
         scene->objects.push_back(make_object(m, next_id, "attractor", true, false));
         break;
       case MeasureKind::boundary:
+        if (!b.points_ok(m, 2)) return false;
+        if (solid_boundaries) append_polyline(m.points, false, &walls);
+        break;
       case MeasureKind::wall:
         if (!b.points_ok(m, 2)) return false;
         append_polyline(m.points, false, &walls);

@@ -23,6 +23,7 @@ struct OverlayScene {
 /// `error` set to "file:line:col: error: <KEYWORD> ..." for a measure that lacks what
 /// it needs (too few points, a missing or non-positive radius or width, a coordinate
 /// that is not finite) or a MISSION-AREA that is not positive.
-bool build_overlay_scene(const odl::Overlay& overlay, double opening_snap_m, OverlayScene* scene, std::string* error);
+bool build_overlay_scene(const odl::Overlay& overlay, double opening_snap_m, bool solid_boundaries, OverlayScene* scene,
+                         std::string* error);
 
 }  // namespace cohort::sim

@@ -299,7 +299,7 @@ World::~World() = default;
 std::unique_ptr<World> World::create(const odl::Overlay& overlay, const WorldConfig& config, std::string* error) {
   if (!validate(config, error)) return nullptr;
   OverlayScene scene;
-  if (!build_overlay_scene(overlay, config.opening_snap_m, &scene, error)) return nullptr;
+  if (!build_overlay_scene(overlay, config.opening_snap_m, config.solid_boundaries, &scene, error)) return nullptr;
   auto impl = std::make_unique<Impl>(config);
   WorldState& s = impl->state;
   s.area_min_m = scene.area_min_m;

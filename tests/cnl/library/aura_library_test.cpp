@@ -4,6 +4,7 @@
 #include "cnl_lib_aura_network.hpp"
 #include "cohort/runtime/aura/competitive.hpp"
 #include "cohort/runtime/perception.hpp"
+#include "cohort/runtime/schemas/avoid_past.hpp"
 #include "cohort/runtime/schemas/avoid_static_obstacle.hpp"
 #include "cohort/runtime/schemas/move_to_goal.hpp"
 
@@ -96,4 +97,43 @@ TEST_CASE("core.cnl's and mission.cnl's sensors read the perception") {
   CHECK(network->goal() == Vec2(-1, -1));
   CHECK(network->winner() == -1);  // no goal, no obstacle in range, no joystick: nothing competes
   CHECK(network->by_priority() == Vec2::Zero());
+}
+
+TEST_CASE("aura.cnl's avoid_past remembers the current trip while the step moves the robot") {
+  auto network = make_network();
+  const AvoidPastConfig config{10, 60, 5, 1.5, 2.5, 0, 2, kAvoidPastMaxCells};
+  AvoidPast direct_memory(config);
+  Perception p = scene({30, 0}, false);  // MOVETO (40, 0), at (10, 20)
+  Command command;
+  // 20 s of slow moving (0.1 s cycles): the schema is the runtime's, bit for bit.
+  Vec2 direct_out = Vec2::Zero();
+  for (int i = 0; i < 200; ++i) {
+    p.time_s = 12.5 + 0.1 * i;
+    p.pose.position_m = Vec2(10 + 0.05 * i, 20);  // 10 m in 20 s: five visits in two cells
+    network->step(p, command);
+    direct_out = direct_memory.step(p.pose.position_m, p.time_s);
+    REQUIRE(network->past() == direct_out);
+  }
+  CHECK(network->past().norm() > 0.1);
+
+  // OCCUPY the same goal: no push, and nothing remembered while holding.
+  p.mission.command = MissionCommand::occupy;
+  for (int i = 0; i < 100; ++i) {
+    p.time_s += 0.1;
+    network->step(p, command);
+    CHECK(network->past() == Vec2::Zero());
+  }
+  // MOVETO again, same goal: the trip's memory is still there (one more cycle of it).
+  p.mission.command = MissionCommand::moveto;
+  p.time_s += 0.1;
+  network->step(p, command);
+  direct_out = direct_memory.step(p.pose.position_m, p.time_s);
+  CHECK(network->past() == direct_out);
+  CHECK(network->past().norm() > 0.1);
+
+  // A new goal starts a new trip: the memory is forgotten.
+  p.mission.goal_m = Vec2(-40, 0);
+  p.time_s += 0.1;
+  network->step(p, command);
+  CHECK(network->past() == Vec2::Zero());
 }

@@ -40,6 +40,12 @@ inline constexpr std::string_view kParamsChannel = "COHORT/PARAMS";
 inline constexpr std::string_view kSimControlChannel = "COHORT/SIM/CONTROL";
 /// lcmt_sim_clock, simulation server -> everyone.
 inline constexpr std::string_view kSimClockChannel = "COHORT/SIM/CLOCK";
+/// lcmt_sim_state, the simulator (mlab's embedded one) -> everyone, after every tick.
+inline constexpr std::string_view kSimStateChannel = "COHORT/SIM/STATE";
+/// lcmt_run_info, console -> log and viewers, when a mission run starts.
+inline constexpr std::string_view kRunInfoChannel = "COHORT/MLAB/RUN";
+/// lcmt_mission_progress, console -> log and viewers, as steps start and end.
+inline constexpr std::string_view kMissionProgressChannel = "COHORT/MLAB/PROGRESS";
 
 /// What every robot channel starts with.
 inline constexpr std::string_view kRobotChannelPrefix = "COHORT/ROBOT/";

@@ -74,4 +74,18 @@ class Diagnostics {
   std::size_t warnings_ = 0;
 };
 
+/// The one kind in a catalogue (`kinds`: entries with `severity` and `pattern`) that
+/// `diagnostic` is of: the same severity and a pattern matching the whole message.
+/// Null when no kind or several kinds match.
+template <class Kind, class Kinds>
+const Kind* unique_kind_of(const Kinds& kinds, const Diagnostic& diagnostic) {
+  const Kind* found = nullptr;
+  for (const Kind& k : kinds) {
+    if (k.severity != diagnostic.severity || !matches_pattern(k.pattern, diagnostic.message)) continue;
+    if (found != nullptr) return nullptr;
+    found = &k;
+  }
+  return found;
+}
+
 }  // namespace cohort::runtime

@@ -7,11 +7,28 @@
 #include "cohort/runtime/label.hpp"
 
 #include <cstdint>
+#include <string_view>
 
 namespace cohort::runtime {
 
 /// CMDL's commands.
 enum class MissionCommand : std::uint8_t { none, start, moveto, sweepto, follow, occupy, telop, stop, quit };
+
+/// The command's CMDL keyword ("MOVETO"); "NONE" for none.
+constexpr std::string_view to_string(MissionCommand command) {
+  switch (command) {
+    case MissionCommand::none: return "NONE";
+    case MissionCommand::start: return "START";
+    case MissionCommand::moveto: return "MOVETO";
+    case MissionCommand::sweepto: return "SWEEPTO";
+    case MissionCommand::follow: return "FOLLOW";
+    case MissionCommand::occupy: return "OCCUPY";
+    case MissionCommand::telop: return "TELOP";
+    case MissionCommand::stop: return "STOP";
+    case MissionCommand::quit: return "QUIT";
+  }
+  return "?";
+}
 
 /// The most members a unit may have in one mission step.
 inline constexpr std::size_t kMaxUnitMembers = 64;

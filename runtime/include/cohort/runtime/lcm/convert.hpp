@@ -11,8 +11,12 @@
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_perception.hpp"
+#include "cohort/lcmt_pose2.hpp"
 
 namespace cohort::runtime::lcm {
+
+void to_message(const Pose2& pose, lcmt_pose2& out);
+Pose2 from_message(const lcmt_pose2& message);
 
 void to_message(const MissionStep& step, lcmt_mission_step& out);
 /// Lists longer than the runtime's capacities are cut (and counted by the list).

@@ -1,8 +1,9 @@
 #pragma once
 /// Hosts one controller as a robot process on LCM: announces its birth, steps the
 /// controller for each perception (lockstep) or at its rate (real time), publishes
-/// the command, heartbeats with its loop statistics, applies parameter changes, and
-/// announces its death when it stops. What a robot executable's main runs.
+/// the command, heartbeats with its loop statistics, its status (where it is, the
+/// mission step it carries out, its FSA state) for the console, applies parameter
+/// changes, and announces its death when it stops. What a robot executable's main runs.
 
 #include "cohort/runtime/controller.hpp"
 #include "cohort/runtime/params/personality.hpp"
@@ -24,6 +25,9 @@ struct RobotHostConfig {
   double rate_hz = 10.0;        ///< Control rate (real-time mode) and the executive's base rate.
   bool lockstep = true;         ///< Step once per perception received (the simulator's clock).
   double heartbeat_period_s = 1.0;  ///< Wall-clock seconds between heartbeats.
+  /// Wall-clock seconds between status messages (COHORT/ROBOT/<id>/STATUS); 0: none
+  /// (publish_status() still sends one). Must be >= 0.
+  double status_period_s = 0.2;
   std::string name;             ///< For the birth message; defaults to the controller's name.
   std::string robot_type;       ///< "holonomic", "nomad150", ...
   const Personality* personality = nullptr;  ///< Sliders the console may move, if any.
@@ -40,6 +44,7 @@ struct RobotHostStats {
   std::uint64_t parameter_changes = 0;
   std::uint64_t refused_parameter_changes = 0;
   std::uint64_t heartbeats = 0;
+  std::uint64_t statuses = 0;      ///< Status messages published.
 };
 
 class RobotHost {
@@ -59,6 +64,11 @@ class RobotHost {
   void spin_once(int timeout_ms);
   void announce_birth();
   void announce_death(const std::string& reason);
+  /// Publishes the status now: the pose, speed, time and mission step of the
+  /// perception last stepped on, the FSA state of the command that answered it, and
+  /// the loop counters. The host calls it every `status_period_s`; tests call it
+  /// directly. Does not allocate once the labels have been seen.
+  void publish_status();
 
   const RobotHostStats& stats() const;
   bool quit_requested() const;

@@ -6,9 +6,11 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace cohort::runtime {
 class Diagnostics;
+struct SourceLocation;
 }
 
 namespace cohort::sim::odl {
@@ -32,5 +34,18 @@ bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& d
 
 /// After this many errors in one text the parser reports a note and stops.
 inline constexpr int kMaxErrors = 20;
+
+/// Parses control-measure statements (PP, SP, AA, ...) that stand inside another file,
+/// as CMDL scripts hold them (drv's `SP StartPlace* 3.4 1.84`). `text` is the
+/// statements' own text, which starts at `start` (line and column) of `start.file`;
+/// every diagnostic points into that file, whose whole text the caller registers with
+/// `diags` (this function registers nothing). The measures are open from the start:
+/// no CONTROL MEASURES: line is needed (a header statement in `text` is reported as
+/// coming after it). Appends each measure read to `*out`, in order. Reports at most
+/// `max_errors` errors (>= 0), then a "too many errors" note, and stops; `*stopped`,
+/// when given, tells whether it did. Never throws on bad input.
+/// Returns true when `text` has no errors. Precondition: `out` is not null.
+bool parse_measures(std::string_view text, const runtime::SourceLocation& start, int max_errors,
+                    std::vector<Measure>* out, runtime::Diagnostics& diags, bool* stopped = nullptr);
 
 }  // namespace cohort::sim::odl

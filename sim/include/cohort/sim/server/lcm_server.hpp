@@ -1,7 +1,9 @@
 #pragma once
 /// The simulation server's side of LCM: it publishes each robot's perception and the
-/// clock, takes commands, follows births, heartbeats and deaths, and obeys simulator
-/// control (pause, resume, single step, reset, speed factor, quit).
+/// clock, takes commands, follows births, heartbeats and deaths, takes the console's
+/// mission steps (COHORT/ROBOT/<id>/MISSION: the perception the robot next gets
+/// carries the step), and obeys simulator control (pause, resume, single step, reset,
+/// speed factor, quit).
 ///
 /// Lockstep: a tick waits until every live robot has answered that tick's
 /// perception (its command echoes the perception time) or the command timeout runs
@@ -42,6 +44,8 @@ struct LcmServerStats {
   std::uint64_t malformed = 0;        ///< Failed to decode (wrong type, truncated): dropped.
   std::uint64_t missed_commands = 0;  ///< Robot-ticks that timed out.
   std::uint64_t controls = 0;
+  std::uint64_t missions = 0;          ///< Mission steps set on a robot of the world.
+  std::uint64_t unknown_missions = 0;  ///< For a robot id the world does not have (dropped).
   /// Lockstep: for each command, microseconds from publishing the robot's perception
   /// to receiving its answer (wall clock: LCM, the robot's step and the way back).
   std::vector<float> latencies_us;

@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cohort::sim {
@@ -91,6 +92,8 @@ class Simulation {
   const WorldState& state() const;
   const SimulationMetrics& metrics() const { return metrics_; }
   const render::RunRecord& record() const { return record_; }
+  /// The name robot `id` has in the picture's legend.
+  void set_robot_name(std::int32_t id, std::string_view name) { record_.set_robot_name(id, name); }
   /// Closes the record with the final state (call once, at the end).
   void finish();
   const World& world() const { return *world_; }

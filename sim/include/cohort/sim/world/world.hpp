@@ -39,6 +39,10 @@ struct WorldConfig {
   /// Box2D continuous collision of robots against static shapes (no tunnelling
   /// through thin walls at speed).
   bool continuous_physics = true;
+  /// BOUNDARY polylines are walls (rooms drawn as boundaries, streets between
+  /// buildings). False: a boundary is a control measure, drawn but not solid, as in
+  /// MissionLab's simulator (democ's units cross theirs at Split); mlab's default.
+  bool solid_boundaries = true;
   StaticBodies static_bodies = StaticBodies::one_body;
 };
 
@@ -56,7 +60,7 @@ class World {
   ///   "object" with its colour; OBJECT MOVABLE: a pickable "object"; OBJECT
   ///   CONTAINER: a "container"; BASKET: a "basket" (both take dropped objects);
   ///   ATTRACTOR: a pickable "attractor". Objects other than FIXED ones are not solid;
-  /// - BOUNDARY and WALL polylines, ROOM closed polygons, the two sides of each
+  /// - BOUNDARY (when solid_boundaries) and WALL polylines, ROOM closed polygons, the two sides of each
   ///   HALLWAY (its centre line offset by +-width/2): static wall segments, from which
   ///   every GAP and DOOR cuts an opening (its width if given, else its two points'
   ///   span), centred where it crosses a wall segment (see opening_snap_m).

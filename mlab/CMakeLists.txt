@@ -1,0 +1,52 @@
+# cohort::mlab: the console. CMDL missions resolved against their overlays (plans),
+# and carrying them out against the simulator or robots; the mlab tool.
+add_library(cohort_mlab STATIC)
+add_library(cohort::mlab ALIAS cohort_mlab)
+
+# CMDL: the language and the plan it resolves to.
+set(COHORT_MLAB_CMDL_SOURCES
+  src/cmdl/lexer.cpp
+  src/cmdl/number.cpp
+  src/cmdl/keywords.cpp
+  src/cmdl/parser.cpp
+  src/cmdl/diagnostic_kinds.cpp
+  src/plan/plan.cpp
+  src/plan/find_measure.cpp
+  src/plan/resolve_overlay.cpp
+  src/plan/resolve_world.cpp
+  src/plan/resolve_team.cpp
+  src/plan/resolve_steps.cpp
+  src/plan/make_plan.cpp
+  src/plan/load_plan.cpp
+  src/plan/describe_plan.cpp
+  src/tools/check_mission.cpp
+)
+# Carrying out a plan: the mission executor, the simulator and robot backends, the log.
+set(COHORT_MLAB_RUN_SOURCES
+  src/run/mission_executor.cpp
+  src/run/world_setup.cpp
+  src/run/robot_executables.cpp
+  src/run/robot_processes.cpp
+  src/run/run_log.cpp
+  src/run/run_info.cpp
+  src/run/progress_line.cpp
+  src/run/sim_run.cpp
+  src/run/robots_run.cpp
+  src/run/replay.cpp
+)
+
+target_sources(cohort_mlab PRIVATE ${COHORT_MLAB_CMDL_SOURCES} ${COHORT_MLAB_RUN_SOURCES})
+target_include_directories(cohort_mlab PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_include_directories(cohort_mlab PRIVATE src)
+target_link_libraries(cohort_mlab PUBLIC cohort::sim cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM)
+cohort_set_warnings(cohort_mlab)
+
+# The default robot (CMDL's ROBOT, "mlab-2.0-robot", "robot") is the scouts robot:
+# its controller for --inproc, its executable for robot processes.
+add_executable(mlab tools/mlab_main.cpp)
+target_link_libraries(mlab PRIVATE cohort::mlab scouts_controller)
+target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>")
+add_dependencies(mlab scouts)
+cohort_set_warnings(mlab)

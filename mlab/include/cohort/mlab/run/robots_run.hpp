@@ -1,0 +1,40 @@
+#pragma once
+/// `mlab run --robots`: a plan carried out with robots that run on their own (on
+/// their own computers, anywhere LCM reaches), and no simulator of mlab's. mlab waits
+/// for as many robots as the plan has to announce themselves, gives them the plan's
+/// robots in the order of their ids (or by name, when a robot was started with
+/// `--name` set to a plan robot's name), and sends each its unit's mission steps on
+/// its MISSION channel, again every second until the step changes. It follows them
+/// through their status reports (position, perception time) and heartbeats; a robot
+/// silent for `lost_after_s` is reported lost with its last position.
+
+#include "cohort/mlab/plan.hpp"
+#include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/sim_run.hpp"
+
+#include <atomic>
+#include <ostream>
+#include <string>
+
+namespace cohort::mlab {
+
+struct RobotsRunOptions {
+  std::string lcm_url;
+  double wait_births_s = 30.0;   ///< Wall time to wait for the robots to announce themselves.
+  double lost_after_s = 3.0;     ///< Wall time without a heartbeat or status after which a robot is lost.
+  double max_time_s = 7200.0;    ///< Mission time after which the run stops, failed.
+  double resend_period_s = 1.0;  ///< Mission steps are sent again this often (UDP may drop one).
+  ExecutorConfig executor;
+  std::string log_path;
+  std::string picture_png, picture_svg;
+  bool quiet = false;
+};
+
+/// Runs `plan` with the robots out there. Mission time is the robots' own (the
+/// latest perception time they report: wall time on a robot, simulated time when a
+/// simulator feeds them). False (with `error`) when the run could not start: LCM
+/// does not open, or too few robots announced themselves.
+bool run_with_robots(const Plan& plan, const RobotsRunOptions& options, const std::atomic<bool>& stop,
+                     std::ostream& out, std::ostream& err, RunResult* result, std::string* error);
+
+}  // namespace cohort::mlab

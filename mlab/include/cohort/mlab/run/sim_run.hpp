@@ -1,0 +1,66 @@
+#pragma once
+/// `mlab run`: a plan carried out in the embedded simulator, with the robots as
+/// separate processes over LCM in lockstep (each tick waits for every live robot's
+/// command), or as controllers stepped in mlab's own process (`--inproc`). Either
+/// way the same seed gives the same run, bit for bit.
+
+#include "cohort/mlab/plan.hpp"
+#include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/robot_executables.hpp"
+#include "cohort/mlab/run/world_setup.hpp"
+#include "cohort/runtime/controller.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace cohort::mlab {
+
+/// Makes the default robot's controller, for --inproc.
+using ControllerFactory = std::unique_ptr<runtime::Controller> (*)(std::uint64_t seed, std::string* error);
+
+struct SimRunOptions {
+  bool inproc = false;
+  std::string lcm_url;              ///< Robot processes: LCM's URL ("" is LCM's default).
+  double command_timeout_s = 2.0;   ///< Lockstep: how long a tick waits for commands.
+  double wait_births_s = 30.0;      ///< How long to wait for the robot processes to start.
+  double max_time_s = 7200.0;       ///< Mission time after which the run stops, failed.
+  std::uint64_t seed = 1;           ///< Sensors get it; robot n gets seed + n.
+  ExecutorConfig executor;
+  WorldOptions world;
+  std::vector<ResolvedKind> kinds;  ///< From resolve_executables, one per Plan::kinds.
+  ControllerFactory default_controller = nullptr;  ///< For --inproc.
+  std::string log_path;             ///< The LCM log; "" for none.
+  std::string picture_png, picture_svg;  ///< "" for none.
+  bool quiet = false;               ///< No progress lines (the summary still prints).
+};
+
+struct RunResult {
+  bool completed = false;
+  std::size_t steps_done = 0;
+  std::size_t steps_total = 0;
+  double mission_time_s = 0.0;
+  double wall_s = 0.0;
+  std::uint64_t ticks = 0;
+  std::uint64_t robot_collisions = 0;
+  std::uint64_t obstacle_collisions = 0;
+  std::size_t robots = 0;
+  std::size_t robots_lost = 0;
+  std::uint64_t trajectory_hash = 0;
+  bool simulated = true;              ///< False with --robots: no trajectory hash.
+  std::uint64_t log_events = 0;
+};
+
+/// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.
+/// False (with `error`) when the run could not be set up; otherwise true, with the
+/// outcome in `result` (completed or not).
+bool run_in_simulator(const Plan& plan, const SimRunOptions& options, const std::atomic<bool>& stop, std::ostream& out,
+                      std::ostream& err, RunResult* result, std::string* error);
+
+/// The summary lines every run ends with.
+void print_summary(const Plan& plan, const RunResult& result, std::ostream& out);
+
+}  // namespace cohort::mlab

@@ -1,0 +1,77 @@
+#include "keywords.hpp"
+
+#include "cohort/sim/odl/overlay.hpp"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace cohort::mlab::cmdl {
+namespace {
+
+char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_alnum(char c) { return is_digit(c) || (upper(c) >= 'A' && upper(c) <= 'Z'); }
+
+constexpr std::array<std::string_view, 8> kDeclarations{"MISSION", "SCENARIO", "OVERLAY", "SET",
+                                                        "CREATE-OBSTACLES", "NEW-ROBOT", "UNIT", "COMMAND"};
+constexpr std::array<std::string_view, 6> kClauses{"FORMATION", "TECHNIQUE", "SPEED", "UNTIL", "PHASE-LINE",
+                                                   "ON-COMPLETION"};
+
+bool any_of(std::string_view word, const auto& keywords) {
+  return std::any_of(keywords.begin(), keywords.end(), [&](std::string_view k) { return same_text(k, word); });
+}
+
+// Digits first, then letters or digits: the label part of "2a.".
+bool label_part(std::string_view word) {
+  return !word.empty() && is_digit(word.front()) && std::all_of(word.begin(), word.end(), is_alnum);
+}
+
+}  // namespace
+
+bool same_text(std::string_view a, std::string_view b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return upper(x) == upper(y); });
+}
+
+std::string upper_text(std::string_view text) {
+  std::string out(text);
+  for (auto& c : out) c = upper(c);
+  return out;
+}
+
+bool is_declaration_keyword(std::string_view word) { return any_of(word, kDeclarations) || is_overlay_keyword(word); }
+
+bool is_overlay_keyword(std::string_view word) {
+  using sim::odl::MeasureKind;
+  for (int k = 0; k <= static_cast<int>(MeasureKind::hallway); ++k)
+    if (same_text(sim::odl::keyword(static_cast<MeasureKind>(k)), word)) return true;
+  return false;
+}
+
+bool is_step_label(std::string_view word) {
+  return word.size() >= 2 && word.back() == '.' && label_part(word.substr(0, word.size() - 1));
+}
+
+bool is_label_without_dot(std::string_view word) { return label_part(word); }
+
+bool is_clause_keyword(std::string_view word) { return any_of(word, kClauses); }
+
+runtime::MissionCommand verb_named(std::string_view word) {
+  using runtime::MissionCommand;
+  constexpr std::array<std::pair<std::string_view, MissionCommand>, 8> kVerbs{{
+      {"START", MissionCommand::start},
+      {"MOVETO", MissionCommand::moveto},
+      {"SWEEPTO", MissionCommand::sweepto},
+      {"FOLLOW", MissionCommand::follow},
+      {"OCCUPY", MissionCommand::occupy},
+      {"TELOP", MissionCommand::telop},
+      {"STOP", MissionCommand::stop},
+      {"QUIT", MissionCommand::quit},
+  }};
+  for (const auto& [name, command] : kVerbs)
+    if (same_text(name, word)) return command;
+  return MissionCommand::none;
+}
+
+}  // namespace cohort::mlab::cmdl

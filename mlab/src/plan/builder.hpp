@@ -1,0 +1,54 @@
+#pragma once
+// What make_plan's parts share while they fill a plan: the script, the plan, the
+// diagnostics, and what one part learns for the next (whether the overlay could be
+// read, which robots are placed).
+
+#include "cohort/mlab/cmdl/script.hpp"
+#include "cohort/mlab/make_plan.hpp"
+#include "cohort/mlab/plan.hpp"
+#include "cohort/runtime/diagnostic.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cohort::mlab::plan {
+
+class Builder {
+ public:
+  Builder(const cmdl::Script& s, const PlanOptions& o, Plan& p, runtime::Diagnostics& d)
+      : script(s), options(o), plan(p), diags(d) {}
+
+  const cmdl::Script& script;
+  const PlanOptions& options;
+  Plan& plan;
+  runtime::Diagnostics& diags;
+  bool has_overlay = false;     // An OVERLAY statement was given.
+  bool overlay_read = false;    // ... and its file could be read.
+
+  // The parts report in their own order; `flush` passes the reports on in the order
+  // of the script's lines, each note after the report it belongs to.
+  void error(const SourcePlace& at, std::string message) { add(runtime::Severity::error, at, std::move(message)); }
+  void warning(const SourcePlace& at, std::string message) { add(runtime::Severity::warning, at, std::move(message)); }
+  void note(const SourcePlace& at, std::string message) { add(runtime::Severity::note, at, std::move(message)); }
+  void flush();
+  bool has_errors() const { return errors_; }
+
+ private:
+  void add(runtime::Severity severity, const SourcePlace& at, std::string message);
+  std::vector<std::vector<runtime::Diagnostic>> reports_;  // Each with its notes.
+  bool errors_ = false;
+};
+
+// MISSION NAME, SCENARIO, the overlay file and the script's own measures.
+void resolve_overlay(Builder& b);
+// SET and CREATE-OBSTACLES.
+void resolve_world(Builder& b);
+// NEW-ROBOT, ROBOT and the UNIT trees: kinds, robots and units.
+void resolve_team(Builder& b);
+// The steps and their commands, with their points found in the overlay.
+void resolve_steps(Builder& b);
+
+// A number in its shortest exact form ("20", "0.3", "-10").
+std::string format_number(double value);
+
+}  // namespace cohort::mlab::plan

@@ -1,0 +1,37 @@
+#include "cohort/mlab/run/run_info.hpp"
+
+#include <filesystem>
+
+namespace cohort::mlab {
+
+lcmt_run_info make_run_info(const Plan& plan, const sim::WorldState& world, bool solid_boundaries, std::int64_t utime) {
+  auto absolute = [](const std::string& path) {
+    std::error_code ec;
+    const auto p = std::filesystem::absolute(path, ec);
+    return ec ? path : p.lexically_normal().string();
+  };
+  lcmt_run_info info{};
+  info.utime = utime;
+  info.mission_name = plan.mission_name;
+  info.script_path = absolute(plan.script_path);
+  info.overlay_path = plan.overlay_path.empty() ? "" : absolute(plan.overlay_path);
+  for (const auto& body : world.robots) {
+    info.robot_ids.push_back(body.id);
+    const auto id = static_cast<std::size_t>(body.id);
+    info.robot_names.push_back(id < plan.robots.size() ? plan.robots[id].name : "robot " + std::to_string(body.id));
+    info.robot_radii_m.push_back(body.radius_m);
+  }
+  info.num_robots = static_cast<std::int32_t>(info.robot_ids.size());
+  for (const auto& o : world.obstacles) {
+    lcmt_vec2 c{};
+    c.x = o.centre_m.x();
+    c.y = o.centre_m.y();
+    info.obstacle_centres_m.push_back(c);
+    info.obstacle_radii_m.push_back(o.radius_m);
+  }
+  info.num_obstacles = static_cast<std::int32_t>(info.obstacle_radii_m.size());
+  info.solid_boundaries = solid_boundaries;
+  return info;
+}
+
+}  // namespace cohort::mlab

@@ -1,0 +1,13 @@
+#pragma once
+/// The world state as the lcmt_sim_state message (COHORT/SIM/STATE): every robot's
+/// pose, speed, liveness and collision counts after a tick.
+
+#include "cohort/lcmt_sim_state.hpp"
+#include "cohort/sim/world_state.hpp"
+
+namespace cohort::sim {
+
+/// Fills `out` from `world` (reusing its vectors' capacity); `utime` is simulated time.
+void to_message(const WorldState& world, lcmt_sim_state& out);
+
+}  // namespace cohort::sim

@@ -1,0 +1,65 @@
+// `mlab check` (check_mission): its exit statuses and what it writes where.
+
+#include "check_support.hpp"
+#include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
+#include "cohort/mlab/tools/check_mission.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <string>
+
+using namespace cohort::mlab;
+using cohort::mlab::test::check;
+using cohort::mlab::test::Checked;
+
+namespace {
+
+const std::string kTestData(COHORT_CMDL_TESTDATA_DIR);
+
+}  // namespace
+
+TEST_CASE("mlab check prints the plan of a valid script on stdout and exits 0") {
+  const Checked c = check(kTestData + "/ok_basic.cmdl");
+  CHECK(c.status == tools::kCheckOk);
+  CHECK(c.err.empty());
+  CHECK(c.out.rfind("mission: \"Basic\"\n", 0) == 0);
+  CHECK(c.out.find("  2b. scouts-1 MOVETO BP-End at (850, 300) radius 4\n") != std::string::npos);
+}
+
+TEST_CASE("mlab check writes warnings and their count on stderr, and still the plan, for a valid script") {
+  const Checked c = check(std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/tech-demo4");
+  CHECK(c.status == tools::kCheckOk);
+  CHECK(c.err.find(": warning: step label '1' is given again (first at line 22)\n") != std::string::npos);
+  CHECK(c.err.find("\n0 errors, 1 warning\n") != std::string::npos);
+  CHECK_FALSE(c.out.empty());
+}
+
+TEST_CASE("mlab check exits 1 for a script with errors, with every diagnostic and no plan") {
+  const Checked c = check(kTestData + "/fail_several_errors.cmdl");
+  CHECK(c.status == tools::kCheckErrors);
+  CHECK(c.out.empty());
+  CHECK(c.err.find("fail_several_errors.cmdl:3:19: error: unexpected 'extra' in the OVERLAY statement\n") !=
+        std::string::npos);
+  CHECK(c.err.substr(c.err.find_last_of('\n', c.err.size() - 2) + 1) == "5 errors, 0 warnings\n");
+}
+
+TEST_CASE("mlab check exits 2 for a script it cannot read, naming the file and the reason") {
+  const Checked c = check(kTestData + "/no_such_mission");
+  CHECK(c.status == tools::kCheckUnreadable);
+  CHECK(c.out.empty());
+  const std::string path = kTestData + "/no_such_mission";
+  CHECK(c.err == path + ": error: cannot read '" + path + "': No such file or directory\n");
+  // That message is the catalogue's cannot_read_script kind, which no golden file shows.
+  cohort::runtime::Diagnostic d;
+  d.message = "cannot read '" + path + "': No such file or directory";
+  REQUIRE(cmdl::kind_of(d) != nullptr);
+  CHECK(cmdl::kind_of(d)->id == "cannot_read_script");
+  CHECK(cmdl::kind_of(d)->needs_special_files);
+}
+
+TEST_CASE("mlab check of a folder is an I/O error too") {
+  const Checked c = check(kTestData);
+  CHECK(c.status == tools::kCheckUnreadable);
+  CHECK(c.err.find(": error: cannot read '") != std::string::npos);
+}

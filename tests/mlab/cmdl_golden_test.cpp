@@ -1,0 +1,140 @@
+// The golden CMDL files (tests/mlab/testdata/cmdl): each fail_*.cmdl with the whole
+// stderr of `mlab check` (fail_*.expected: the rendered diagnostics and the summary
+// line), each ok_*.cmdl checking with no diagnostic to the plan in ok_*.expected (what
+// `mlab check` prints). scripts/regen-cmdl-golden rewrites the expectations; review
+// the diff. The checks run inside testdata, so files are named as the expectations
+// name them.
+
+#include "check_support.hpp"
+#include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
+#include "cohort/mlab/load_plan.hpp"
+#include "cohort/mlab/tools/check_mission.hpp"
+#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/sim/odl/diagnostic_kinds.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace cohort::mlab;
+using cohort::mlab::test::check;
+using cohort::mlab::test::Checked;
+using cohort::runtime::Diagnostic;
+using cohort::runtime::Diagnostics;
+
+namespace {
+
+const fs::path kTestData(COHORT_CMDL_TESTDATA_DIR);
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in.good());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The bare names of the test files whose names start with `prefix`, sorted; the
+// working directory is testdata from here on.
+std::vector<std::string> files(const std::string& prefix) {
+  fs::current_path(kTestData);
+  std::vector<std::string> out;
+  for (const auto& entry : fs::directory_iterator(kTestData)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) == 0 && entry.path().extension() == ".cmdl") out.push_back(name);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string expected_of(const std::string& cmdl) { return fs::path(cmdl).replace_extension(".expected").string(); }
+
+// Every diagnostic of a file, as check_mission reports them.
+std::vector<Diagnostic> diagnostics_of(const std::string& name) {
+  Diagnostics diags;
+  Plan plan;
+  load_plan(name, &plan, diags);
+  return diags.all();
+}
+
+// ODL's kind of a diagnostic from a control measure (the overlay's, or one written in
+// the script), by its catalogue's fragments.
+bool is_odl_kind(const Diagnostic& d) {
+  return std::any_of(cohort::sim::odl::diagnostic_kinds().begin(), cohort::sim::odl::diagnostic_kinds().end(),
+                     [&](const auto& k) { return k.severity == d.severity && d.message.find(k.fragment) != std::string::npos; });
+}
+
+}  // namespace
+
+TEST_CASE("each fail_*.cmdl checks to exactly the diagnostics in its .expected file, carets included") {
+  const auto fails = files("fail_");
+  REQUIRE(fails.size() >= cmdl::diagnostic_kinds().size() - 1);
+  for (const auto& name : fails) {
+    INFO(name);
+    const Checked c = check(name);
+    REQUIRE(fs::exists(expected_of(name)));
+    CHECK(c.err == slurp(expected_of(name)));
+    CHECK_FALSE(c.err.empty());
+    // Errors exit 1 and print no plan; warnings alone exit 0 with the plan.
+    const bool errors = c.err.find(": error: ") != std::string::npos;
+    CHECK(c.status == (errors ? tools::kCheckErrors : tools::kCheckOk));
+    CHECK(c.out.empty() == errors);
+  }
+}
+
+TEST_CASE("every CMDL diagnostic kind has a failing example, and every example's message has one kind") {
+  files("fail_");
+  for (const auto& kind : cmdl::diagnostic_kinds()) {
+    if (kind.needs_special_files) continue;
+    INFO(std::string(kind.id));
+    const std::string name = "fail_" + std::string(kind.id) + ".cmdl";
+    REQUIRE(fs::exists(name));
+    const auto all = diagnostics_of(name);
+    CHECK(std::any_of(all.begin(), all.end(), [&](const Diagnostic& d) { return cmdl::kind_of(d) == &kind; }));
+  }
+  for (const auto& name : files("fail_")) {
+    for (const auto& d : diagnostics_of(name)) {
+      INFO(name << ": " << d.message);
+      CHECK((cmdl::kind_of(d) != nullptr || is_odl_kind(d)));
+    }
+  }
+}
+
+TEST_CASE("the CMDL catalogue's ids are unique snake_case names with a pattern and a summary") {
+  std::set<std::string_view> ids;
+  for (const auto& k : cmdl::diagnostic_kinds()) {
+    INFO(std::string(k.id));
+    CHECK(ids.insert(k.id).second);
+    CHECK(k.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos);
+    CHECK_FALSE(k.summary.empty());
+    CHECK(k.pattern.find_first_not_of("* '") != std::string_view::npos);
+  }
+  // No pattern swallows another kind's example message.
+  Diagnostic d;
+  d.severity = cohort::runtime::Severity::error;
+  d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name";
+  CHECK(cmdl::kind_of(d) != nullptr);
+  d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name, or so";
+  CHECK(cmdl::kind_of(d) == nullptr);
+}
+
+TEST_CASE("each ok_*.cmdl checks with no diagnostic and prints exactly the plan in its .expected file") {
+  const auto oks = files("ok_");
+  REQUIRE(oks.size() == 2);
+  for (const auto& name : oks) {
+    INFO(name);
+    const Checked c = check(name);
+    INFO(c.err);
+    CHECK(c.status == tools::kCheckOk);
+    CHECK(c.err.empty());
+    REQUIRE(fs::exists(expected_of(name)));
+    CHECK(c.out == slurp(expected_of(name)));
+  }
+}

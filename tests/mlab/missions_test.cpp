@@ -1,0 +1,247 @@
+// The corpus missions run with the mlab executable, as a user runs them: in process
+// and with robot processes over LCM multicast on loopback (each test its own port),
+// and with robots started on their own before mlab (--robots).
+
+#include "child_process.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using cohort::test::ChildProcess;
+using cohort::test::value_after;
+
+namespace {
+
+const std::string kDemos = std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/";
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cohort_mlab_" + name + "_" + std::to_string(getpid()))).string();
+}
+
+std::string lcm_url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+
+struct Run {
+  int status = -1;
+  std::string output;
+};
+
+Run mlab(const std::vector<std::string>& args, const std::string& tag, int timeout_s = 600) {
+  std::vector<std::string> argv{MLAB_PATH};
+  argv.insert(argv.end(), args.begin(), args.end());
+  ChildProcess p(argv, temp_path(tag + ".txt"));
+  Run r;
+  r.status = p.wait(std::chrono::seconds(timeout_s));
+  r.output = p.output();
+  return r;
+}
+
+// "7 of 7" from "mlab: mission "..." completed: 7 of 7 steps in ...".
+std::string steps_of(const std::string& output) {
+  const auto at = output.find(" steps in ");
+  if (at == std::string::npos) return "";
+  const auto colon = output.rfind(": ", at);
+  return output.substr(colon + 2, at - colon - 2);
+}
+
+std::string hash_of(const std::string& output) { return value_after(output, "trajectory hash"); }
+
+void require_completed(const Run& r, const std::string& steps) {
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("completed:") != std::string::npos);
+  CHECK(steps_of(r.output) == steps);
+}
+
+}  // namespace
+
+// Every mission the issue names, in process, to completion (seed 1).
+TEST_CASE("example_turn runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "example_turn"}, "turn"), "7 of 7");
+}
+TEST_CASE("example_formation runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "example_formation"}, "formation"), "13 of 13");
+}
+TEST_CASE("example_multi runs to completion with its robot mapped") {
+  require_completed(mlab({"run", "--inproc", "--quiet", "--robot", "desotorobot=ROBOT", kDemos + "example_multi"},
+                         "multi"),
+                    "13 of 13");
+}
+TEST_CASE("example3 runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "example3"}, "example3"), "11 of 11");
+}
+TEST_CASE("democ runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "democ"}, "democ"), "11 of 11");
+}
+TEST_CASE("democ-photo runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "democ-photo"}, "democ_photo"), "11 of 11");
+}
+TEST_CASE("robot-lab1 runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "robot-lab1"}, "lab1"), "7 of 7");
+}
+TEST_CASE("robot-lab2 runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "robot-lab2"}, "lab2"), "11 of 11");
+}
+TEST_CASE("peaceful runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "peaceful"}, "peaceful"), "11 of 11");
+}
+TEST_CASE("drv runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "drv"}, "drv"), "7 of 7");
+}
+TEST_CASE("tech-demo2 runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "tech-demo2"}, "td2"), "13 of 13");
+}
+TEST_CASE("tech-demo3 runs to completion") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "tech-demo3"}, "td3"), "13 of 13");
+}
+
+// The teleautonomy cases (box canyon, a gap too narrow, a wall across the way): what
+// happens without an operator. The scouts' avoid-past schema takes them out and around;
+// the original's robot (avoid-past off) stays at the obstacle until the step times out.
+void require_stuck(const Run& r, const std::string& steps) {
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK(r.output.find("NOT completed:") != std::string::npos);
+  CHECK(steps_of(r.output) == steps);
+  CHECK(r.output.find("timed out") != std::string::npos);
+  CHECK(r.output.find("collisions robot-obstacle 0, robot-robot 0") != std::string::npos);
+}
+
+const std::string kNoAvoidPast = "navigation_avoid_past_gain=0";
+
+TEST_CASE("box: the scouts leave the box canyon by avoid-past; without it they stay in it") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "box"}, "box"), "6 of 6");
+  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "box"}, "box_stuck"), "2 of 6");
+}
+TEST_CASE("squeeze: the scouts go around the canyon with the gap; without avoid-past they stay in it") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "squeeze"}, "squeeze"), "6 of 6");
+  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "squeeze"}, "squeeze_stuck"), "2 of 6");
+}
+TEST_CASE("tech-demo4: the scouts get around the wall by avoid-past; without it they stay at it") {
+  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "tech-demo4"}, "td4"), "14 of 14");
+  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "tech-demo4"}, "td4_stuck"), "9 of 14");
+}
+TEST_CASE("tech-demo2 without avoid-past stays in the box canyon before BP-Telop-end") {
+  const Run r = mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "tech-demo2"}, "td2_stuck");
+  require_stuck(r, "8 of 13");
+  CHECK(r.output.find("step 8    FAILED") != std::string::npos);
+}
+
+TEST_CASE("mlab run refuses a --param key no robot has, naming it") {
+  const Run r = mlab({"run", "--inproc", "--param", "nonsense_gain=1", kDemos + "example_turn"}, "param_bad", 60);
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK(r.output.find("nonsense_gain: unknown parameter nonsense_gain") != std::string::npos);
+  const Run u = mlab({"run", "--inproc", "--param", "navigation_noise_gain", kDemos + "example_turn"}, "param_use", 60);
+  CHECK(u.status == 2);
+  CHECK(u.output.find("--param needs KEY=NUMBER") != std::string::npos);
+}
+
+TEST_CASE("robot processes that refuse to start leave the mission NOT completed, never vacuously done") {
+  const Run r = mlab({"run", "--lcm-url", lcm_url(17714), "--wait-births", "5", "--param", "nonsense_gain=1",
+                      kDemos + "example_turn"},
+                     "procs_refuse", 120);
+  INFO(r.output);
+  CHECK(r.status == 1);
+  CHECK(r.output.find("unknown parameter nonsense_gain") != std::string::npos);
+  CHECK(r.output.find("never announced itself") != std::string::npos);
+  CHECK(r.output.find("skipped: a unit of the step has no robot left") != std::string::npos);
+  CHECK(r.output.find("NOT completed: 3 of 7") != std::string::npos);  // STOP, QUIT and START need no robot
+  CHECK(r.output.find("4 robots, 4 lost") != std::string::npos);
+}
+
+TEST_CASE("example_multi without a mapping names the robot that does not exist here and how to map it") {
+  const Run r = mlab({"run", "--inproc", kDemos + "example_multi"}, "multi_unmapped", 60);
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK(r.output.find("NEW-ROBOT desotorobot runs \"~robot/mission.linux/src/robot/robot\", which does not exist "
+                      "here; map it with --robot desotorobot=EXECUTABLE") != std::string::npos);
+}
+
+TEST_CASE("example_formation with robot processes in lockstep gives the in-process run's trajectory") {
+  const Run inproc = mlab({"run", "--inproc", "--quiet", kDemos + "example_formation"}, "formation_inproc");
+  const Run procs =
+      mlab({"run", "--quiet", "--lcm-url", lcm_url(17711), kDemos + "example_formation"}, "formation_procs");
+  require_completed(procs, "13 of 13");
+  CHECK(hash_of(procs.output) == hash_of(inproc.output));
+  CHECK_FALSE(hash_of(procs.output).empty());
+}
+
+TEST_CASE("example_multi runs with its robot mapped to robot processes") {
+  require_completed(mlab({"run", "--quiet", "--lcm-url", lcm_url(17712), "--robot", "desotorobot=ROBOT",
+                          kDemos + "example_multi"},
+                         "multi_procs"),
+                    "13 of 13");
+}
+
+TEST_CASE("a run's log replays into a picture, with its progress lines") {
+  const std::string log = temp_path("turn.lcmlog"), png = temp_path("turn_replay.png");
+  const Run r = mlab({"run", "--inproc", "--log", log, kDemos + "example_turn"}, "turn_log");
+  require_completed(r, "7 of 7");
+  const Run replay = mlab({"replay", log, "--picture", png}, "turn_replay", 60);
+  INFO(replay.output);
+  CHECK(replay.status == 0);
+  CHECK(replay.output.find("mission completed") != std::string::npos);
+  CHECK(replay.output.find("step 4    done") != std::string::npos);
+  CHECK(std::filesystem::file_size(png) > 10000);
+  std::filesystem::remove(log);
+  std::filesystem::remove(png);
+}
+
+TEST_CASE("mlab run --robots commands robots started on their own, and reports one that goes silent") {
+  // The robots' world: a simserver of its own, in real time (20x), its two robots at
+  // PP-CHARLIE waiting there; then two scouts processes; then mlab.
+  const std::string url = lcm_url(17713);
+  const std::string dir = temp_path("robots_dir");
+  std::filesystem::create_directories(dir);
+  const std::string script = dir + "/pair";
+  {
+    std::ofstream out(script);
+    out << "MISSION NAME \"Robots out there\"\n"
+        << "OVERLAY \"" << kDemos << "example_formation.ovl\"\n"
+        << "UNIT <pair> ROBOT ROBOT ROBOT\n"
+        << "COMMAND LIST:\n"
+        << " 0. UNIT pair START PP-CHARLIE 0 20\n"
+        << " 1. UNIT pair MOVETO PP-DELTA FORMATION Line\n"
+        << " 2. UNIT pair STOP\n"
+        << " 3. Quit\n";
+  }
+  ChildProcess world({SIMSERVER_PATH, kDemos + "example_formation.ovl", "--robots", "3", "--start", "PP-Charlie",
+                      "--goal", "PP-Charlie", "--realtime", "--speed-factor", "20", "--max-time", "3000", "--linger",
+                      "3000", "--lcm-url", url, "--quiet"},
+                     temp_path("robots_world.txt"));
+  std::vector<std::unique_ptr<ChildProcess>> robots;
+  for (int id = 0; id < 3; ++id)
+    robots.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{SCOUTS_PATH, "--id", std::to_string(id), "--lcm-url", url, "--realtime", "--seed",
+                                 std::to_string(1 + id)},
+        temp_path("robots_scout" + std::to_string(id) + ".txt")));
+  std::vector<std::string> argv{MLAB_PATH, "run", "--robots", "--lcm-url", url, "--lost-after", "2", "--log",
+                                temp_path("robots.lcmlog"), script};
+  ChildProcess console(argv, temp_path("robots_mlab.txt"));
+  // One robot dies a few wall seconds in; the other two finish.
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  robots[2]->signal(SIGKILL);
+  const int status = console.wait(std::chrono::seconds(240));
+  const std::string out = console.output();
+  INFO(out);
+  INFO(world.output());
+  CHECK(status == 0);
+  CHECK(out.find("waiting for 3 robots") != std::string::npos);
+  CHECK(out.find("START places simulated robots only") != std::string::npos);
+  CHECK(out.find("completed: 4 of 4 steps") != std::string::npos);
+  CHECK(out.find("lost at t=") != std::string::npos);
+  CHECK(out.find("no heartbeat for") != std::string::npos);
+  CHECK(out.find("; last at (") != std::string::npos);
+  CHECK(out.find("1 lost") != std::string::npos);
+  world.signal(SIGTERM);
+  world.wait(std::chrono::seconds(10));
+  for (auto& r : robots) {
+    r->signal(SIGTERM);
+    r->wait(std::chrono::seconds(10));
+  }
+  std::filesystem::remove_all(dir);
+}
