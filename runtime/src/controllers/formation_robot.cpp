@@ -7,6 +7,18 @@
 
 namespace cohort::runtime {
 
+namespace {
+
+// What one step fills and drops, shared by the controllers a thread steps: it stays
+// in cache while a team is stepped in turn. Nothing in it outlives a step.
+struct StepScratch {
+  BoundedList<ObstacleReading, kMaxObstacles> near_obstacles;
+  BoundedList<std::int32_t, kMaxUnitMembers> members;
+};
+thread_local StepScratch step_scratch;
+
+}  // namespace
+
 bool validate(const FormationRobotConfig& c, std::string* error) {
   ConfigCheck check("formation_robot", error);
   check.non_negative("detect_obstacle_range_m", c.detect_obstacle_range_m);
@@ -95,8 +107,9 @@ void FormationRobot::step(const Perception& p, Command& command) {
   const Vec2 here = p.pose.position_m;
 
   // Formation: the step names the shape and the reference; stations by unit order.
-  collect_unit_members(p, members_);
-  const std::span<const std::int32_t> members(members_.begin(), members_.size());
+  StepScratch& scratch = step_scratch;
+  collect_unit_members(p, scratch.members);
+  const std::span<const std::int32_t> members(scratch.members.begin(), scratch.members.size());
   if (m.has_goal) {
     const Vec2 centre = unit_mean_position(members, p);
     if (!heading_known_) heading_.reset(direction_of(m.goal_m - centre));
@@ -108,14 +121,15 @@ void FormationRobot::step(const Perception& p, Command& command) {
   formation.reference = m.reference;
   position_ = detect_formation_position(formation, members, p, heading_.heading_rad());
 
-  near_obstacles_.clear();
+  auto& near_obstacles = scratch.near_obstacles;
+  near_obstacles.clear();
   for (const auto& o : p.obstacles)
-    if (o.offset_m.norm() - o.radius_m <= config_.detect_obstacle_range_m) near_obstacles_.push_back(o);
+    if (o.offset_m.norm() - o.radius_m <= config_.detect_obstacle_range_m) near_obstacles.push_back(o);
 
   MoveToGoalConfig goal = config_.move_to_goal;
   if (m.success_radius_m > 0.0) goal.success_radius_m = m.success_radius_m;
   if (m.has_goal && m.command != MissionCommand::telop) sum_.add(move_to_goal(goal, m.goal_m - here), gains.move_to_goal);
-  sum_.add(avoid_static_obstacle(config_.avoid_obstacle, {near_obstacles_.begin(), near_obstacles_.size()}),
+  sum_.add(avoid_static_obstacle(config_.avoid_obstacle, {near_obstacles.begin(), near_obstacles.size()}),
            gains.avoid_obstacle);
   const AvoidRobotConfig& robots = occupying ? config_.occupy_avoid_robot : config_.navigation_avoid_robot;
   sum_.add(avoid_robot(robots, {p.teammates.begin(), p.teammates.size()}), gains.avoid_robot);

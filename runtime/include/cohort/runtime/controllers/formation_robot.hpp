@@ -73,8 +73,9 @@ class FormationRobot final : public Controller {
   bool heading_known_ = false;
   FormationPosition position_;
   CooperativeSum sum_;
-  BoundedList<ObstacleReading, kMaxObstacles> near_obstacles_;
-  BoundedList<std::int32_t, kMaxUnitMembers> members_;
+  // The lists a step fills and drops (obstacles in range, the unit's members) are not
+  // kept here but in scratch shared by the controllers of a thread: 3.3 KB less per
+  // robot, which a team of thousands stepped in turn would stream through the cache.
 };
 
 }  // namespace cohort::runtime
