@@ -55,6 +55,7 @@ running:
   --realtime              tick on the wall clock instead of lockstep
   --speed-factor F        real time: simulated seconds per wall second (1)
   --command-timeout S     lockstep: wait for a tick's commands (2)
+  --resend-after S        lockstep: perception again to a robot slow to answer (0.05; 0 never)
   --wait-births S         wait for robot processes to announce themselves (30)
   --rate HZ               control rate (10)   --physics-rate HZ (20)
   --max-time S            stop after this much simulated time (600)
@@ -147,6 +148,8 @@ int main(int argc, char** argv) {
       number(&server.speed_factor);
     } else if (a == "--command-timeout") {
       number(&server.command_timeout_s);
+    } else if (a == "--resend-after") {
+      number(&server.resend_after_s);
     } else if (a == "--wait-births") {
       number(&server.wait_births_s);
     } else if (a == "--rate") {
@@ -268,11 +271,13 @@ int main(int argc, char** argv) {
   if (lcm_server) {
     const auto& s = lcm_server->stats();
     std::printf("simserver: lcm: %llu perceptions, %llu commands, %llu late, %llu malformed, %llu missed, "
-                "%llu mission steps (%llu for unknown robots)\n",
+                "%llu mission steps (%llu for unknown robots), %llu resent, %llu duplicate\n",
                 static_cast<unsigned long long>(s.perceptions_sent), static_cast<unsigned long long>(s.commands),
                 static_cast<unsigned long long>(s.late_commands), static_cast<unsigned long long>(s.malformed),
                 static_cast<unsigned long long>(s.missed_commands), static_cast<unsigned long long>(s.missions),
-                static_cast<unsigned long long>(s.unknown_missions));
+                static_cast<unsigned long long>(s.unknown_missions),
+                static_cast<unsigned long long>(s.perceptions_resent),
+                static_cast<unsigned long long>(s.duplicate_commands));
     if (!s.latencies_us.empty()) {
       std::vector<float> l = s.latencies_us;
       auto at = [&](double q) {

@@ -110,6 +110,42 @@ TEST_CASE("robot host answers each perception with the command the controller co
   CHECK(f.host->stats().commands == 5);
 }
 
+TEST_CASE("robot host answers a perception sent again with the same command, stepping once") {
+  Fixture f;
+  auto exchange = [&](const Perception& p) {
+    f.send(p);
+    f.host->spin_once(0);
+    f.deliver();
+  };
+  Command direct;
+  for (int tick = 0; tick < 3; ++tick) {
+    const Perception p = perception_at(0.1 * tick);
+    exchange(p);
+    exchange(p);  // the server sent it again: its answer was slow or lost
+    f.twin->step(p, direct);  // the twin steps once per tick
+    REQUIRE(f.peer.commands.size() == static_cast<std::size_t>(2 * (tick + 1)));
+    const auto& first = f.peer.commands[f.peer.commands.size() - 2];
+    const auto& again = f.peer.commands.back();
+    CHECK(again.perception_time_s == p.time_s);
+    CHECK(again.velocity_mps.x == first.velocity_mps.x);
+    CHECK(again.velocity_mps.y == first.velocity_mps.y);
+    CHECK(first.velocity_mps.x == direct.velocity_mps.x());  // stepped once: still the twin's, bit for bit
+    CHECK(first.velocity_mps.y == direct.velocity_mps.y());
+  }
+  CHECK(f.host->stats().commands == 3);
+  CHECK(f.host->stats().repeated_commands == 3);
+
+  // After a reset the clock starts again: a perception at the time last stepped is a
+  // new tick and is stepped.
+  lcmt_sim_control reset{};
+  reset.op = lcmt_sim_control::OP_RESET;
+  f.bus.publish(std::string(lcmtypes::kSimControlChannel), &reset);
+  f.host->spin_once(0);
+  exchange(perception_at(0.2));
+  CHECK(f.host->stats().commands == 4);
+  CHECK(f.host->stats().repeated_commands == 3);
+}
+
 TEST_CASE("robot host counts and drops malformed perceptions") {
   Fixture f;
   const std::string channel = lcmtypes::robot_channel(3, lcmtypes::RobotChannel::perception);

@@ -17,6 +17,7 @@
 #include <catch2/catch.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,19 +46,28 @@ odl::Overlay two_points() {
 struct StandIn {
   ::lcm::LCM* bus = nullptr;
   std::vector<bool> silent;
+  std::vector<bool> deaf_once;  // by id: misses the first copy of each tick's perception
+  std::vector<double> heard_s;  // by id: the time of the last perception heard
+  bool answer_twice = false;
   int answered = 0;
   double last_time_s = -1.0;  // of the latest perception, any robot
   std::vector<lcmt_mission_step> missions;  // by robot id: the step its latest perception carried
   void on_perception(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_perception* p) {
     last_time_s = p->time_s;
     missions[static_cast<std::size_t>(p->robot_id)] = p->mission;
-    if (silent[static_cast<std::size_t>(p->robot_id)]) return;
+    const auto id = static_cast<std::size_t>(p->robot_id);
+    if (silent[id]) return;
+    if (deaf_once[id] && heard_s[id] != p->time_s) {
+      heard_s[id] = p->time_s;  // "lost" on the way: the next copy is heard
+      return;
+    }
     lcmt_command c{};
     c.robot_id = p->robot_id;
     c.perception_time_s = p->time_s;
     c.mode = lcmt_command::MODE_VELOCITY;
     c.velocity_mps.x = 1.0;
     bus->publish(lcmtypes::robot_channel(p->robot_id, lcmtypes::RobotChannel::command), &c);
+    if (answer_twice) bus->publish(lcmtypes::robot_channel(p->robot_id, lcmtypes::RobotChannel::command), &c);
     ++answered;
   }
 };
@@ -69,7 +79,8 @@ struct Fixture {
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<LcmServer> server;
   StandIn robots;
-  explicit Fixture(int n = 3, double obstacle_coverage_percent = 0.0) {
+  explicit Fixture(int n = 3, double obstacle_coverage_percent = 0.0, double command_timeout_s = 0.05,
+                   double resend_after_s = 0.05) {
     ScenarioOptions o;
     o.robots = n;
     o.start = "PP-A";
@@ -82,13 +93,16 @@ struct Fixture {
     REQUIRE(sim);
     LcmServerConfig sc;
     sc.shared_lcm = &bus;
-    sc.command_timeout_s = 0.05;
+    sc.command_timeout_s = command_timeout_s;
+    sc.resend_after_s = resend_after_s;
     sc.lost_after_misses = 2;
     sc.wait_births_s = 1.0;
     server = LcmServer::create(*sim, sc, &error);
     REQUIRE(server);
     robots.bus = &bus;
     robots.silent.assign(static_cast<std::size_t>(n), false);
+    robots.deaf_once.assign(static_cast<std::size_t>(n), false);
+    robots.heard_s.assign(static_cast<std::size_t>(n), -1.0);
     robots.missions.resize(static_cast<std::size_t>(n));
     for (int id = 0; id < n; ++id)
       bus.subscribe(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::perception), &StandIn::on_perception, &robots);
@@ -120,6 +134,49 @@ TEST_CASE("lockstep server advances one tick per round of commands from every ro
   CHECK(f.server->stats().missed_commands == 0);
   // Commanded +x at 1 m/s: the robots have moved east.
   CHECK(f.sim->state().robots[0].pose.position_m.x() > 50.0);
+}
+
+TEST_CASE("a robot that missed its perception gets it again and the tick goes on without a timeout") {
+  // A 60 s command timeout: were the perception not sent again, the ticks would take
+  // minutes and count missed commands; sent again after 10 ms, none is missed.
+  Fixture f(3, 0.0, 60.0, 0.01);
+  f.robots.deaf_once[1] = true;
+  for (int t = 0; t < 5; ++t) REQUIRE(f.server->tick());
+  CHECK(f.sim->metrics().ticks == 5);
+  CHECK(f.server->stats().missed_commands == 0);
+  CHECK(f.server->stats().perceptions_resent >= 5);
+  CHECK(f.server->stats().commands == 15);
+  CHECK(f.server->roster().find(1)->liveness == RobotLiveness::alive);
+}
+
+TEST_CASE("without resending, a lost perception costs the tick its command timeout") {
+  Fixture f(3, 0.0, 0.05, 0.0);
+  f.robots.deaf_once[1] = true;
+  REQUIRE(f.server->tick());
+  CHECK(f.server->stats().missed_commands == 1);
+  CHECK(f.server->stats().perceptions_resent == 0);
+}
+
+TEST_CASE("a second answer for a tick is counted duplicate and dropped") {
+  Fixture f;
+  f.robots.answer_twice = true;
+  for (int t = 0; t < 3; ++t) REQUIRE(f.server->tick());
+  CHECK(f.server->stats().commands == 9);
+  CHECK(f.server->stats().duplicate_commands == 9);
+  CHECK(f.server->stats().late_commands == 0);
+  CHECK(f.server->stats().missed_commands == 0);
+}
+
+TEST_CASE("a negative or non-finite resend interval is refused") {
+  Fixture f;
+  for (double bad : {-0.1, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    LcmServerConfig sc;
+    sc.shared_lcm = &f.bus;
+    sc.resend_after_s = bad;
+    std::string error;
+    CHECK_FALSE(LcmServer::create(*f.sim, sc, &error));
+    CHECK(error.find("resend-after") != std::string::npos);
+  }
 }
 
 TEST_CASE("a silent robot is unresponsive, then lost and taken out, and the run goes on") {

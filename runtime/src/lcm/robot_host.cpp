@@ -72,6 +72,7 @@ struct RobotHost::Impl {
     Label fsa_state_name;
   } stepped;
   bool have_perception = false;
+  bool stepped_once = false;  // the controller has stepped (since the start or a reset)
   bool fresh_perception = false;
   bool quit = false;
   RobotHostStats stats;
@@ -115,12 +116,15 @@ struct RobotHost::Impl {
       return;
     }
     if (control.op == lcmt_sim_control::OP_QUIT) quit = true;
+    // After a reset the clock starts again: its first tick is a new one, whatever its time.
+    if (control.op == lcmt_sim_control::OP_RESET) stepped_once = false;
   }
 
   // The executive's one task: step the controller on the latest perception.
   void control_step() {
     if (!have_perception) return;
     controller.step(perception, command);
+    stepped_once = true;
     stepped.pose = perception.pose;
     stepped.speed_mps = perception.speed_mps;
     stepped.time_s = perception.time_s;
@@ -129,12 +133,16 @@ struct RobotHost::Impl {
     stepped.fsa_state = command.fsa_state;
     stepped.fsa_state_name = command.fsa_state_name;
     to_message(command, config.id, perception.time_s, command_message);
+    if (publish_command()) ++stats.commands;
+  }
+
+  // Publishes command_message, the last command computed.
+  bool publish_command() {
     const int size = command_message.getEncodedSize();
     encode_buffer.resize(static_cast<std::size_t>(size));
-    if (command_message.encode(encode_buffer.data(), 0, size) == size) {
-      lcm.publish(command_channel, encode_buffer.data(), static_cast<unsigned>(size));
-      ++stats.commands;
-    }
+    if (command_message.encode(encode_buffer.data(), 0, size) != size) return false;
+    lcm.publish(command_channel, encode_buffer.data(), static_cast<unsigned>(size));
+    return true;
   }
 
   void fill_loop_stats(lcmt_loop_stats& loop) const {
@@ -210,6 +218,12 @@ struct RobotHost::Impl {
 
   void step_lockstep() {
     fresh_perception = false;
+    // The tick already stepped, sent again: the same answer again, and the controller
+    // is not stepped twice.
+    if (stepped_once && perception.time_s == stepped.time_s) {
+      if (publish_command()) ++stats.repeated_commands;
+      return;
+    }
     const auto t_ns = static_cast<std::int64_t>(std::llround(perception.time_s * 1e9));
     tick_clock.on_tick(std::max(t_ns, tick_clock.now_ns()));
     executive.tick(tick_clock.now_ns());

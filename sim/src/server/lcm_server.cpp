@@ -15,6 +15,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -45,6 +46,7 @@ struct LcmServer::Impl {
   lcmt_command command_message;
   lcmt_mission_step mission_message;  // decoded into, storage reused
   std::vector<std::uint8_t> buffer;
+  std::vector<std::vector<std::uint8_t>> sent_perception;  // by robot position: this tick's, encoded; empty: none
   runtime::Perception perception;
   runtime::Command command;
   runtime::MissionStep mission;
@@ -69,6 +71,13 @@ struct LcmServer::Impl {
     if (config.lockstep && command_message.perception_time_s != tick_time_s) {
       ++stats.late_commands;
       return;
+    }
+    if (config.lockstep) {
+      const auto* e = roster.find(id);
+      if (e != nullptr && e->answered) {
+        ++stats.duplicate_commands;
+        return;
+      }
     }
     if (config.lockstep && !roster.on_command(id, tick_index)) {
       ++stats.late_commands;
@@ -170,16 +179,34 @@ struct LcmServer::Impl {
   void publish_perceptions() {
     const auto& ids = sim->robot_ids();
     for (std::size_t i = 0; i < ids.size(); ++i) {
+      auto& encoded = sent_perception[i];
+      encoded.clear();
       const auto* e = roster.find(ids[i]);
       if (e == nullptr || e->liveness == RobotLiveness::lost) continue;
       if (!sim->sense(ids[i], perception)) continue;
       runtime::lcm::to_message(perception, perception_message);
       const int size = perception_message.getEncodedSize();
-      buffer.resize(static_cast<std::size_t>(size));
-      if (perception_message.encode(buffer.data(), 0, size) != size) continue;
+      encoded.resize(static_cast<std::size_t>(size));
+      if (perception_message.encode(encoded.data(), 0, size) != size) {
+        encoded.clear();
+        continue;
+      }
       sent_at[i] = Clock::now();
-      bus->publish(perception_channels[i], buffer.data(), static_cast<unsigned>(size));
+      bus->publish(perception_channels[i], encoded.data(), static_cast<unsigned>(size));
       ++stats.perceptions_sent;
+    }
+  }
+
+  // Lockstep: the perception again, byte for byte (sensing again would draw new noise),
+  // to every robot that has not answered this tick yet: UDP may have lost it or the
+  // answer. A robot that did answer sends the same command again, counted as duplicate.
+  void resend_unanswered() {
+    const auto& ids = sim->robot_ids();
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const auto* e = roster.find(ids[i]);
+      if (e == nullptr || e->answered || e->liveness == RobotLiveness::lost || sent_perception[i].empty()) continue;
+      bus->publish(perception_channels[i], sent_perception[i].data(), static_cast<unsigned>(sent_perception[i].size()));
+      ++stats.perceptions_resent;
     }
   }
 
@@ -194,6 +221,10 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
                                              std::string* error) {
   if (!(config.command_timeout_s > 0.0) || !(config.speed_factor > 0.0) || config.lost_after_misses < 1) {
     if (error) *error = "simserver: command timeout and speed factor must be > 0, lost-after-misses >= 1";
+    return nullptr;
+  }
+  if (!(config.resend_after_s >= 0.0) || !std::isfinite(config.resend_after_s)) {
+    if (error) *error = "simserver: resend-after must be >= 0 seconds (0: never)";
     return nullptr;
   }
   auto impl = std::make_unique<Impl>();
@@ -220,6 +251,7 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
     }
   }
   p->sent_at.assign(p->perception_channels.size(), Clock::now());
+  p->sent_perception.resize(p->perception_channels.size());
   p->stats.latencies_us.reserve(1 << 20);
   p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
                     p);
@@ -262,7 +294,16 @@ bool LcmServer::tick() {
   s.publish_perceptions();
   if (s.config.lockstep) {
     const auto deadline = Clock::now() + std::chrono::microseconds(static_cast<std::int64_t>(s.config.command_timeout_s * 1e6));
-    while (!s.roster.tick_complete() && Clock::now() < deadline && !s.quit) s.drain(std::max(1, ms_until(deadline)));
+    const auto resend_every = std::chrono::microseconds(static_cast<std::int64_t>(s.config.resend_after_s * 1e6));
+    auto next_resend = Clock::now() + resend_every;
+    while (!s.roster.tick_complete() && Clock::now() < deadline && !s.quit) {
+      const auto until = s.config.resend_after_s > 0.0 ? std::min(deadline, next_resend) : deadline;
+      s.drain(std::max(1, ms_until(until)));
+      if (s.config.resend_after_s > 0.0 && Clock::now() >= next_resend && !s.roster.tick_complete()) {
+        s.resend_unanswered();
+        next_resend = Clock::now() + resend_every;
+      }
+    }
     if (!s.roster.tick_complete()) {
       std::vector<std::int32_t> before;
       for (const auto& e : s.roster.entries())

@@ -40,6 +40,10 @@ struct RobotHostConfig {
 struct RobotHostStats {
   std::uint64_t perceptions = 0;   ///< Perceptions decoded.
   std::uint64_t commands = 0;      ///< Commands published.
+  /// Lockstep: perceptions that came again for the tick already stepped (the server
+  /// re-sends when an answer is slow to come, as UDP may lose either): answered with
+  /// the same command again, without stepping the controller twice.
+  std::uint64_t repeated_commands = 0;
   std::uint64_t malformed = 0;     ///< Messages that failed to decode (dropped).
   std::uint64_t parameter_changes = 0;
   std::uint64_t refused_parameter_changes = 0;

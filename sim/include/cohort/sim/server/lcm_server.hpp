@@ -8,8 +8,10 @@
 /// Lockstep: a tick waits until every live robot has answered that tick's
 /// perception (its command echoes the perception time) or the command timeout runs
 /// out; a robot that misses is unresponsive, and lost after several misses in a row,
-/// and the run goes on without it. Real time: ticks follow the wall clock (times the
-/// speed factor) and act on the latest command of each robot.
+/// and the run goes on without it. A robot slow to answer gets its perception again
+/// (`resend_after_s`), which the robot host answers with the same command. Real
+/// time: ticks follow the wall clock (times the speed factor) and act on the latest
+/// command of each robot.
 
 #include "cohort/sim/server/roster.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -31,6 +33,11 @@ struct LcmServerConfig {
   std::string lcm_url;              ///< "" is LCM's default.
   bool lockstep = true;
   double command_timeout_s = 2.0;   ///< Lockstep: how long a tick waits for commands.
+  /// Lockstep: a robot that has not answered this long after its perception gets the
+  /// same perception again, and again at this interval until the command timeout
+  /// (0: never). UDP may lose a perception or a command; without this, one lost
+  /// datagram costs a whole command timeout.
+  double resend_after_s = 0.05;
   int lost_after_misses = 3;        ///< Missed ticks in a row before a robot is lost.
   double wait_births_s = 30.0;      ///< How long to wait for every robot to announce itself.
   double speed_factor = 1.0;        ///< Real time: simulated seconds per wall second.
@@ -43,6 +50,8 @@ struct LcmServerStats {
   std::uint64_t late_commands = 0;    ///< For a tick already over (dropped).
   std::uint64_t malformed = 0;        ///< Failed to decode (wrong type, truncated): dropped.
   std::uint64_t missed_commands = 0;  ///< Robot-ticks that timed out.
+  std::uint64_t perceptions_resent = 0;  ///< Lockstep: sent again to a robot slow to answer.
+  std::uint64_t duplicate_commands = 0;  ///< A second answer for a tick already answered (dropped).
   std::uint64_t controls = 0;
   std::uint64_t missions = 0;          ///< Mission steps set on a robot of the world.
   std::uint64_t unknown_missions = 0;  ///< For a robot id the world does not have (dropped).
