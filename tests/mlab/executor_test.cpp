@@ -297,3 +297,33 @@ TEST_CASE("when a robot is lost mid-step its unit mates get the step again witho
     CHECK(o.step.goal_m == Vec2(500, 0));
   }
 }
+
+TEST_CASE("a step whose one unit lost its robots while the other went on is skipped, not done") {
+  // Step 1: a MOVETO (100, 0) AND b MOVETO (100, 0). a's robots are gone from the
+  // first tick; b takes a while to arrive. The step ends when b arrives, as skipped.
+  Plan p = team_plan();
+  p.steps.push_back({"1", {command(1, MissionCommand::moveto, {Vec2(100, 0)}), command(2, MissionCommand::moveto, {Vec2(100, 0)})}, {}});
+  p.steps.push_back({"2", {command(std::nullopt, MissionCommand::quit)}, {}});
+  MissionExecutor ex(p, {});
+  std::vector<RobotOrder> orders;
+  std::vector<ProgressEvent> events;
+  ex.update(all_at(0, Vec2(0, 0)), &orders, &events);
+  TeamView on_way = all_at(1, Vec2(0, 0));
+  on_way.robots[0].alive = false;
+  on_way.robots[1].alive = false;
+  ex.update(on_way, &orders, &events);
+  on_way.time_s = 2;
+  ex.update(on_way, &orders, &events);  // a's command was ended on the tick before
+  CHECK_FALSE(ex.finished());
+  TeamView there = all_at(3, Vec2(100, 0));
+  there.robots[0].alive = false;
+  there.robots[1].alive = false;
+  ex.update(there, &orders, &events);
+  REQUIRE(ex.finished());
+  CHECK_FALSE(ex.completed());
+  CHECK(ex.steps_done() == 1);  // QUIT; step 1 was skipped
+  CHECK(std::any_of(events.begin(), events.end(), [](const ProgressEvent& e) {
+    return e.kind == ProgressKind::step_failed && e.step_label == "1" &&
+           e.text == "skipped: a unit of the step has no robot left";
+  }));
+}

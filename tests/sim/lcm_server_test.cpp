@@ -167,9 +167,32 @@ TEST_CASE("a second answer for a tick is counted duplicate and dropped") {
   CHECK(f.server->stats().missed_commands == 0);
 }
 
+TEST_CASE("an answer again for the tick before is a duplicate; one for an older tick is late") {
+  Fixture f;
+  std::vector<double> times;
+  for (int t = 0; t < 3; ++t) {
+    times.push_back(f.sim->state().time_s);
+    REQUIRE(f.server->tick());
+  }
+  auto answer = [&](double time_s) {
+    lcmt_command c{};
+    c.robot_id = 0;
+    c.perception_time_s = time_s;
+    c.mode = lcmt_command::MODE_VELOCITY;
+    f.bus.publish(lcmtypes::robot_channel(0, lcmtypes::RobotChannel::command), &c);
+    f.server->spin(0);
+  };
+  answer(times[2]);  // robot 0 answered tick 2: this is its answer to a perception sent again
+  CHECK(f.server->stats().duplicate_commands == 1);
+  CHECK(f.server->stats().late_commands == 0);
+  answer(times[1]);
+  CHECK(f.server->stats().late_commands == 1);
+  CHECK(f.server->stats().commands == 9);
+}
+
 TEST_CASE("a negative or non-finite resend interval is refused") {
   Fixture f;
-  for (double bad : {-0.1, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+  for (double bad : {-0.1, 1e-7, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
     LcmServerConfig sc;
     sc.shared_lcm = &f.bus;
     sc.resend_after_s = bad;

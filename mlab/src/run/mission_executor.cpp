@@ -277,6 +277,7 @@ void MissionExecutor::update(const TeamView& view, std::vector<RobotOrder>* orde
         if (live_members(*c.unit, view).empty()) {
           unit_gone = true;
           state.done = !config_.stop_on_loss;
+          state.skipped = true;
         }
       }
       arrived_total += arrived;
@@ -296,7 +297,10 @@ void MissionExecutor::update(const TeamView& view, std::vector<RobotOrder>* orde
       }
       return;
     }
-    if (unit_gone) {
+    // A command skipped on an earlier tick, while the step's others went on, counts too.
+    const bool step_skipped =
+        std::any_of(commands_.begin(), commands_.end(), [](const CommandState& c) { return c.skipped; });
+    if (step_skipped) {
       // The mission goes on, but this step was not carried out: a unit of it has no robot.
       ++steps_skipped_;
       events->push_back({ProgressKind::step_failed, view.time_s, current_, step.label, arrived_total, members_total,

@@ -54,6 +54,8 @@ struct LcmServer::Impl {
   std::uint64_t steps_allowed = 0;  // single steps while paused
   std::uint64_t tick_index = 0;
   double tick_time_s = 0.0;
+  double previous_tick_time_s = -1.0;  // lockstep: the tick before, and who answered it
+  std::vector<bool> answered_previous;  // by robot position
   Clock::time_point next_realtime_tick = Clock::now();
 
   void on_command(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
@@ -69,7 +71,12 @@ struct LcmServer::Impl {
     const std::int32_t id = command_message.robot_id;
     roster.on_presence(id);
     if (config.lockstep && command_message.perception_time_s != tick_time_s) {
-      ++stats.late_commands;
+      // The tick before, answered already: the answer to a perception sent again.
+      const auto at = static_cast<std::size_t>(id);
+      const bool repeat = command_message.perception_time_s == previous_tick_time_s && id >= 0 &&
+                          at < position_of_id.size() && position_of_id[at] >= 0 &&
+                          answered_previous[static_cast<std::size_t>(position_of_id[at])];
+      ++(repeat ? stats.duplicate_commands : stats.late_commands);
       return;
     }
     if (config.lockstep) {
@@ -223,8 +230,8 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
     if (error) *error = "simserver: command timeout and speed factor must be > 0, lost-after-misses >= 1";
     return nullptr;
   }
-  if (!(config.resend_after_s >= 0.0) || !std::isfinite(config.resend_after_s)) {
-    if (error) *error = "simserver: resend-after must be >= 0 seconds (0: never)";
+  if (!(config.resend_after_s == 0.0 || config.resend_after_s >= 0.001) || !std::isfinite(config.resend_after_s)) {
+    if (error) *error = "simserver: resend-after must be 0 (never) or at least 0.001 seconds";
     return nullptr;
   }
   auto impl = std::make_unique<Impl>();
@@ -252,6 +259,7 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
   }
   p->sent_at.assign(p->perception_channels.size(), Clock::now());
   p->sent_perception.resize(p->perception_channels.size());
+  p->answered_previous.assign(p->perception_channels.size(), false);
   p->stats.latencies_us.reserve(1 << 20);
   p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
                     p);
@@ -299,7 +307,8 @@ bool LcmServer::tick() {
     while (!s.roster.tick_complete() && Clock::now() < deadline && !s.quit) {
       const auto until = s.config.resend_after_s > 0.0 ? std::min(deadline, next_resend) : deadline;
       s.drain(std::max(1, ms_until(until)));
-      if (s.config.resend_after_s > 0.0 && Clock::now() >= next_resend && !s.roster.tick_complete()) {
+      const auto now = Clock::now();
+      if (s.config.resend_after_s > 0.0 && now >= next_resend && now < deadline && !s.roster.tick_complete()) {
         s.resend_unanswered();
         next_resend = Clock::now() + resend_every;
       }
@@ -319,6 +328,14 @@ bool LcmServer::tick() {
     s.next_realtime_tick += std::chrono::microseconds(
         static_cast<std::int64_t>(1e6 * s.sim->control_period_s() / s.config.speed_factor));
     while (Clock::now() < s.next_realtime_tick && !s.quit) s.drain(ms_until(s.next_realtime_tick));
+  }
+  if (s.config.lockstep) {
+    const auto& ids = s.sim->robot_ids();
+    for (std::size_t i = 0; i < ids.size() && i < s.answered_previous.size(); ++i) {
+      const auto* e = s.roster.find(ids[i]);
+      s.answered_previous[i] = e != nullptr && e->answered;
+    }
+    s.previous_tick_time_s = s.tick_time_s;
   }
   s.sim->advance();
   ++s.tick_index;
@@ -340,6 +357,8 @@ void LcmServer::set_simulation(Simulation& simulation) {
   impl_->sim = &simulation;
   impl_->reset = false;
   impl_->tick_index = 0;
+  impl_->previous_tick_time_s = -1.0;
+  impl_->answered_previous.assign(impl_->answered_previous.size(), false);
 }
 const Roster& LcmServer::roster() const { return impl_->roster; }
 const LcmServerStats& LcmServer::stats() const { return impl_->stats; }

@@ -80,6 +80,7 @@ class MissionExecutor {
  private:
   struct CommandState {
     bool done = false;
+    bool skipped = false;      // ended because its unit had no robot left
     std::size_t waypoint = 0;  // FOLLOW: the route point being made for
   };
   void start_step(const TeamView& view, std::vector<RobotOrder>* orders, std::vector<ProgressEvent>* events);

@@ -36,7 +36,7 @@ struct LcmServerConfig {
   /// Lockstep: a robot that has not answered this long after its perception gets the
   /// same perception again, and again at this interval until the command timeout
   /// (0: never). UDP may lose a perception or a command; without this, one lost
-  /// datagram costs a whole command timeout.
+  /// datagram costs a whole command timeout. 0, or at least 0.001.
   double resend_after_s = 0.05;
   int lost_after_misses = 3;        ///< Missed ticks in a row before a robot is lost.
   double wait_births_s = 30.0;      ///< How long to wait for every robot to announce itself.
@@ -56,7 +56,8 @@ struct LcmServerStats {
   std::uint64_t missions = 0;          ///< Mission steps set on a robot of the world.
   std::uint64_t unknown_missions = 0;  ///< For a robot id the world does not have (dropped).
   /// Lockstep: for each command, microseconds from publishing the robot's perception
-  /// to receiving its answer (wall clock: LCM, the robot's step and the way back).
+  /// to receiving its answer (wall clock: LCM, the robot's step and the way back;
+  /// for a robot sent its perception again, from the first sending).
   std::vector<float> latencies_us;
 };
 
