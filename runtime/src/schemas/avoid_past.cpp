@@ -63,24 +63,19 @@ Vec2 AvoidPast::step(const Vec2& position_m, double time_s) {
     last_time_s_ = time_s;
     has_time_ = true;
   }
-  if (dt_s > 0.0 && config_.decay_time_s > 0.0) {
-    const double keep = std::exp(-dt_s / config_.decay_time_s);
-    for (std::size_t i = 0; i < count_; ++i) cells_[i].visits *= keep;
-  }
-  if (!is_finite(position_m)) return Vec2::Zero();
+  const double keep = dt_s > 0.0 && config_.decay_time_s > 0.0 ? std::exp(-dt_s / config_.decay_time_s) : 1.0;
   const double gx = std::floor(position_m.x() / config_.cell_size_m);
   const double gy = std::floor(position_m.y() / config_.cell_size_m);
-  if (!(std::abs(gx) < kMaxCellIndex && std::abs(gy) < kMaxCellIndex)) return Vec2::Zero();
-  const auto ix = static_cast<std::int32_t>(gx);
-  const auto iy = static_cast<std::int32_t>(gy);
-
+  const bool placed = is_finite(position_m) && std::abs(gx) < kMaxCellIndex && std::abs(gy) < kMaxCellIndex;
+  const auto ix = placed ? static_cast<std::int32_t>(gx) : 0;
+  const auto iy = placed ? static_cast<std::int32_t>(gy) : 0;
+  // One pass: every cell forgets by the time since the last step, and the robot's is found.
   std::size_t at = count_;
   for (std::size_t i = 0; i < count_; ++i) {
-    if (cells_[i].ix == ix && cells_[i].iy == iy) {
-      at = i;
-      break;
-    }
+    cells_[i].visits *= keep;
+    if (placed && at == count_ && cells_[i].ix == ix && cells_[i].iy == iy) at = i;
   }
+  if (!placed) return Vec2::Zero();
   if (at == count_) {
     if (count_ < config_.capacity_cells) {
       ++count_;
