@@ -46,6 +46,12 @@ MissionExecutor::MissionExecutor(const Plan& plan, const ExecutorConfig& config)
     : plan_(plan), config_(config) {
   formation_of_robot_.assign(plan.robots.size(), FormationShape::none);
   lost_reported_.assign(plan.robots.size(), false);
+  for (std::size_t u = 0; u < plan.units.size(); ++u) {
+    const double move = kind_parameter(u, "move_to_goal_success_radius", config_.defaults.success_radius_m);
+    arrival_.push_back({kind_parameter(u, "navigation_success_radius", move),
+                        kind_parameter(u, "formation_spacing", config_.defaults.formation_spacing_m),
+                        kind_parameter(u, "formation_slop", config_.defaults.formation_slop_m)});
+  }
 }
 
 double MissionExecutor::kind_parameter(std::size_t unit, const char* key, double fallback) const {
@@ -59,10 +65,6 @@ double MissionExecutor::kind_parameter(std::size_t unit, const char* key, double
   return value >= 0.0 ? value : fallback;
 }
 
-double MissionExecutor::success_radius_m(std::size_t unit) const {
-  const double move = kind_parameter(unit, "move_to_goal_success_radius", config_.defaults.success_radius_m);
-  return kind_parameter(unit, "navigation_success_radius", move);
-}
 
 std::vector<MissionExecutor::StartPose> MissionExecutor::start_poses() const {
   std::vector<StartPose> out(plan_.robots.size());
@@ -153,13 +155,14 @@ bool MissionExecutor::reached(const PlanCommand& c, Vec2 goal, const TeamView& v
   *members = static_cast<int>(live.size());
   *arrived = 0;
   if (live.empty()) return false;
-  const double radius = success_radius_m(*c.unit);
+  const Arrival& arrival = arrival_[*c.unit];
+  const double radius = arrival.radius_m;
   Vec2 centre = Vec2::Zero();
   for (auto id : live) centre += find_robot(view, id)->position_m;
   centre /= static_cast<double>(live.size());
   // A robot has arrived within its station's distance from the centre, plus slop.
-  const double spacing = kind_parameter(*c.unit, "formation_spacing", config_.defaults.formation_spacing_m);
-  const double slop = live.size() > 1 ? kind_parameter(*c.unit, "formation_slop", config_.defaults.formation_slop_m) : 0.0;
+  const double spacing = arrival.spacing_m;
+  const double slop = live.size() > 1 ? arrival.slop_m : 0.0;
   const FormationShape shape = formation_of_robot_[static_cast<std::size_t>(live.front())];
   for (std::size_t k = 0; k < live.size(); ++k) {
     double extent = 0.0;

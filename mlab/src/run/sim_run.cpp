@@ -195,8 +195,10 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
         err << "\n";
       }
     }
-    sim::to_message(simulation->state(), state_message);
-    publish(lcmtypes::kSimStateChannel, state_message);
+    if (bus || log) {  // in process without a log nobody takes the world's state
+      sim::to_message(simulation->state(), state_message);
+      publish(lcmtypes::kSimStateChannel, state_message);
+    }
   }
   if (server) {
     server->publish_quit();

@@ -87,7 +87,6 @@ class MissionExecutor {
   void send(const PlanCommand& command, std::size_t waypoint, const TeamView& view, std::vector<RobotOrder>* orders);
   bool reached(const PlanCommand& command, runtime::Vec2 goal, const TeamView& view, int* arrived, int* members) const;
   std::vector<std::int32_t> live_members(std::size_t unit, const TeamView& view) const;
-  double success_radius_m(std::size_t unit) const;
   double kind_parameter(std::size_t unit, const char* key, double fallback) const;
   void finish(bool completed, double time_s, std::vector<ProgressEvent>* events, std::string text);
 
@@ -98,6 +97,11 @@ class MissionExecutor {
   std::vector<CommandState> commands_;
   std::vector<runtime::FormationShape> formation_of_robot_;
   std::vector<bool> lost_reported_;
+  // By unit, from its robots' NEW-ROBOT parameters (fixed for the run): what arrival is.
+  struct Arrival {
+    double radius_m = 0.0, spacing_m = 0.0, slop_m = 0.0;
+  };
+  std::vector<Arrival> arrival_;
   std::size_t steps_done_ = 0;
   std::size_t steps_skipped_ = 0;
   bool finished_ = false;
