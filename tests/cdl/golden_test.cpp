@@ -9,6 +9,8 @@
 #include "cohort/cnl/compiler.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 
+#include "golden_files.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,6 +23,8 @@
 
 namespace fs = std::filesystem;
 
+using cohort::test::slurp;
+
 namespace {
 
 const fs::path kTestData(COHORT_CDL_TESTDATA_DIR);
@@ -28,24 +32,8 @@ const fs::path kTestData(COHORT_CDL_TESTDATA_DIR);
 // The golden architecture (golden_arch.cdl) is imported, so found beside the files.
 const std::vector<std::string> kSearchPath{"../../../cdl/lib"};
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The test files whose names start with `prefix`, sorted.
-std::vector<fs::path> files(const std::string& prefix) {
-  std::vector<fs::path> out;
-  for (const auto& entry : fs::directory_iterator(kTestData)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) == 0 && entry.path().extension() == ".cdl") out.push_back(entry.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<fs::path> files(const std::string& prefix) { return cohort::test::golden_files(kTestData, prefix, ".cdl"); }
 
 fs::path expected_of(const fs::path& cdl) {
   fs::path p = cdl;

@@ -16,6 +16,8 @@
 #include "cnl_golden_lists_and_checks.hpp"
 #include "cnl_golden_minimal.hpp"
 
+#include "golden_files.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -31,30 +33,16 @@
 namespace fs = std::filesystem;
 using namespace cohort::cnl;
 
+using cohort::test::slurp;
+
 namespace {
 
 const fs::path kTestData(COHORT_CNL_TESTDATA_DIR);
 // The library as regen-cnl-golden names it from inside testdata.
 const std::string kLibrary = "../../../cnl/lib";
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The test files whose names start with `prefix`, sorted.
-std::vector<fs::path> files(const std::string& prefix) {
-  std::vector<fs::path> out;
-  for (const auto& entry : fs::directory_iterator(kTestData)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) == 0 && entry.path().extension() == ".cnl") out.push_back(entry.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<fs::path> files(const std::string& prefix) { return cohort::test::golden_files(kTestData, prefix, ".cnl"); }
 
 fs::path expected_of(const fs::path& cnl) {
   fs::path p = cnl;

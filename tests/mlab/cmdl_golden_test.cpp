@@ -12,6 +12,8 @@
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/diagnostic_kinds.hpp"
 
+#include "golden_files.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -29,28 +31,18 @@ using cohort::mlab::test::Checked;
 using cohort::runtime::Diagnostic;
 using cohort::runtime::Diagnostics;
 
+using cohort::test::slurp;
+
 namespace {
 
 const fs::path kTestData(COHORT_CMDL_TESTDATA_DIR);
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The bare names of the test files whose names start with `prefix`, sorted; the
 // working directory is testdata from here on.
 std::vector<std::string> files(const std::string& prefix) {
   fs::current_path(kTestData);
   std::vector<std::string> out;
-  for (const auto& entry : fs::directory_iterator(kTestData)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) == 0 && entry.path().extension() == ".cmdl") out.push_back(name);
-  }
-  std::sort(out.begin(), out.end());
+  for (const auto& path : cohort::test::golden_files(kTestData, prefix, ".cmdl")) out.push_back(path.filename().string());
   return out;
 }
 

@@ -7,6 +7,8 @@
 #include "cohort/sim/odl/diagnostic_kinds.hpp"
 #include "cohort/sim/odl/parser.hpp"
 
+#include "golden_files.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,28 +23,14 @@ using cohort::runtime::Diagnostics;
 using cohort::runtime::Severity;
 using namespace cohort::sim::odl;
 
+using cohort::test::slurp;
+
 namespace {
 
 const fs::path kTestData(COHORT_ODL_TESTDATA_DIR);
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The test files whose names start with `prefix`, sorted.
-std::vector<fs::path> files(const std::string& prefix) {
-  std::vector<fs::path> out;
-  for (const auto& entry : fs::directory_iterator(kTestData)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) == 0 && entry.path().extension() == ".ovl") out.push_back(entry.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<fs::path> files(const std::string& prefix) { return cohort::test::golden_files(kTestData, prefix, ".ovl"); }
 
 fs::path expected_of(const fs::path& ovl) {
   fs::path p = ovl;
