@@ -30,6 +30,7 @@ find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 find_package(box2d REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+add_subdirectory(support)
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
 add_subdirectory(cnl)

@@ -22,7 +22,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Files from memory; others from disk, kept after the first read.
-class CachingLoader final : public cohort::cnl::SourceLoader {
+class CachingLoader final : public cohort::support::SourceLoader {
  public:
   std::map<std::string, std::string> files;
   bool load(const std::string& path, std::string* text, std::string* error) override {
@@ -38,7 +38,7 @@ class CachingLoader final : public cohort::cnl::SourceLoader {
   bool exists(const std::string& path) override { return files.count(path) != 0 || disk_.exists(path); }
 
  private:
-  cohort::cnl::FileLoader disk_;
+  cohort::support::FileLoader disk_;
 };
 
 std::string configuration(int agents) {
@@ -81,7 +81,7 @@ int main() {
   for (int run = 0; run < 5; ++run) {
     const auto start = Clock::now();
     cohort::cdl::Program program;
-    cohort::runtime::Diagnostics diagnostics;
+    cohort::support::Diagnostics diagnostics;
     cohort::cdl::LoadOptions options;
     options.search_path.push_back(COHORT_CDL_LIBRARY_DIR);
     std::vector<cohort::cdl::CompiledRobot> robots;
@@ -100,7 +100,7 @@ int main() {
       loader.files[r.network + ".cnl"] = r.cnl;
       cohort::cnl::Program cnl_program;
       cohort::cnl::Network network;
-      cohort::runtime::Diagnostics cnl_diagnostics;
+      cohort::support::Diagnostics cnl_diagnostics;
       cohort::cnl::LoadOptions cnl_options;
       cnl_options.search_path.push_back(COHORT_CNL_LIBRARY_DIR);
       cnl_options.cache = &cache;

@@ -109,10 +109,10 @@ void compile_time() {
   std::vector<double> ms;
   std::size_t nodes = 0, header_bytes = 0;
   for (int run = 0; run < 7; ++run) {
-    cohort::cnl::FileLoader disk;
+    cohort::support::FileLoader disk;
     // The network from memory, the library from disk (as cnlc reads it).
-    struct Loader final : cohort::cnl::SourceLoader {
-      cohort::cnl::FileLoader* disk;
+    struct Loader final : cohort::support::SourceLoader {
+      cohort::support::FileLoader* disk;
       const std::string* text;
       bool load(const std::string& path, std::string* out, std::string* error) override {
         if (path == "big.cnl") {
@@ -128,7 +128,7 @@ void compile_time() {
     const auto start = Clock::now();
     cohort::cnl::Program program;
     cohort::cnl::Network network;
-    cohort::runtime::Diagnostics diagnostics;
+    cohort::support::Diagnostics diagnostics;
     cohort::cnl::LoadOptions options;
     options.search_path.push_back(COHORT_CNL_LIBRARY_DIR);
     if (!cohort::cnl::compile("big.cnl", options, loader, program, network, diagnostics)) {

@@ -1,6 +1,6 @@
 # cohort::cnl: the CNL compiler as a library (docs/cnl.md); cnlc, its thin main;
-# cohort::cnl_support, what generated controllers include; lib/, the behavior
-# library written in CNL.
+# lib/, the behavior library written in CNL. What generated controllers include is
+# the runtime's (cohort/runtime/generated_support.hpp).
 add_library(cohort_cnl STATIC
   src/lexer.cpp
   src/parser.cpp
@@ -8,13 +8,12 @@ add_library(cohort_cnl STATIC
   src/emitter.cpp
   src/dump.cpp
   src/compiler.cpp
-  src/source_loader.cpp
   src/tool_support.cpp
   src/diagnostic_kinds.cpp
 )
 add_library(cohort::cnl ALIAS cohort_cnl)
 target_include_directories(cohort_cnl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(cohort_cnl PUBLIC cohort::runtime)
+target_link_libraries(cohort_cnl PUBLIC cohort::support)
 cohort_set_warnings(cohort_cnl)
 
 add_executable(cnlc tools/cnlc_main.cpp)
@@ -23,21 +22,11 @@ target_link_libraries(cnlc PRIVATE cohort::cnl)
 target_compile_definitions(cnlc PRIVATE COHORT_CNL_LIBRARY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lib")
 cohort_set_warnings(cnlc)
 
-# What every generated controller includes and links.
-add_library(cohort_cnl_support INTERFACE)
-add_library(cohort::cnl_support ALIAS cohort_cnl_support)
-target_include_directories(cohort_cnl_support INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(cohort_cnl_support INTERFACE cohort::runtime)
-
 # The behavior library; cohort_add_cnl_executable() makes every network depend on it.
 file(GLOB COHORT_CNL_LIBRARY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cnl)
 set(COHORT_CNL_LIBRARY_FILES ${COHORT_CNL_LIBRARY_FILES} CACHE INTERNAL "The .cnl files of the behavior library")
 
-# Installed with the tools: cnlc, what generated controllers include, the library.
+# Installed with the tools: cnlc and the library.
 set_target_properties(cnlc PROPERTIES EXPORT_NAME cnlc)
-set_target_properties(cohort_cnl_support PROPERTIES EXPORT_NAME cnl_support)
-install(TARGETS cnlc cohort_cnl_support EXPORT CohortTargets RUNTIME DESTINATION bin)
-install(FILES include/cohort/cnl/generated_support.hpp DESTINATION include/cohort/cnl)
+install(TARGETS cnlc EXPORT CohortTargets RUNTIME DESTINATION bin)
 install(FILES ${COHORT_CNL_LIBRARY_FILES} DESTINATION share/cohort/cnl)

@@ -12,10 +12,14 @@ get_target_property(cohort_sim_sources cohort_sim SOURCES)
 set(odl_sources ${cohort_sim_sources})
 list(FILTER odl_sources INCLUDE REGEX "^src/odl/")
 list(TRANSFORM odl_sources PREPEND "${PROJECT_SOURCE_DIR}/sim/")
+# cohort_support's sources (diagnostics, files, numbers), which every fuzzer uses.
+get_target_property(support_sources cohort_support SOURCES)
+list(TRANSFORM support_sources PREPEND "${PROJECT_SOURCE_DIR}/support/")
 
-add_executable(odl_fuzz odl_fuzz.cpp ${odl_sources} ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp)
+add_executable(odl_fuzz odl_fuzz.cpp ${odl_sources} ${support_sources})
 target_include_directories(odl_fuzz PRIVATE
-  ${PROJECT_SOURCE_DIR}/sim/include ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/runtime/include)
+  ${PROJECT_SOURCE_DIR}/sim/include ${PROJECT_SOURCE_DIR}/sim/src
+  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/support/include)
 target_link_libraries(odl_fuzz PRIVATE Eigen3::Eigen)
 target_compile_options(odl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
@@ -29,10 +33,9 @@ cohort_set_warnings(odl_fuzz)
 # from cnl/lib at start and served from memory. Built from cohort_cnl's own sources.
 get_target_property(cohort_cnl_sources cohort_cnl SOURCES)
 list(TRANSFORM cohort_cnl_sources PREPEND "${PROJECT_SOURCE_DIR}/cnl/")
-add_executable(cnl_fuzz cnl_fuzz.cpp ${cohort_cnl_sources} ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
+add_executable(cnl_fuzz cnl_fuzz.cpp ${cohort_cnl_sources} ${support_sources})
 target_include_directories(cnl_fuzz PRIVATE
-  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include)
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/support/include)
 target_compile_definitions(cnl_fuzz PRIVATE COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
 target_compile_options(cnl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
@@ -47,11 +50,10 @@ cohort_set_warnings(cnl_fuzz)
 # from cohort_cdl's and cohort_cnl's own sources.
 get_target_property(cohort_cdl_sources cohort_cdl SOURCES)
 list(TRANSFORM cohort_cdl_sources PREPEND "${PROJECT_SOURCE_DIR}/cdl/")
-add_executable(cdl_fuzz cdl_fuzz.cpp ${cohort_cdl_sources} ${cohort_cnl_sources}
-  ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
+add_executable(cdl_fuzz cdl_fuzz.cpp ${cohort_cdl_sources} ${cohort_cnl_sources} ${support_sources})
 target_include_directories(cdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/cdl/include ${PROJECT_SOURCE_DIR}/cdl/src
-  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include)
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/support/include)
 target_compile_definitions(cdl_fuzz PRIVATE COHORT_CDL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cdl/lib"
   COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib"
   COHORT_CDL_GOLDEN_ARCH="${PROJECT_SOURCE_DIR}/tests/cdl/testdata/golden_arch.cdl")
@@ -73,10 +75,11 @@ list(TRANSFORM cmdl_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
 add_executable(cmdl_fuzz cmdl_fuzz.cpp ${cmdl_sources} ${odl_sources}
   ${PROJECT_SOURCE_DIR}/sim/src/server/scenario.cpp
   ${PROJECT_SOURCE_DIR}/runtime/src/formation/shape.cpp ${PROJECT_SOURCE_DIR}/runtime/src/formation/stations.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
+  ${support_sources})
 target_include_directories(cmdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src
-  ${PROJECT_SOURCE_DIR}/sim/include ${PROJECT_SOURCE_DIR}/sim/src ${PROJECT_SOURCE_DIR}/runtime/include)
+  ${PROJECT_SOURCE_DIR}/sim/include ${PROJECT_SOURCE_DIR}/sim/src
+  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/support/include)
 target_compile_definitions(cmdl_fuzz PRIVATE
   COHORT_CMDL_FUZZ_OVERLAY="${PROJECT_SOURCE_DIR}/tests/mlab/testdata/cmdl/world.ovl")
 target_link_libraries(cmdl_fuzz PRIVATE Eigen3::Eigen)

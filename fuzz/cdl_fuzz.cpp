@@ -6,7 +6,7 @@
 
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cnl/compiler.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -78,7 +78,7 @@ void read_dir(const std::string& dir, const std::string& ext, const std::string&
   require(!out.empty());
 }
 
-void check_diagnostics(const cohort::runtime::Diagnostics& diags) {
+void check_diagnostics(const cohort::support::Diagnostics& diags) {
   for (const auto& d : diags.all()) {
     require(d.line >= 1 && d.column >= 1);
     require(!d.message.empty());
@@ -100,14 +100,14 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace cdl = cohort::cdl;
   namespace cnl = cohort::cnl;
-  cnl::MemoryLoader loader;
+  cohort::support::MemoryLoader loader;
   for (const auto& [path, text] : cdl_library()) loader.add(path, text);
   loader.add("fuzz.cdl", std::string(reinterpret_cast<const char*>(data), size));
   cdl::LoadOptions options;
   options.search_path.push_back("lib");
 
   cdl::Program program;
-  cohort::runtime::Diagnostics diags;
+  cohort::support::Diagnostics diags;
   bool io_failure = true;
   const bool loaded = cdl::load_program("fuzz.cdl", options, loader, program, diags, &io_failure);
   require(!io_failure);
@@ -120,7 +120,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   bool elaborated = loaded && cdl::elaborate(program, "", robots, diags);
   if (elaborated) {
     // cdlc's last check, as the tool makes it: the networks compile with cnlc.
-    cnl::MemoryLoader cnl_loader;
+    cohort::support::MemoryLoader cnl_loader;
     for (const auto& [path, text] : cnl_library()) cnl_loader.add(path, text);
     cnl::LoadOptions cnl_options;
     cnl_options.search_path.push_back("cnl");
@@ -135,14 +135,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& robot : robots) {
     require(!robot.network.empty() && !robot.agent.empty() && !robot.cnl.empty());
     if (!check_cnl()) continue;
-    cnl::MemoryLoader cnl_loader;
+    cohort::support::MemoryLoader cnl_loader;
     for (const auto& [path, text] : cnl_library()) cnl_loader.add(path, text);
     cnl_loader.add("robot.cnl", robot.cnl);
     cnl::LoadOptions cnl_options;
     cnl_options.search_path.push_back("cnl");
     cnl::Program cnl_program;
     cnl::Network network;
-    cohort::runtime::Diagnostics cnl_diags;
+    cohort::support::Diagnostics cnl_diags;
     bool cnl_io_failure = true;
     const bool compiled = cnl::compile("robot.cnl", cnl_options, cnl_loader, cnl_program, network, cnl_diags,
                                        &cnl_io_failure);

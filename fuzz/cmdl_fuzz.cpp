@@ -5,8 +5,8 @@
 #include "cohort/mlab/cmdl/parser.hpp"
 #include "cohort/mlab/describe_plan.hpp"
 #include "cohort/mlab/make_plan.hpp"
-#include "cohort/runtime/diagnostic.hpp"
-#include "cohort/runtime/read_file.hpp"
+#include "cohort/support/diagnostic.hpp"
+#include "cohort/support/read_file.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -27,7 +27,7 @@ void require(bool condition) {
 const std::string& overlay_text() {
   static const std::string text = [] {
     std::string t, error;
-    if (!cohort::runtime::read_file(COHORT_CMDL_FUZZ_OVERLAY, &t, &error)) std::abort();
+    if (!cohort::support::read_file(COHORT_CMDL_FUZZ_OVERLAY, &t, &error)) std::abort();
     return t;
   }();
   return text;
@@ -40,7 +40,7 @@ bool finite(const cohort::runtime::Vec2& p) { return std::isfinite(p.x()) && std
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace cohort::mlab;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  cohort::runtime::Diagnostics diags;
+  cohort::support::Diagnostics diags;
   cmdl::Script script;
   const bool parsed = cmdl::parse_script(text, "fuzz.cmdl", &script, diags);
 

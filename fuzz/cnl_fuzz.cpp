@@ -6,7 +6,7 @@
 #include "cohort/cnl/checker.hpp"
 #include "cohort/cnl/compiler.hpp"
 #include "cohort/cnl/emitter.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -61,7 +61,7 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace cohort::cnl;
-  cohort::cnl::MemoryLoader loader;
+  cohort::support::MemoryLoader loader;
   for (const auto& [path, text] : library()) loader.add(path, text);
   loader.add("fuzz.cnl", std::string(reinterpret_cast<const char*>(data), size));
   LoadOptions options;
@@ -69,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   Program program;
   Network network;
-  cohort::runtime::Diagnostics diags;
+  cohort::support::Diagnostics diags;
   bool io_failure = true;
   const bool loaded = load_program("fuzz.cnl", options, loader, program, diags, &io_failure);
   require(!io_failure);

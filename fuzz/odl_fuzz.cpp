@@ -1,9 +1,9 @@
 // libFuzzer entry point for the ODL parser: any bytes in, never a crash, a hang or a
 // broken promise of parse_overlay's contract.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/describe.hpp"
 #include "cohort/sim/odl/parser.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -22,7 +22,7 @@ void require(bool condition) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace cohort::sim::odl;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  cohort::runtime::Diagnostics diags;
+  cohort::support::Diagnostics diags;
   Overlay overlay;
   const bool ok = parse_overlay(text, "fuzz.ovl", &overlay, diags);
 

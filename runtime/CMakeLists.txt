@@ -38,8 +38,6 @@ set(COHORT_RUNTIME_FSA_SOURCES
   src/fsa/fsa.cpp
 )
 set(COHORT_RUNTIME_PARAMS_SOURCES
-  src/common/diagnostic.cpp
-  src/common/read_file.cpp
   src/common/parse_number.cpp
   src/params/parameter_store.cpp
   src/params/personality.cpp
@@ -69,7 +67,7 @@ target_sources(cohort_runtime PRIVATE
 target_include_directories(cohort_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
+target_link_libraries(cohort_runtime PUBLIC cohort::support Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
 cohort_set_warnings(cohort_runtime)
 

@@ -106,7 +106,7 @@ std::string snake(const std::string& name) {
 
 class Elaborator {
  public:
-  Elaborator(const Program& program, runtime::Diagnostics& diagnostics) : p_(program), d_(diagnostics) {}
+  Elaborator(const Program& program, support::Diagnostics& diagnostics) : p_(program), d_(diagnostics) {}
 
   bool run(const std::string& robot_override, std::vector<CompiledRobot>& out) {
     const std::size_t errors_before = d_.error_count();
@@ -138,7 +138,7 @@ class Elaborator {
 
  private:
   // Diagnostics -----------------------------------------------------------------
-  runtime::SourceLocation at(const Where& w) const {
+  support::SourceLocation at(const Where& w) const {
     return {p_.files[static_cast<std::size_t>(w.file)], w.line, w.column};
   }
   void error(const Where& w, std::string message) { d_.error(at(w), std::move(message)); }
@@ -1149,7 +1149,7 @@ class Elaborator {
   }
 
   const Program& p_;
-  runtime::Diagnostics& d_;
+  support::Diagnostics& d_;
   std::map<std::string, const Architecture*> architectures_;
   std::map<std::string, const RobotType*> robots_;
   std::map<std::string, const Definition*> definitions_;
@@ -1179,7 +1179,7 @@ class Elaborator {
 }  // namespace
 
 bool elaborate(const Program& program, const std::string& robot_override, std::vector<CompiledRobot>& robots,
-               runtime::Diagnostics& diagnostics) {
+               support::Diagnostics& diagnostics) {
   Elaborator e(program, diagnostics);
   return e.run(robot_override, robots);
 }

@@ -47,7 +47,7 @@ std::string show_byte(char c) {
 
 }  // namespace
 
-Lexer::Lexer(std::string_view text, std::string_view file, runtime::Diagnostics& diagnostics)
+Lexer::Lexer(std::string_view text, std::string_view file, support::Diagnostics& diagnostics)
     : text_(text), file_(file), diagnostics_(diagnostics) {}
 
 void Lexer::advance() {

@@ -1,5 +1,6 @@
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cdl/parser.hpp"
+#include "cohort/support/path.hpp"
 
 #include <map>
 #include <set>
@@ -7,19 +8,12 @@
 namespace cohort::cdl {
 namespace {
 
-std::string folder_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-}
-
-std::string join(const std::string& folder, const std::string& file) {
-  if (folder.empty() || (!file.empty() && file[0] == '/')) return file;
-  return folder.back() == '/' ? folder + file : folder + "/" + file;
-}
+using support::folder_of;
+using support::join_path;
 
 class Loader {
  public:
-  Loader(const LoadOptions& options, cnl::SourceLoader& loader, Program& program, runtime::Diagnostics& diagnostics)
+  Loader(const LoadOptions& options, support::SourceLoader& loader, Program& program, support::Diagnostics& diagnostics)
       : options_(options), loader_(loader), program_(program), diagnostics_(diagnostics) {}
 
   bool main(const std::string& path) {
@@ -72,22 +66,22 @@ class Loader {
   }
 
  private:
-  runtime::SourceLocation where(const Where& w) const {
+  support::SourceLocation where(const Where& w) const {
     return {program_.files[static_cast<std::size_t>(w.file)], w.line, w.column};
   }
   // An import (`beside`) is looked for first in the importing file's folder, which is
   // "" for a file named without one (cdlc team.cdl); a library file only on the path.
   std::string find(const std::string& file, const std::string& folder, bool beside) {
-    if (beside && loader_.exists(join(folder, file))) return join(folder, file);
+    if (beside && loader_.exists(join_path(folder, file))) return join_path(folder, file);
     if (!beside && loader_.exists(file) && file.find('/') != std::string::npos) return file;
     for (const auto& dir : options_.search_path)
-      if (loader_.exists(join(dir, file))) return join(dir, file);
+      if (loader_.exists(join_path(dir, file))) return join_path(dir, file);
     return {};
   }
   std::string looked(const std::string& file, const std::string& folder, bool beside) const {
     std::string s;
-    if (beside) s += join(folder, file);
-    for (const auto& dir : options_.search_path) s += (s.empty() ? "" : ", ") + join(dir, file);
+    if (beside) s += join_path(folder, file);
+    for (const auto& dir : options_.search_path) s += (s.empty() ? "" : ", ") + join_path(dir, file);
     return s.empty() ? "" : " (looked for " + s + ")";
   }
   void add(const std::string& path, const std::string& text) {
@@ -98,16 +92,16 @@ class Loader {
   }
 
   const LoadOptions& options_;
-  cnl::SourceLoader& loader_;
+  support::SourceLoader& loader_;
   Program& program_;
-  runtime::Diagnostics& diagnostics_;
+  support::Diagnostics& diagnostics_;
   std::set<std::string> seen_;
 };
 
 }  // namespace
 
-bool load_program(const std::string& main_file, const LoadOptions& options, cnl::SourceLoader& loader, Program& program,
-                  runtime::Diagnostics& diagnostics, bool* io_failure) {
+bool load_program(const std::string& main_file, const LoadOptions& options, support::SourceLoader& loader, Program& program,
+                  support::Diagnostics& diagnostics, bool* io_failure) {
   if (io_failure != nullptr) *io_failure = false;
   const std::size_t errors_before = diagnostics.error_count();
   Loader l(options, loader, program, diagnostics);

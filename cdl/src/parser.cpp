@@ -51,7 +51,7 @@ struct SyntaxError {};
 
 class Parser {
  public:
-  Parser(std::string_view text, int file_index, Program& program, runtime::Diagnostics& diagnostics)
+  Parser(std::string_view text, int file_index, Program& program, support::Diagnostics& diagnostics)
       : program_(program),
         diagnostics_(diagnostics),
         file_index_(file_index),
@@ -617,7 +617,7 @@ class Parser {
   }
 
   Program& program_;
-  runtime::Diagnostics& diagnostics_;
+  support::Diagnostics& diagnostics_;
   int file_index_;
   std::string file_;
   Lexer lexer_;
@@ -626,7 +626,7 @@ class Parser {
 
 }  // namespace
 
-void parse(std::string_view text, int file_index, Program& program, runtime::Diagnostics& diagnostics) {
+void parse(std::string_view text, int file_index, Program& program, support::Diagnostics& diagnostics) {
   Parser parser(text, file_index, program, diagnostics);
   parser.run();
 }

@@ -11,9 +11,9 @@ namespace cohort::cdl {
 namespace {
 
 // The robot's network from memory, everything else through the caller's loader.
-class OverlayLoader final : public cnl::SourceLoader {
+class OverlayLoader final : public support::SourceLoader {
  public:
-  OverlayLoader(cnl::SourceLoader& base, std::string path, const std::string& text)
+  OverlayLoader(support::SourceLoader& base, std::string path, const std::string& text)
       : base_(base), path_(std::move(path)), text_(text) {}
   bool load(const std::string& path, std::string* text, std::string* error) override {
     if (path == path_) {
@@ -25,7 +25,7 @@ class OverlayLoader final : public cnl::SourceLoader {
   bool exists(const std::string& path) override { return path == path_ || base_.exists(path); }
 
  private:
-  cnl::SourceLoader& base_;
+  support::SourceLoader& base_;
   std::string path_;
   const std::string& text_;
 };
@@ -33,7 +33,7 @@ class OverlayLoader final : public cnl::SourceLoader {
 }  // namespace
 
 bool verify_cnl(const Program& program, const std::vector<CompiledRobot>& robots, const cnl::LoadOptions& cnl_options,
-                cnl::SourceLoader& loader, runtime::Diagnostics& diagnostics) {
+                support::SourceLoader& loader, support::Diagnostics& diagnostics) {
   bool ok = true;
   cnl::ParseCache cache;
   cnl::LoadOptions options = cnl_options;
@@ -43,7 +43,7 @@ bool verify_cnl(const Program& program, const std::vector<CompiledRobot>& robots
     OverlayLoader overlay(loader, path, robot.cnl);
     cnl::Program cnl_program;
     cnl::Network network;
-    runtime::Diagnostics cnl_diagnostics;
+    support::Diagnostics cnl_diagnostics;
     if (cnl::compile(path, options, overlay, cnl_program, network, cnl_diagnostics)) continue;
     ok = false;
     Where at{program.main_file, 1, 1};
@@ -51,7 +51,7 @@ bool verify_cnl(const Program& program, const std::vector<CompiledRobot>& robots
       if (b.agent == robot.agent) at = b.where;
     std::string first;
     for (const auto& d : cnl_diagnostics.all()) {
-      if (d.severity != runtime::Severity::error) continue;
+      if (d.severity != support::Severity::error) continue;
       first = d.file + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message;
       break;
     }

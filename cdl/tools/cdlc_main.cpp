@@ -4,7 +4,7 @@
 
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cnl/tool_support.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <cstdio>
 #include <string>
@@ -96,9 +96,9 @@ int main(int argc, char** argv) {
   if (input.empty()) return usage("no input file");
   if (library && !library_dir().empty()) options.search_path.push_back(library_dir());
 
-  cohort::cnl::FileLoader loader;
+  cohort::support::FileLoader loader;
   cohort::cdl::Program program;
-  cohort::runtime::Diagnostics diagnostics;
+  cohort::support::Diagnostics diagnostics;
   bool io_failure = false;
   const bool loaded = cohort::cdl::load_program(input, options, loader, program, diagnostics, &io_failure);
   if (io_failure) {

@@ -28,7 +28,7 @@ class Checker {
   };
 
  public:
-  Checker(const Program& program, Network& network, runtime::Diagnostics& diagnostics)
+  Checker(const Program& program, Network& network, support::Diagnostics& diagnostics)
       : program_(program), network_(network), diagnostics_(diagnostics) {}
 
   bool run() {
@@ -52,7 +52,7 @@ class Checker {
   }
 
  private:
-  runtime::SourceLocation at(const Where& w) const {
+  support::SourceLocation at(const Where& w) const {
     return {program_.files[static_cast<std::size_t>(w.file)], w.line, w.column};
   }
   std::string show(const Where& w) const {
@@ -461,7 +461,7 @@ class Checker {
 
   const Program& program_;
   Network& network_;
-  runtime::Diagnostics& diagnostics_;
+  support::Diagnostics& diagnostics_;
   std::map<std::string, const TypeDecl*, std::less<>> types_;
   std::map<std::string, int, std::less<>> procedures_;
   std::map<std::string, Named, std::less<>> sources_;
@@ -469,7 +469,7 @@ class Checker {
 
 }  // namespace
 
-bool check(const Program& program, Network& network, runtime::Diagnostics& diagnostics) {
+bool check(const Program& program, Network& network, support::Diagnostics& diagnostics) {
   Checker checker(program, network, diagnostics);
   return checker.run();
 }

@@ -2,24 +2,12 @@
 
 #include "cohort/cnl/checker.hpp"
 #include "cohort/cnl/parser.hpp"
+#include "cohort/support/path.hpp"
 
 #include <map>
 #include <set>
 
 namespace cohort::cnl {
-namespace {
-
-std::string folder_of(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-}
-
-std::string join(const std::string& folder, const std::string& file) {
-  if (folder.empty() || (!file.empty() && file[0] == '/')) return file;
-  return folder.back() == '/' ? folder + file : folder + "/" + file;
-}
-
-}  // namespace
 
 const ParseCache::Entry* ParseCache::find(const std::string& path) const {
   const auto it = entries_.find(path);
@@ -33,7 +21,7 @@ const ParseCache::Entry& ParseCache::add(const std::string& path, Entry entry) {
 namespace {
 
 // Appends a file parsed alone (its Where::file all 0) to `into` as its next file.
-void append_fragment(const Program& fragment, Program& into, runtime::Diagnostics& diagnostics) {
+void append_fragment(const Program& fragment, Program& into, support::Diagnostics& diagnostics) {
   const int file = static_cast<int>(into.files.size());
   into.files.push_back(fragment.files.front());
   into.texts.push_back(fragment.texts.front());
@@ -94,8 +82,8 @@ void append_fragment(const Program& fragment, Program& into, runtime::Diagnostic
 
 }  // namespace
 
-bool load_program(const std::string& main_file, const LoadOptions& options, SourceLoader& loader, Program& program,
-                  runtime::Diagnostics& diagnostics, bool* io_failure) {
+bool load_program(const std::string& main_file, const LoadOptions& options, support::SourceLoader& loader, Program& program,
+                  support::Diagnostics& diagnostics, bool* io_failure) {
   if (io_failure != nullptr) *io_failure = false;
   const std::size_t errors_before = diagnostics.error_count();
   std::set<std::string> seen{main_file};
@@ -124,7 +112,7 @@ bool load_program(const std::string& main_file, const LoadOptions& options, Sour
         ParseCache::Entry entry;
         entry.fragment.files.push_back(path);
         entry.fragment.texts.push_back(shared);
-        runtime::Diagnostics alone;
+        support::Diagnostics alone;
         parse(*shared, 0, entry.fragment, alone);
         entry.diagnostics = alone.all();
         cached = &options.cache->add(path, std::move(entry));
@@ -145,8 +133,8 @@ bool load_program(const std::string& main_file, const LoadOptions& options, Sour
     // Each `use` is looked for beside the using file, then on the search path.
     for (std::size_t u = uses_before; u < program.uses.size(); ++u) {
       const UseDecl& use = program.uses[u];
-      std::vector<std::string> candidates{join(folder_of(path), use.path)};
-      for (const auto& dir : options.search_path) candidates.push_back(join(dir, use.path));
+      std::vector<std::string> candidates{support::join_path(support::folder_of(path), use.path)};
+      for (const auto& dir : options.search_path) candidates.push_back(support::join_path(dir, use.path));
       std::string found;
       for (const auto& c : candidates) {
         if (loader.exists(c)) {
@@ -157,7 +145,7 @@ bool load_program(const std::string& main_file, const LoadOptions& options, Sour
       if (found.empty()) {
         std::string looked;
         for (const auto& c : candidates) looked += (looked.empty() ? "" : ", ") + c;
-        const runtime::SourceLocation where{program.files[static_cast<std::size_t>(use.where.file)], use.where.line,
+        const support::SourceLocation where{program.files[static_cast<std::size_t>(use.where.file)], use.where.line,
                                             use.where.column};
         diagnostics.error(where, "cannot find \"" + use.path + "\" (looked for " + looked + ")");
         continue;
@@ -171,8 +159,8 @@ bool load_program(const std::string& main_file, const LoadOptions& options, Sour
   return diagnostics.error_count() == errors_before;
 }
 
-bool compile(const std::string& main_file, const LoadOptions& options, SourceLoader& loader, Program& program,
-             Network& network, runtime::Diagnostics& diagnostics, bool* io_failure) {
+bool compile(const std::string& main_file, const LoadOptions& options, support::SourceLoader& loader, Program& program,
+             Network& network, support::Diagnostics& diagnostics, bool* io_failure) {
   if (!load_program(main_file, options, loader, program, diagnostics, io_failure)) return false;
   return check(program, network, diagnostics);
 }

@@ -5,7 +5,7 @@
 namespace cohort::cnl {
 namespace {
 
-using runtime::Severity;
+using support::Severity;
 constexpr auto E = Severity::error;
 constexpr auto lex = DiagnosticStage::lexer;
 constexpr auto parse = DiagnosticStage::parser;
@@ -194,10 +194,10 @@ constexpr std::array kKinds{
 
 std::span<const DiagnosticKind> diagnostic_kinds() { return kKinds; }
 
-bool matches(const DiagnosticKind& kind, std::string_view message) { return runtime::matches_pattern(kind.pattern, message); }
+bool matches(const DiagnosticKind& kind, std::string_view message) { return support::matches_pattern(kind.pattern, message); }
 
-const DiagnosticKind* kind_of(const runtime::Diagnostic& diagnostic) {
-  return runtime::unique_kind_of<DiagnosticKind>(kKinds, diagnostic);
+const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic) {
+  return support::unique_kind_of<DiagnosticKind>(kKinds, diagnostic);
 }
 
 }  // namespace cohort::cnl

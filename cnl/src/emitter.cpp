@@ -152,7 +152,7 @@ class Emitter {
   std::string header() const {
     Writer w(options_.header_path);
     w << banner("Controller class");
-    w << "#pragma once\n\n#include \"cohort/cnl/generated_support.hpp\"\n\n";
+    w << "#pragma once\n\n#include \"cohort/runtime/generated_support.hpp\"\n\n";
     w << "#include <cstdint>\n#include <memory>\n#include <string>\n#include <string_view>\n\n";
     for (const auto& init : program_.inits) w.cpp(init, file(init.where), 0);
     w << "\nnamespace " << namespace_ << " {\n\n";

@@ -56,7 +56,7 @@ bool line_is_keyword(std::string_view line, std::string_view keyword) {
 
 }  // namespace
 
-Lexer::Lexer(std::string_view text, std::string_view file, int file_index, runtime::Diagnostics& diagnostics)
+Lexer::Lexer(std::string_view text, std::string_view file, int file_index, support::Diagnostics& diagnostics)
     : text_(text), file_(file), file_index_(file_index), diagnostics_(diagnostics) {}
 
 void Lexer::advance() {

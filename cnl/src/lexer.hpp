@@ -4,7 +4,7 @@
 // the line that holds only the next section's keyword.
 
 #include "cohort/cnl/ast.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "token.hpp"
 
 #include <initializer_list>
@@ -15,7 +15,7 @@ namespace cohort::cnl {
 class Lexer {
  public:
   /// `file` is the display name (for diagnostics), `file_index` its index in Program::files.
-  Lexer(std::string_view text, std::string_view file, int file_index, runtime::Diagnostics& diagnostics);
+  Lexer(std::string_view text, std::string_view file, int file_index, support::Diagnostics& diagnostics);
 
   /// The next token; TokenKind::end at the end (and ever after).
   Token next();
@@ -31,7 +31,7 @@ class Lexer {
   /// `check`; `*column` is where it starts. Leaves the lexer at the line's end.
   std::string rest_of_line(int* line, int* column);
 
-  runtime::SourceLocation location(int line, int column) const { return {file_, line, column}; }
+  support::SourceLocation location(int line, int column) const { return {file_, line, column}; }
   Where where(int line, int column) const { return {file_index_, line, column}; }
 
  private:
@@ -46,7 +46,7 @@ class Lexer {
   std::string_view text_;
   std::string_view file_;
   int file_index_;
-  runtime::Diagnostics& diagnostics_;
+  support::Diagnostics& diagnostics_;
   std::size_t pos_ = 0;
   int line_ = 1;
   int column_ = 1;

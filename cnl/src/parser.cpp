@@ -35,7 +35,7 @@ std::string show(const Token& t) {
 
 class Parser {
  public:
-  Parser(std::string_view text, int file_index, Program& program, runtime::Diagnostics& diagnostics)
+  Parser(std::string_view text, int file_index, Program& program, support::Diagnostics& diagnostics)
       : program_(program),
         diagnostics_(diagnostics),
         file_(program.files[static_cast<std::size_t>(file_index)]),
@@ -457,7 +457,7 @@ class Parser {
   }
 
   Program& program_;
-  runtime::Diagnostics& diagnostics_;
+  support::Diagnostics& diagnostics_;
   std::string file_;
   Lexer lexer_;
   Token token_;
@@ -465,7 +465,7 @@ class Parser {
 
 }  // namespace
 
-void parse(std::string_view text, int file_index, Program& program, runtime::Diagnostics& diagnostics) {
+void parse(std::string_view text, int file_index, Program& program, support::Diagnostics& diagnostics) {
   Parser parser(text, file_index, program, diagnostics);
   parser.run();
 }

@@ -1,6 +1,6 @@
 #include "cohort/cnl/tool_support.hpp"
 
-#include "cohort/cnl/source_loader.hpp"
+#include "cohort/support/source_loader.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -46,7 +46,7 @@ std::string installed_library_dir(std::string_view folder, std::string_view prob
   if (n > 0) {
     const std::string exe(self, static_cast<std::size_t>(n));
     const std::string installed = exe.substr(0, exe.find_last_of('/')) + "/../share/cohort/" + std::string(folder);
-    if (FileLoader().exists(installed + "/" + std::string(probe))) return installed;
+    if (support::FileLoader().exists(installed + "/" + std::string(probe))) return installed;
   }
   return fallback;
 }

@@ -135,10 +135,10 @@ int compile(const std::string& input, const std::string& output, const Settings&
   const bool dump_ast = settings.dump_ast;
   const bool dump_schedule = settings.dump_schedule;
 
-  cohort::cnl::FileLoader loader;
+  cohort::support::FileLoader loader;
   cohort::cnl::Program program;
   cohort::cnl::Network network;
-  cohort::runtime::Diagnostics diagnostics;
+  cohort::support::Diagnostics diagnostics;
   bool io_failure = false;
   const bool loaded = cohort::cnl::load_program(input, options, loader, program, diagnostics, &io_failure);
   if (io_failure) {

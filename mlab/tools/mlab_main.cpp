@@ -13,8 +13,8 @@
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/parse_number.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "scouts.hpp"
 
 #include <atomic>
@@ -144,7 +144,7 @@ int run_command(int argc, char** argv) {
   if (robots && !overrides.empty())
     return usage("--param sets the parameters of robots mlab starts; with --robots give them to the robots");
 
-  runtime::Diagnostics diagnostics;
+  support::Diagnostics diagnostics;
   mlab::Plan plan;
   bool unreadable = false;
   const bool ok = mlab::load_plan(mission, &plan, diagnostics, &unreadable);

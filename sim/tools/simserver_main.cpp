@@ -7,7 +7,6 @@
 // overlay is valid; 1 the run did not finish or the overlay has errors; 2 usage or
 // I/O errors.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/parse_number.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/render/render.hpp"
@@ -16,6 +15,7 @@
 #include "cohort/sim/server/reset.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/tools/check_overlay.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "formation_robot.hpp"
 
 #include <algorithm>
@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
   if (overlay_path.empty()) return usage("no overlay given");
   if (options.start.empty() || options.goal.empty()) return usage("--start and --goal are required");
 
-  runtime::Diagnostics diagnostics;
+  support::Diagnostics diagnostics;
   odl::Overlay overlay;
   bool unreadable = false;
   if (!odl::load_overlay(overlay_path, &overlay, diagnostics, &unreadable)) {

@@ -4,7 +4,7 @@
 
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cdl/diagnostic_kinds.hpp"
-#include "cohort/cnl/source_loader.hpp"
+#include "cohort/support/source_loader.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,7 +12,7 @@
 #include <string>
 
 using namespace cohort::cdl;
-using cohort::runtime::Diagnostics;
+using cohort::support::Diagnostics;
 
 namespace {
 
@@ -24,9 +24,9 @@ const DiagnosticKind& kind(std::string_view id) {
 }
 
 // The main file from memory, any other file from disk.
-struct MemoryThenDisk final : cohort::cnl::SourceLoader {
-  cohort::cnl::MemoryLoader memory;
-  cohort::cnl::FileLoader disk;
+struct MemoryThenDisk final : cohort::support::SourceLoader {
+  cohort::support::MemoryLoader memory;
+  cohort::support::FileLoader disk;
   bool load(const std::string& path, std::string* text, std::string* error) override {
     return memory.exists(path) ? memory.load(path, text, error) : disk.load(path, text, error);
   }
@@ -55,7 +55,7 @@ TEST_CASE("a CDL pattern matches the whole message, a star any text") {
   CHECK(matches(unknown, "unknown agent ''"));
   CHECK_FALSE(matches(unknown, "unknown agent 'Scout' and more"));
   CHECK_FALSE(matches(unknown, "an unknown agent 'Scout'"));
-  cohort::runtime::Diagnostic d;
+  cohort::support::Diagnostic d;
   d.message = "architecture 'aura' has no parameter 'speed'";
   CHECK(kind_of(d) == &kind("unknown_arch_param"));
   d.message = "behavior 'noise' has no parameter 'speed'; its parameters are persistence_cycles";
@@ -66,17 +66,17 @@ TEST_CASE("a CDL pattern matches the whole message, a star any text") {
   CHECK(kind_of(d) == &kind("mission_goal_type"));
   d.message = "'x' takes a number but 'p' is a point";
   CHECK(kind_of(d) == &kind("parameter_type_mismatch"));
-  d.severity = cohort::runtime::Severity::warning;
+  d.severity = cohort::support::Severity::warning;
   CHECK(kind_of(d) == nullptr);
   d.message = "state 'T' is never entered: no transition goes to it";
   CHECK(kind_of(d) == &kind("state_never_entered"));
-  d.severity = cohort::runtime::Severity::note;
+  d.severity = cohort::support::Severity::note;
   d.message = "first defined here";
   CHECK(kind_of(d) == &kind("first_defined_here"));
 }
 
 TEST_CASE("a CDL main file that cannot be read is a cannot_read_main error and an I/O failure") {
-  cohort::cnl::FileLoader loader;
+  cohort::support::FileLoader loader;
   Program program;
   Diagnostics diagnostics;
   bool io_failure = false;
@@ -108,7 +108,7 @@ TEST_CASE("an imported CDL file that exists but cannot be read is a cannot_read_
 }
 
 TEST_CASE("a binding whose library files are on no search path is a cannot_find_library error") {
-  cohort::cnl::MemoryLoader loader;
+  cohort::support::MemoryLoader loader;
   loader.add("team.cdl", "agent A = stop();\nbind A to aura on holonomic;\n");
   LoadOptions options;
   options.search_path.push_back("nowhere");

@@ -7,7 +7,7 @@
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cdl/diagnostic_kinds.hpp"
 #include "cohort/cnl/compiler.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include "golden_files.hpp"
 
@@ -42,7 +42,7 @@ fs::path expected_of(const fs::path& cdl) {
 
 // Reads files by their paths relative to testdata, as cdlc does when run there:
 // the diagnostics then name them as the expectations do, on any machine.
-class TestDataLoader final : public cohort::cnl::SourceLoader {
+class TestDataLoader final : public cohort::support::SourceLoader {
  public:
   bool load(const std::string& path, std::string* text, std::string* error) override {
     return files_.load(resolve(path), text, error);
@@ -53,7 +53,7 @@ class TestDataLoader final : public cohort::cnl::SourceLoader {
   static std::string resolve(const std::string& path) {
     return !path.empty() && path[0] == '/' ? path : (kTestData / path).string();
   }
-  cohort::cnl::FileLoader files_;
+  cohort::support::FileLoader files_;
 };
 
 struct Elaborated {
@@ -61,7 +61,7 @@ struct Elaborated {
   bool ok = false;
   cohort::cdl::Program program;
   std::vector<cohort::cdl::CompiledRobot> robots;
-  cohort::runtime::Diagnostics diagnostics;
+  cohort::support::Diagnostics diagnostics;
   std::string stderr_text;  ///< What cdlc would print on stderr.
   std::string dump_cnl;     ///< What cdlc --dump-cnl would print on stdout.
 };
@@ -101,9 +101,9 @@ struct CnlResult {
 };
 
 CnlResult compile_cnl(const cohort::cdl::CompiledRobot& robot) {
-  struct Loader final : cohort::cnl::SourceLoader {
-    cohort::cnl::MemoryLoader memory;
-    cohort::cnl::FileLoader disk;
+  struct Loader final : cohort::support::SourceLoader {
+    cohort::support::MemoryLoader memory;
+    cohort::support::FileLoader disk;
     bool load(const std::string& path, std::string* text, std::string* error) override {
       return memory.exists(path) ? memory.load(path, text, error) : disk.load(path, text, error);
     }
@@ -115,7 +115,7 @@ CnlResult compile_cnl(const cohort::cdl::CompiledRobot& robot) {
   options.search_path.push_back(COHORT_CNL_LIBRARY_DIR);
   cohort::cnl::Program program;
   cohort::cnl::Network network;
-  cohort::runtime::Diagnostics diagnostics;
+  cohort::support::Diagnostics diagnostics;
   CnlResult out;
   out.ok = cohort::cnl::compile(file, options, loader, program, network, diagnostics) && diagnostics.all().empty();
   out.diagnostics = diagnostics.render();

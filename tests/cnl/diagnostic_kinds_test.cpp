@@ -3,7 +3,7 @@
 
 #include "cohort/cnl/compiler.hpp"
 #include "cohort/cnl/diagnostic_kinds.hpp"
-#include "cohort/cnl/source_loader.hpp"
+#include "cohort/support/source_loader.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -11,7 +11,10 @@
 #include <string>
 
 using namespace cohort::cnl;
-using cohort::runtime::Diagnostics;
+using cohort::support::FileLoader;
+using cohort::support::MemoryLoader;
+using cohort::support::SourceLoader;
+using cohort::support::Diagnostics;
 
 namespace {
 
@@ -47,10 +50,10 @@ TEST_CASE("a pattern matches the whole message, a star any text") {
   const auto& twice = kind("name_declared_twice");
   CHECK(matches(twice, "'drive' is declared twice (first at a.cnl:1:2)"));
   CHECK_FALSE(matches(twice, "type 'number' is declared twice (first at a.cnl:1:2)"));
-  cohort::runtime::Diagnostic d;
+  cohort::support::Diagnostic d;
   d.message = "type 'number' is declared twice (first at a.cnl:1:2)";
   CHECK(kind_of(d) == &kind("type_declared_twice"));
-  d.severity = cohort::runtime::Severity::warning;
+  d.severity = cohort::support::Severity::warning;
   CHECK(kind_of(d) == nullptr);
   d.message = "node 'x' is never used: no node reads it and it is not public";
   CHECK(kind_of(d) == &kind("unused_node"));

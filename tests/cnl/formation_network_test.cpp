@@ -3,11 +3,11 @@
 // bit for bit, the same trajectory in the same simulated run.
 
 #include "cohort/runtime/controllers/formation_robot.hpp"
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "formation_robot.hpp"
 
 #include <catch2/catch.hpp>
@@ -52,7 +52,7 @@ struct Run {
 template <class Make>
 Run run(Make make, double obstacle_coverage_percent) {
   cohort::sim::odl::Overlay overlay;
-  cohort::runtime::Diagnostics diagnostics;
+  cohort::support::Diagnostics diagnostics;
   REQUIRE(cohort::sim::odl::load_overlay(kOverlay, &overlay, diagnostics));
   cohort::sim::ScenarioOptions options;
   options.start = "PP-Charlie";

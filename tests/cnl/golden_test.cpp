@@ -8,8 +8,8 @@
 #include "cohort/cnl/compiler.hpp"
 #include "cohort/cnl/diagnostic_kinds.hpp"
 #include "cohort/cnl/emitter.hpp"
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/perception.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include "cnl_golden_aura_wander.hpp"
 #include "cnl_golden_fsa_state.hpp"
@@ -32,6 +32,8 @@
 
 namespace fs = std::filesystem;
 using namespace cohort::cnl;
+using cohort::support::FileLoader;
+using cohort::support::SourceLoader;
 
 using cohort::test::slurp;
 
@@ -70,7 +72,7 @@ struct Compiled {
   bool ok = false;
   Program program;
   Network network;
-  cohort::runtime::Diagnostics diagnostics;
+  cohort::support::Diagnostics diagnostics;
   std::string stderr_text;  ///< What cnlc would print on stderr.
 };
 

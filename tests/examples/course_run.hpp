@@ -4,13 +4,13 @@
 // formation, the next step sent when the unit's centre is near the leg's waypoint.
 // Shared by the hummer_platoon and two_robots example tests.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/formation/stations.hpp"
 #include "cohort/runtime/geometry.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -43,7 +43,7 @@ class Team {
   static std::unique_ptr<Team> create(cohort::sim::VehicleKind vehicle, int robots, double spacing_m,
                                       std::vector<Agent*>* agents) {
     auto t = std::unique_ptr<Team>(new Team);
-    cohort::runtime::Diagnostics diagnostics;
+    cohort::support::Diagnostics diagnostics;
     REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/hummer_course.ovl", &t->overlay_,
                                            diagnostics));
     cohort::sim::ScenarioOptions options;

@@ -2,11 +2,11 @@
 // build) in the simulator: three robots wander a walled field, acquire the
 // attractors they detect and return them home, where they drop them.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "forager.hpp"
 
 #include <catch2/catch.hpp>
@@ -31,7 +31,7 @@ struct Field {
   std::map<std::pair<std::string, std::string>, int> moves;  // transitions taken, all robots
 
   Field() {
-    cohort::runtime::Diagnostics diagnostics;
+    cohort::support::Diagnostics diagnostics;
     REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/forage_field.ovl", &overlay,
                                            diagnostics));
     cohort::sim::ScenarioOptions options;

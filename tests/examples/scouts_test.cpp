@@ -4,13 +4,13 @@
 // space under a step's SPEED; a scout hosted on LCM reporting its state and step.
 
 #include "cohort/lcmtypes/channels.hpp"
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "scouts.hpp"
 
 #include "cohort/lcmt_robot_status.hpp"
@@ -38,7 +38,7 @@ struct Team {
   int step_index = 0;
 
   Team() {
-    cohort::runtime::Diagnostics diagnostics;
+    cohort::support::Diagnostics diagnostics;
     REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/scouts_course.ovl", &overlay,
                                            diagnostics));
     cohort::sim::ScenarioOptions options;

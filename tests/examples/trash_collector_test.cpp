@@ -4,11 +4,11 @@
 // in the recycling baskets; and the fall-back when the can a robot goes for is lost
 // (a teammate takes it first).
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "trash_collector.hpp"
 
 #include <catch2/catch.hpp>
@@ -34,7 +34,7 @@ struct Yard {
   std::map<std::pair<std::string, std::string>, int> moves;  // transitions taken, all robots
 
   Yard(const char* file, int robots_n, double spacing_m) {
-    cohort::runtime::Diagnostics diagnostics;
+    cohort::support::Diagnostics diagnostics;
     REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/" + file, &overlay, diagnostics));
     cohort::sim::ScenarioOptions options;
     options.robots = robots_n;

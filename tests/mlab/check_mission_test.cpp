@@ -51,7 +51,7 @@ TEST_CASE("mlab check exits 2 for a script it cannot read, naming the file and t
   const std::string path = kTestData + "/no_such_mission";
   CHECK(c.err == path + ": error: cannot read '" + path + "': No such file or directory\n");
   // That message is the catalogue's cannot_read_script kind, which no golden file shows.
-  cohort::runtime::Diagnostic d;
+  cohort::support::Diagnostic d;
   d.message = "cannot read '" + path + "': No such file or directory";
   REQUIRE(cmdl::kind_of(d) != nullptr);
   CHECK(cmdl::kind_of(d)->id == "cannot_read_script");

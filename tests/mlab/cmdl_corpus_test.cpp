@@ -4,7 +4,7 @@
 
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
 #include "cohort/mlab/load_plan.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 using namespace cohort::mlab;
-using cohort::runtime::Diagnostics;
+using cohort::support::Diagnostics;
 using cohort::runtime::FormationShape;
 using cohort::runtime::MissionCommand;
 using cohort::runtime::Vec2;

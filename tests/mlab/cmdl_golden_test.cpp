@@ -9,8 +9,8 @@
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/diagnostic_kinds.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include "golden_files.hpp"
 
@@ -28,8 +28,8 @@ namespace fs = std::filesystem;
 using namespace cohort::mlab;
 using cohort::mlab::test::check;
 using cohort::mlab::test::Checked;
-using cohort::runtime::Diagnostic;
-using cohort::runtime::Diagnostics;
+using cohort::support::Diagnostic;
+using cohort::support::Diagnostics;
 
 using cohort::test::slurp;
 
@@ -110,7 +110,7 @@ TEST_CASE("the CMDL catalogue's ids are unique snake_case names with a pattern a
   }
   // No pattern swallows another kind's example message.
   Diagnostic d;
-  d.severity = cohort::runtime::Severity::error;
+  d.severity = cohort::support::Severity::error;
   d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name";
   CHECK(cmdl::kind_of(d) != nullptr);
   d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name, or so";

@@ -2,7 +2,7 @@
 // renders (whole, carets included).
 
 #include "cohort/mlab/cmdl/parser.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -10,7 +10,7 @@
 #include <variant>
 
 using namespace cohort::mlab::cmdl;
-using cohort::runtime::Diagnostics;
+using cohort::support::Diagnostics;
 using cohort::runtime::MissionCommand;
 
 namespace {
@@ -221,7 +221,7 @@ TEST_CASE("the CMDL parser stops with a note after kMaxErrors errors") {
   const Parsed p = parse(text);
   CHECK(p.diags.error_count() == static_cast<std::size_t>(kMaxErrors));
   REQUIRE(p.diags.all().size() == static_cast<std::size_t>(kMaxErrors) + 1);
-  CHECK(p.diags.all().back().severity == cohort::runtime::Severity::note);
+  CHECK(p.diags.all().back().severity == cohort::support::Severity::note);
   CHECK(p.diags.all().back().line == kMaxErrors + 1);
   // Errors inside a script's overlay statements count toward the same limit.
   std::string odl;

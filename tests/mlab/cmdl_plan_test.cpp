@@ -5,7 +5,7 @@
 #include "cohort/mlab/cmdl/parser.hpp"
 #include "cohort/mlab/describe_plan.hpp"
 #include "cohort/mlab/make_plan.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -14,7 +14,7 @@
 #include <vector>
 
 using namespace cohort::mlab;
-using cohort::runtime::Diagnostics;
+using cohort::support::Diagnostics;
 using cohort::runtime::FormationShape;
 using cohort::runtime::MissionCommand;
 using cohort::runtime::Vec2;

@@ -1,9 +1,9 @@
 // describe() and check_overlay(), the code behind `simserver --check`.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/describe.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/tools/check_overlay.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,7 +15,7 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
-using cohort::runtime::Diagnostics;
+using cohort::support::Diagnostics;
 using cohort::sim::tools::check_overlay;
 using namespace cohort::sim::odl;
 

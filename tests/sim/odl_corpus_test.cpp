@@ -1,7 +1,7 @@
 // Every overlay of the original MissionLab corpus loads unmodified, with what it holds.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/parser.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 namespace fs = std::filesystem;
-using cohort::runtime::Diagnostics;
+using cohort::support::Diagnostics;
 using cohort::sim::odl::load_overlay;
 using cohort::sim::odl::Measure;
 using cohort::sim::odl::MeasureKind;

@@ -2,10 +2,10 @@
 // (fail_*.expected), each ok_*.ovl with its exact description (ok_*.expected).
 // tests/sim/testdata/odl/regenerate.sh rewrites the expectations; review the diff.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/describe.hpp"
 #include "cohort/sim/odl/diagnostic_kinds.hpp"
 #include "cohort/sim/odl/parser.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include "golden_files.hpp"
 
@@ -19,8 +19,8 @@
 #include <vector>
 
 namespace fs = std::filesystem;
-using cohort::runtime::Diagnostics;
-using cohort::runtime::Severity;
+using cohort::support::Diagnostics;
+using cohort::support::Severity;
 using namespace cohort::sim::odl;
 
 using cohort::test::slurp;
@@ -51,7 +51,7 @@ Parsed parse_file(const fs::path& path) {
 }
 
 // The one kind whose severity and fragment match `d`; null when none or several do.
-const DiagnosticKind* kind_of(const cohort::runtime::Diagnostic& d) {
+const DiagnosticKind* kind_of(const cohort::support::Diagnostic& d) {
   const DiagnosticKind* found = nullptr;
   for (const auto& k : diagnostic_kinds()) {
     if (k.severity != d.severity || d.message.find(k.fragment) == std::string::npos) continue;

@@ -1,8 +1,8 @@
 // The ODL parser fed strings: what it reads, and its whole rendered diagnostics.
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/rng.hpp"
 #include "cohort/sim/odl/parser.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,8 +13,8 @@
 
 #include <unistd.h>
 
-using cohort::runtime::Diagnostics;
-using cohort::runtime::Severity;
+using cohort::support::Diagnostics;
+using cohort::support::Severity;
 using namespace cohort::sim::odl;
 
 namespace {

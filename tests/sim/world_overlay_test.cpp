@@ -1,7 +1,7 @@
 // Worlds built from the original MissionLab overlays (the corpus), read by the ODL parser.
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/world/world.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -17,7 +17,7 @@ std::string corpus(const std::string& relative) { return std::string(COHORT_CORP
 
 std::unique_ptr<World> world_from(const std::string& path) {
   odl::Overlay overlay;
-  cohort::runtime::Diagnostics diags;
+  cohort::support::Diagnostics diags;
   const bool parsed = odl::load_overlay(path, &overlay, diags);
   INFO(diags.render());
   REQUIRE(parsed);

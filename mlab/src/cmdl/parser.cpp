@@ -1,8 +1,8 @@
 #include "cohort/mlab/cmdl/parser.hpp"
 
-#include "cohort/runtime/diagnostic.hpp"
-#include "cohort/runtime/read_file.hpp"
 #include "cohort/sim/odl/parser.hpp"
+#include "cohort/support/diagnostic.hpp"
+#include "cohort/support/read_file.hpp"
 #include "keywords.hpp"
 #include "lexer.hpp"
 #include "number.hpp"
@@ -38,7 +38,7 @@ std::string quoted(const Token& t) {
 
 class Parser {
  public:
-  Parser(std::string_view text, Script& out, runtime::Diagnostics& diags)
+  Parser(std::string_view text, Script& out, support::Diagnostics& diags)
       : text_(text), tokens_(tokenize(text)), out_(out), diags_(diags) {}
 
   bool run() {
@@ -103,9 +103,9 @@ class Parser {
   // --- diagnostics ----------------------------------------------------------------
   SourcePlace place(const Token& t) const { return {out_.file, t.line, t.column}; }
 
-  void report(runtime::Severity severity, int line, int column, std::string message) {
+  void report(support::Severity severity, int line, int column, std::string message) {
     if (stopped_) return;
-    if (severity == runtime::Severity::error) {
+    if (severity == support::Severity::error) {
       if (errors_ >= kMaxErrors) {
         diags_.note({out_.file, line, column}, "too many errors, stopping here");
         stopped_ = true;
@@ -116,11 +116,11 @@ class Parser {
     diags_.report(severity, {out_.file, line, column}, std::move(message));
   }
   void error_at(const Token& t, std::string message) {
-    report(runtime::Severity::error, t.line, t.column, std::move(message));
+    report(support::Severity::error, t.line, t.column, std::move(message));
   }
   // Just after `t`: where something missing should have been.
   void error_after(const Token& t, std::string message) {
-    report(runtime::Severity::error, t.line, t.column + t.length, std::move(message));
+    report(support::Severity::error, t.line, t.column + t.length, std::move(message));
   }
   // About the next token, or just after `last` when the statement has ended. An
   // unterminated token is reported when moved past, which says more.
@@ -724,7 +724,7 @@ class Parser {
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
   Script& out_;
-  runtime::Diagnostics& diags_;
+  support::Diagnostics& diags_;
   int errors_ = 0;
   bool stopped_ = false;
   int mission_line_ = 0, scenario_line_ = 0, overlay_line_ = 0;
@@ -732,7 +732,7 @@ class Parser {
 
 }  // namespace
 
-bool parse_script(std::string_view text, std::string_view file, Script* out, runtime::Diagnostics& diags) {
+bool parse_script(std::string_view text, std::string_view file, Script* out, support::Diagnostics& diags) {
   diags.add_source(file, text);
   *out = Script{};
   out->file = std::string(file);
@@ -740,9 +740,9 @@ bool parse_script(std::string_view text, std::string_view file, Script* out, run
   return parser.run();
 }
 
-bool load_script(const std::string& path, Script* out, runtime::Diagnostics& diags, bool* unreadable) {
+bool load_script(const std::string& path, Script* out, support::Diagnostics& diags, bool* unreadable) {
   std::string text, reason;
-  const bool read = runtime::read_file(path, &text, &reason);
+  const bool read = support::read_file(path, &text, &reason);
   if (unreadable != nullptr) *unreadable = !read;
   if (!read) {
     *out = Script{};

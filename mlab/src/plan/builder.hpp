@@ -6,7 +6,7 @@
 #include "cohort/mlab/cmdl/script.hpp"
 #include "cohort/mlab/make_plan.hpp"
 #include "cohort/mlab/plan.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <string>
 #include <vector>
@@ -15,27 +15,27 @@ namespace cohort::mlab::plan {
 
 class Builder {
  public:
-  Builder(const cmdl::Script& s, const PlanOptions& o, Plan& p, runtime::Diagnostics& d)
+  Builder(const cmdl::Script& s, const PlanOptions& o, Plan& p, support::Diagnostics& d)
       : script(s), options(o), plan(p), diags(d) {}
 
   const cmdl::Script& script;
   const PlanOptions& options;
   Plan& plan;
-  runtime::Diagnostics& diags;
+  support::Diagnostics& diags;
   bool has_overlay = false;     // An OVERLAY statement was given.
   bool overlay_read = false;    // ... and its file could be read.
 
   // The parts report in their own order; `flush` passes the reports on in the order
   // of the script's lines, each note after the report it belongs to.
-  void error(const SourcePlace& at, std::string message) { add(runtime::Severity::error, at, std::move(message)); }
-  void warning(const SourcePlace& at, std::string message) { add(runtime::Severity::warning, at, std::move(message)); }
-  void note(const SourcePlace& at, std::string message) { add(runtime::Severity::note, at, std::move(message)); }
+  void error(const SourcePlace& at, std::string message) { add(support::Severity::error, at, std::move(message)); }
+  void warning(const SourcePlace& at, std::string message) { add(support::Severity::warning, at, std::move(message)); }
+  void note(const SourcePlace& at, std::string message) { add(support::Severity::note, at, std::move(message)); }
   void flush();
   bool has_errors() const { return errors_; }
 
  private:
-  void add(runtime::Severity severity, const SourcePlace& at, std::string message);
-  std::vector<std::vector<runtime::Diagnostic>> reports_;  // Each with its notes.
+  void add(support::Severity severity, const SourcePlace& at, std::string message);
+  std::vector<std::vector<support::Diagnostic>> reports_;  // Each with its notes.
   bool errors_ = false;
 };
 

@@ -1,11 +1,11 @@
 #include "cohort/mlab/load_plan.hpp"
 
 #include "cohort/mlab/cmdl/parser.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 namespace cohort::mlab {
 
-bool load_plan(const std::string& path, Plan* out, runtime::Diagnostics& diags, bool* unreadable,
+bool load_plan(const std::string& path, Plan* out, support::Diagnostics& diags, bool* unreadable,
                const PlanOptions& options) {
   cmdl::Script script;
   bool cannot_read = false;

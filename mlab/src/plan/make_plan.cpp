@@ -9,13 +9,13 @@ namespace cohort::mlab {
 
 namespace plan {
 
-void Builder::add(runtime::Severity severity, const SourcePlace& at, std::string message) {
-  runtime::Diagnostic d{severity, at.file, at.line, at.column, std::move(message)};
-  if (severity == runtime::Severity::note && !reports_.empty()) {
+void Builder::add(support::Severity severity, const SourcePlace& at, std::string message) {
+  support::Diagnostic d{severity, at.file, at.line, at.column, std::move(message)};
+  if (severity == support::Severity::note && !reports_.empty()) {
     reports_.back().push_back(std::move(d));
     return;
   }
-  if (severity == runtime::Severity::error) errors_ = true;
+  if (severity == support::Severity::error) errors_ = true;
   reports_.push_back({std::move(d)});
 }
 
@@ -30,7 +30,7 @@ void Builder::flush() {
 
 }  // namespace plan
 
-bool make_plan(const cmdl::Script& script, const PlanOptions& options, Plan* out, runtime::Diagnostics& diags) {
+bool make_plan(const cmdl::Script& script, const PlanOptions& options, Plan* out, support::Diagnostics& diags) {
   *out = Plan{};
   out->script_path = script.file;
   const std::size_t errors_before = diags.error_count();

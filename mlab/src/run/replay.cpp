@@ -5,12 +5,12 @@
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmtypes/channels.hpp"
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/render/render.hpp"
 #include "cohort/sim/render/run_record.hpp"
 #include "cohort/sim/world/world.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -59,7 +59,7 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       const std::string overlay_path = options.overlay_path.empty() ? info.overlay_path : options.overlay_path;
       sim::odl::Overlay overlay;
       if (!overlay_path.empty()) {
-        runtime::Diagnostics diags;
+        support::Diagnostics diags;
         if (sim::odl::load_overlay(overlay_path, &overlay, diags)) {
           record.set_overlay(overlay);
         } else {

@@ -2,7 +2,7 @@
 
 #include "cohort/mlab/describe_plan.hpp"
 #include "cohort/mlab/load_plan.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <ostream>
 
@@ -16,7 +16,7 @@ std::string counted(std::size_t n, const char* what) {
 }  // namespace
 
 int check_mission(const std::string& path, std::ostream& out, std::ostream& err) {
-  runtime::Diagnostics diags;
+  support::Diagnostics diags;
   Plan plan;
   bool unreadable = false;
   const bool ok = load_plan(path, &plan, diags, &unreadable);

@@ -1,6 +1,6 @@
 #include "cohort/runtime/params/personality.hpp"
 
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -62,7 +62,7 @@ class Reader {
   }
 
   void fail(int line, int column, const std::string& message) {
-    if (error_.empty()) error_ = render_diagnostic({file_, line, column}, "error", message, text_);
+    if (error_.empty()) error_ = support::render_diagnostic({file_, line, column}, "error", message, text_);
   }
   // An error at the end of the file: on its last line, after its last character.
   void fail_at_end(const std::string& message) {

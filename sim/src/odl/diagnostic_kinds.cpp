@@ -5,7 +5,7 @@
 namespace cohort::sim::odl {
 namespace {
 
-using runtime::Severity;
+using support::Severity;
 
 constexpr std::array<DiagnosticKind, 23> kKinds{{
     {"unknown_statement", Severity::error, "unknown statement '",

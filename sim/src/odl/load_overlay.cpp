@@ -1,12 +1,12 @@
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/parser.hpp"
-#include "cohort/runtime/read_file.hpp"
+#include "cohort/support/diagnostic.hpp"
+#include "cohort/support/read_file.hpp"
 
 namespace cohort::sim::odl {
 
-bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags, bool* unreadable) {
+bool load_overlay(const std::string& path, Overlay* out, support::Diagnostics& diags, bool* unreadable) {
   std::string text, reason;
-  const bool read = runtime::read_file(path, &text, &reason);
+  const bool read = support::read_file(path, &text, &reason);
   if (unreadable != nullptr) *unreadable = !read;
   if (!read) {
     *out = Overlay{};

@@ -1,6 +1,6 @@
 #include "cohort/sim/odl/parser.hpp"
 
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 #include "lexer.hpp"
 #include "number.hpp"
 
@@ -128,7 +128,7 @@ struct Placement {
 
 class Parser {
  public:
-  Parser(std::string_view text, std::string_view file, Overlay& out, runtime::Diagnostics& diags,
+  Parser(std::string_view text, std::string_view file, Overlay& out, support::Diagnostics& diags,
          const Placement& at = {})
       : tokens_(tokenize(text)), file_(file), out_(out), diags_(diags), max_errors_(at.max_errors) {
     if (at.line != 1 || at.column != 1) {
@@ -174,9 +174,9 @@ class Parser {
   }
 
   // --- diagnostics ----------------------------------------------------------------
-  void report(runtime::Severity severity, int line, int column, std::string message) {
+  void report(support::Severity severity, int line, int column, std::string message) {
     if (stopped_) return;
-    if (severity == runtime::Severity::error) {
+    if (severity == support::Severity::error) {
       if (errors_ >= max_errors_) {
         diags_.note({file_, line, column}, "too many errors, stopping here");
         stopped_ = true;
@@ -187,11 +187,11 @@ class Parser {
     diags_.report(severity, {file_, line, column}, std::move(message));
   }
   void error_at(const Token& t, std::string message) {
-    report(runtime::Severity::error, t.line, t.column, std::move(message));
+    report(support::Severity::error, t.line, t.column, std::move(message));
   }
   // Just after `t`: where something missing should have been.
   void error_after(const Token& t, std::string message) {
-    report(runtime::Severity::error, t.line, t.column + t.length, std::move(message));
+    report(support::Severity::error, t.line, t.column + t.length, std::move(message));
   }
   // About a token not yet moved past: an unterminated one is reported when it is
   // moved past, which says more than a complaint about its place.
@@ -534,8 +534,8 @@ class Parser {
       const auto key = std::make_pair(static_cast<int>(m.kind), to_lower(m.name));
       const auto [first, inserted] = names_.try_emplace(key, std::make_pair(m.line, m.column));
       if (!inserted) {
-        report(runtime::Severity::warning, m.line, m.column, what + " is defined again; missions refer to the first");
-        report(runtime::Severity::note, first->second.first, first->second.second, "first defined here");
+        report(support::Severity::warning, m.line, m.column, what + " is defined again; missions refer to the first");
+        report(support::Severity::note, first->second.first, first->second.second, "first defined here");
       }
     }
     out_.measures.push_back(std::move(m));
@@ -545,7 +545,7 @@ class Parser {
   std::size_t pos_ = 0;
   std::string_view file_;
   Overlay& out_;
-  runtime::Diagnostics& diags_;
+  support::Diagnostics& diags_;
   int max_errors_ = kMaxErrors;
   int errors_ = 0;
   bool stopped_ = false;
@@ -556,7 +556,7 @@ class Parser {
 
 }  // namespace
 
-bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, runtime::Diagnostics& diags) {
+bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, support::Diagnostics& diags) {
   diags.add_source(file, text);
   *out = Overlay{};
   out->file = std::string(file);
@@ -564,8 +564,8 @@ bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, r
   return parser.run();
 }
 
-bool parse_measures(std::string_view text, const runtime::SourceLocation& start, int max_errors,
-                    std::vector<Measure>* out, runtime::Diagnostics& diags, bool* stopped) {
+bool parse_measures(std::string_view text, const support::SourceLocation& start, int max_errors,
+                    std::vector<Measure>* out, support::Diagnostics& diags, bool* stopped) {
   Overlay overlay;
   overlay.file = std::string(start.file);
   Parser parser(text, overlay.file, overlay, diags, {start.line, start.column, max_errors, true});

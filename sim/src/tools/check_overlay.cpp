@@ -1,9 +1,9 @@
 #include "cohort/sim/tools/check_overlay.hpp"
 
-#include "cohort/runtime/diagnostic.hpp"
 #include "cohort/sim/odl/describe.hpp"
 #include "cohort/sim/odl/parser.hpp"
-#include "cohort/runtime/read_file.hpp"
+#include "cohort/support/diagnostic.hpp"
+#include "cohort/support/read_file.hpp"
 
 #include <ostream>
 
@@ -11,12 +11,12 @@ namespace cohort::sim::tools {
 
 int check_overlay(const std::string& path, std::ostream& out, std::ostream& err) {
   std::string text, reason;
-  if (!runtime::read_file(path, &text, &reason)) {
+  if (!support::read_file(path, &text, &reason)) {
     // A file-level error has no line to show, so it is written GCC's way for files.
     err << path << ": error: cannot read '" << path << "': " << reason << "\n";
     return kCheckUnreadable;
   }
-  runtime::Diagnostics diags;
+  support::Diagnostics diags;
   odl::Overlay overlay;
   const bool ok = odl::parse_overlay(text, path, &overlay, diags);
   err << diags.render();

@@ -6,8 +6,8 @@
 
 #include "cohort/cdl/ast.hpp"
 #include "cohort/cnl/compiler.hpp"
-#include "cohort/cnl/source_loader.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
+#include "cohort/support/source_loader.hpp"
 
 #include <string>
 #include <vector>
@@ -35,21 +35,21 @@ struct CompiledRobot {
 /// Reads `main_file` and every file it imports, then robots.cdl and the library of
 /// each architecture a binding names (aura.cdl, ugv.cdl) unless the program defines
 /// it. False when a file could not be read or had syntax errors.
-bool load_program(const std::string& main_file, const LoadOptions& options, cnl::SourceLoader& loader,
-                  Program& program, runtime::Diagnostics& diagnostics, bool* io_failure = nullptr);
+bool load_program(const std::string& main_file, const LoadOptions& options, support::SourceLoader& loader,
+                  Program& program, support::Diagnostics& diagnostics, bool* io_failure = nullptr);
 
 /// Checks the whole program and elaborates every binding into CNL. `robot_override`
 /// (non-empty) rebinds every agent to that robot type (cohort_add_robot's ROBOT).
 /// False when an error was reported.
 bool elaborate(const Program& program, const std::string& robot_override, std::vector<CompiledRobot>& robots,
-               runtime::Diagnostics& diagnostics);
+               support::Diagnostics& diagnostics);
 
 /// Compiles each robot's CNL with cnlc's library (`cnl_options`' search path, files
 /// through `loader`) and reports, at its binding, any network cnlc would refuse: an
 /// architecture library naming a CNL procedure or input that does not exist, or
 /// wiring a type to another. False when one was refused.
 bool verify_cnl(const Program& program, const std::vector<CompiledRobot>& robots,
-                const cnl::LoadOptions& cnl_options, cnl::SourceLoader& loader, runtime::Diagnostics& diagnostics);
+                const cnl::LoadOptions& cnl_options, support::SourceLoader& loader, support::Diagnostics& diagnostics);
 
 /// `--dump-ast`: every definition, one per line, with its location.
 std::string dump_ast(const Program& program);

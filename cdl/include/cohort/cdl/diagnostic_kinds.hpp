@@ -6,7 +6,7 @@
 /// tests/cdl/diagnostic_kinds_test.cpp instead) and that every message the examples
 /// produce belongs to exactly one kind listed here.
 
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <span>
 #include <string_view>
@@ -19,7 +19,7 @@ enum class DiagnosticStage { lexer, parser, loader, elaborator };
 /// One kind of CDL diagnostic.
 struct DiagnosticKind {
   std::string_view id;  ///< snake_case; names the golden file fail_<id>.cdl.
-  runtime::Severity severity;
+  support::Severity severity;
   DiagnosticStage stage;
   /// The whole message, with `*` standing for any text (a name, a number, a token):
   /// "unknown agent '*'".
@@ -40,6 +40,6 @@ bool matches(const DiagnosticKind& kind, std::string_view message);
 
 /// The one kind of `diagnostic` (its severity and a matching pattern); null when no
 /// kind or several kinds match.
-const DiagnosticKind* kind_of(const runtime::Diagnostic& diagnostic);
+const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic);
 
 }  // namespace cohort::cdl

@@ -6,12 +6,12 @@
 
 #include "cohort/cnl/ast.hpp"
 #include "cohort/cnl/network.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 namespace cohort::cnl {
 
 /// Checks `program` and fills `network`. False when an error was reported; the
 /// network is then incomplete and must not be emitted. `program` must outlive `network`.
-bool check(const Program& program, Network& network, runtime::Diagnostics& diagnostics);
+bool check(const Program& program, Network& network, support::Diagnostics& diagnostics);
 
 }  // namespace cohort::cnl

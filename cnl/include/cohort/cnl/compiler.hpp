@@ -4,8 +4,8 @@
 
 #include "cohort/cnl/ast.hpp"
 #include "cohort/cnl/network.hpp"
-#include "cohort/cnl/source_loader.hpp"
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
+#include "cohort/support/source_loader.hpp"
 
 #include <map>
 #include <string>
@@ -31,7 +31,7 @@ class ParseCache {
  public:
   struct Entry {
     Program fragment;  ///< The file alone (files[0] is it).
-    std::vector<runtime::Diagnostic> diagnostics;
+    std::vector<support::Diagnostic> diagnostics;
   };
   const Entry* find(const std::string& path) const;
   const Entry& add(const std::string& path, Entry entry);
@@ -43,12 +43,12 @@ class ParseCache {
 /// Reads `main_file` and, transitively, every file it uses (each once) into
 /// `program`. False when a file could not be read or had syntax errors (all
 /// reported). `*io_failure` is set when the main file itself could not be read.
-bool load_program(const std::string& main_file, const LoadOptions& options, SourceLoader& loader, Program& program,
-                  runtime::Diagnostics& diagnostics, bool* io_failure = nullptr);
+bool load_program(const std::string& main_file, const LoadOptions& options, support::SourceLoader& loader, Program& program,
+                  support::Diagnostics& diagnostics, bool* io_failure = nullptr);
 
 /// load_program() then check().
-bool compile(const std::string& main_file, const LoadOptions& options, SourceLoader& loader, Program& program,
-             Network& network, runtime::Diagnostics& diagnostics, bool* io_failure = nullptr);
+bool compile(const std::string& main_file, const LoadOptions& options, support::SourceLoader& loader, Program& program,
+             Network& network, support::Diagnostics& diagnostics, bool* io_failure = nullptr);
 
 /// `--dump-ast`: every declaration, one per line, with its location.
 std::string dump_ast(const Program& program);

@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace cohort::runtime {
+namespace cohort::support {
 class Diagnostics;
 }
 
@@ -18,7 +18,7 @@ namespace cohort::mlab {
 /// statements could not all be read. False when the script or its plan has errors;
 /// `*unreadable`, when given, is set when the script itself cannot be read (an error
 /// at `path:1:1` naming the path and the reason). `*out` is reset first.
-bool load_plan(const std::string& path, Plan* out, runtime::Diagnostics& diags, bool* unreadable = nullptr,
+bool load_plan(const std::string& path, Plan* out, support::Diagnostics& diags, bool* unreadable = nullptr,
                const PlanOptions& options = {});
 
 }  // namespace cohort::mlab

@@ -7,12 +7,12 @@
 
 #include "cohort/mlab/cmdl/script.hpp"
 #include "cohort/mlab/plan.hpp"
-#include "cohort/runtime/read_file.hpp"
+#include "cohort/support/read_file.hpp"
 
 #include <functional>
 #include <string>
 
-namespace cohort::runtime {
+namespace cohort::support {
 class Diagnostics;
 }
 
@@ -22,7 +22,7 @@ namespace cohort::mlab {
 struct PlanOptions {
   /// Reads the file at `path` into `*text`; false with the reason in `*error`. The disk
   /// by default; tests and the fuzzer serve overlays from memory.
-  std::function<bool(const std::string& path, std::string* text, std::string* error)> read_file = runtime::read_file;
+  std::function<bool(const std::string& path, std::string* text, std::string* error)> read_file = support::read_file;
 };
 
 /// Resolves `script` into `*out`, reporting into `diags` at the script's (and the
@@ -35,6 +35,6 @@ struct PlanOptions {
 /// unit already placed) are left out of their step, with a warning; the step stays.
 /// Returns true when nothing was an error (warnings allowed); the overlay's own
 /// errors count. Precondition: `out` is not null.
-bool make_plan(const cmdl::Script& script, const PlanOptions& options, Plan* out, runtime::Diagnostics& diags);
+bool make_plan(const cmdl::Script& script, const PlanOptions& options, Plan* out, support::Diagnostics& diags);
 
 }  // namespace cohort::mlab

@@ -7,7 +7,7 @@
 /// or, for control measures (in the overlay or in the script), to ODL's catalogue
 /// (cohort/sim/odl/diagnostic_kinds.hpp).
 
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <span>
 #include <string_view>
@@ -21,7 +21,7 @@ enum class DiagnosticStage { parser, plan };
 /// One kind of CMDL diagnostic.
 struct DiagnosticKind {
   std::string_view id;  ///< snake_case; names the golden file fail_<id>.cmdl.
-  runtime::Severity severity;
+  support::Severity severity;
   DiagnosticStage stage;
   /// The whole message, with `*` standing for any text: "unknown unit '*' (*)".
   std::string_view pattern;
@@ -38,6 +38,6 @@ bool matches(const DiagnosticKind& kind, std::string_view message);
 
 /// The one kind of `diagnostic` (its severity and a matching pattern); null when no
 /// kind or several kinds match.
-const DiagnosticKind* kind_of(const runtime::Diagnostic& diagnostic);
+const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic);
 
 }  // namespace cohort::mlab::cmdl

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace cohort::runtime {
+namespace cohort::support {
 class Diagnostics;
 }
 
@@ -23,13 +23,13 @@ namespace cohort::mlab::cmdl {
 /// result is false. Names are not checked here (make_plan does). Never throws on bad
 /// input. Returns true when the text has no errors (warnings allowed).
 /// Precondition: `out` is not null.
-bool parse_script(std::string_view text, std::string_view file, Script* out, runtime::Diagnostics& diags);
+bool parse_script(std::string_view text, std::string_view file, Script* out, support::Diagnostics& diags);
 
 /// Reads the file at `path` and parses it as `parse_script(text, path, out, diags)`.
 /// A file that cannot be read is reported as an error at `path:1:1` whose message
 /// names the path and the reason; the result is then false and `*out` is empty.
 /// `*unreadable`, when given, tells that case apart from errors in the text.
-bool load_script(const std::string& path, Script* out, runtime::Diagnostics& diags, bool* unreadable = nullptr);
+bool load_script(const std::string& path, Script* out, support::Diagnostics& diags, bool* unreadable = nullptr);
 
 /// After this many errors in one script the parser reports a note and stops.
 inline constexpr int kMaxErrors = 20;

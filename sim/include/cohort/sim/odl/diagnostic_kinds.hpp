@@ -4,7 +4,7 @@
 /// that every kind has a failing example (tests/sim/testdata/odl/fail_<id>.ovl) and
 /// that every message the examples produce belongs to a kind listed here.
 
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <span>
 #include <string_view>
@@ -14,7 +14,7 @@ namespace cohort::sim::odl {
 /// One kind of ODL diagnostic.
 struct DiagnosticKind {
   std::string_view id;        ///< snake_case; names the golden file fail_<id>.ovl.
-  runtime::Severity severity;
+  support::Severity severity;
   std::string_view fragment;  ///< Text every message of this kind contains.
   std::string_view summary;   ///< What the kind means, for docs/odl.md.
 };

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace cohort::runtime {
+namespace cohort::support {
 class Diagnostics;
 struct SourceLocation;
 }
@@ -23,14 +23,14 @@ namespace cohort::sim::odl {
 /// be read, even when the result is false. Never throws on bad input.
 /// Returns true when the text has no errors (warnings allowed).
 /// Precondition: `out` is not null.
-bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, runtime::Diagnostics& diags);
+bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, support::Diagnostics& diags);
 
 /// Reads the file at `path` and parses it as `parse_overlay(text, path, out, diags)`.
 /// A file that cannot be read is reported as an error at `path:1:1` whose message
 /// names the path and the reason; the result is then false and `*out` is empty.
 /// `*unreadable`, when given, tells that case apart from errors in the text (a tool
 /// exits 2 for the one and 1 for the other).
-bool load_overlay(const std::string& path, Overlay* out, runtime::Diagnostics& diags, bool* unreadable = nullptr);
+bool load_overlay(const std::string& path, Overlay* out, support::Diagnostics& diags, bool* unreadable = nullptr);
 
 /// After this many errors in one text the parser reports a note and stops.
 inline constexpr int kMaxErrors = 20;
@@ -45,7 +45,7 @@ inline constexpr int kMaxErrors = 20;
 /// `max_errors` errors (>= 0), then a "too many errors" note, and stops; `*stopped`,
 /// when given, tells whether it did. Never throws on bad input.
 /// Returns true when `text` has no errors. Precondition: `out` is not null.
-bool parse_measures(std::string_view text, const runtime::SourceLocation& start, int max_errors,
-                    std::vector<Measure>* out, runtime::Diagnostics& diags, bool* stopped = nullptr);
+bool parse_measures(std::string_view text, const support::SourceLocation& start, int max_errors,
+                    std::vector<Measure>* out, support::Diagnostics& diags, bool* stopped = nullptr);
 
 }  // namespace cohort::sim::odl

@@ -2,7 +2,9 @@
 /// What the C++ that cnlc emits includes: the controller contract, parameters,
 /// configuration checks, and the two small types CNL adds to the runtime (a list
 /// input's view of its sources, the FSA state a network shows). Kept light: it is
-/// included by every generated controller.
+/// included by every generated controller (and by nothing else: cnlc itself does not
+/// link the runtime). The two types keep the namespace cohort::cnl, the names CNL
+/// code spells (`type State = "cohort::cnl::State";`, `cohort::cnl::List<T>`).
 
 #include "cohort/runtime/command.hpp"
 #include "cohort/runtime/config_check.hpp"

@@ -1,8 +1,8 @@
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
-using namespace cohort::runtime;
+using namespace cohort::support;
 
 TEST_CASE("diagnostics render file, line and column with the source line and a caret") {
   Diagnostics d;

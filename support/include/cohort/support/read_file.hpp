@@ -4,10 +4,10 @@
 
 #include <string>
 
-namespace cohort::runtime {
+namespace cohort::support {
 
 /// The bytes of the file at `path` in `*text`. False with the reason in `*error`
 /// ("No such file or directory", "Is a directory", ...) when it cannot be read.
 bool read_file(const std::string& path, std::string* text, std::string* error);
 
-}  // namespace cohort::runtime
+}  // namespace cohort::support

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace cohort::runtime {
+namespace cohort::support {
 
 /// 1-based line and column in a named file.
 struct SourceLocation {
@@ -88,4 +88,4 @@ const Kind* unique_kind_of(const Kinds& kinds, const Diagnostic& diagnostic) {
   return found;
 }
 
-}  // namespace cohort::runtime
+}  // namespace cohort::support

@@ -1,11 +1,11 @@
-#include "cohort/runtime/read_file.hpp"
+#include "cohort/support/read_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 
-namespace cohort::runtime {
+namespace cohort::support {
 
 bool read_file(const std::string& path, std::string* text, std::string* error) {
   struct Closer {
@@ -32,4 +32,4 @@ bool read_file(const std::string& path, std::string* text, std::string* error) {
   return true;
 }
 
-}  // namespace cohort::runtime
+}  // namespace cohort::support

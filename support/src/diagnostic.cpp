@@ -1,6 +1,6 @@
-#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/support/diagnostic.hpp"
 
-namespace cohort::runtime {
+namespace cohort::support {
 
 std::string render_diagnostic(const SourceLocation& where, std::string_view severity, std::string_view message,
                               std::string_view source) {
@@ -28,9 +28,9 @@ std::string render_diagnostic(const SourceLocation& where, std::string_view seve
   return out;
 }
 
-}  // namespace cohort::runtime
+}  // namespace cohort::support
 
-namespace cohort::runtime {
+namespace cohort::support {
 
 bool matches_pattern(std::string_view pattern, std::string_view text) {
   std::size_t p = 0;
@@ -91,4 +91,4 @@ std::string Diagnostics::render() const {
   return out;
 }
 
-}  // namespace cohort::runtime
+}  // namespace cohort::support

@@ -1,12 +1,13 @@
 #pragma once
-/// How cnlc reads .cnl files: through an interface, so tests and the fuzzer compile
-/// from memory and the tool from disk.
+/// How the compilers (cnlc, cdlc) read their source files: through an interface, so
+/// tests and the fuzzers compile from memory and the tools from disk.
 
 #include <map>
 #include <string>
 
-namespace cohort::cnl {
+namespace cohort::support {
 
+/// Where source files come from.
 class SourceLoader {
  public:
   virtual ~SourceLoader() = default;
@@ -34,4 +35,4 @@ class MemoryLoader final : public SourceLoader {
   std::map<std::string, std::string> files_;
 };
 
-}  // namespace cohort::cnl
+}  // namespace cohort::support

@@ -1,13 +1,13 @@
-#include "cohort/cnl/source_loader.hpp"
+#include "cohort/support/source_loader.hpp"
 
-#include "cohort/runtime/read_file.hpp"
+#include "cohort/support/read_file.hpp"
 
 #include <sys/stat.h>
 
-namespace cohort::cnl {
+namespace cohort::support {
 
 bool FileLoader::load(const std::string& path, std::string* text, std::string* error) {
-  return runtime::read_file(path, text, error);
+  return read_file(path, text, error);
 }
 
 bool FileLoader::exists(const std::string& path) {
@@ -25,4 +25,4 @@ bool MemoryLoader::load(const std::string& path, std::string* text, std::string*
   return true;
 }
 
-}  // namespace cohort::cnl
+}  // namespace cohort::support

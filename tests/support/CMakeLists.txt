@@ -1,0 +1,42 @@
+# cohort::support: diagnostics, files and sources, numbers, quoting.
+cohort_add_test(support_tests SOURCES diagnostic_test.cpp source_loader_test.cpp LIBS cohort::support)
+
+# The compilers stand on cohort::support alone: no cnl/ or cdl/ file includes a runtime
+# header (the CNL library's .cnl files aside), and neither library links the runtime.
+add_test(NAME support_boundaries::no_file_under_cnl_or_cdl_includes_a_runtime_header
+  COMMAND ${CMAKE_COMMAND} -D ROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_runtime_includes.cmake)
+
+# Every target `target` links, directly or through the targets it links, in `out`.
+function(cohort_linked_targets target out)
+  set(seen "")
+  set(queue ${target})
+  while(queue)
+    list(POP_FRONT queue t)
+    if(NOT TARGET ${t} OR t IN_LIST seen)
+      continue()
+    endif()
+    get_target_property(real ${t} ALIASED_TARGET)
+    if(real)
+      set(t ${real})
+    endif()
+    list(APPEND seen ${t})
+    get_target_property(type ${t} TYPE)
+    if(NOT type STREQUAL "INTERFACE_LIBRARY")
+      get_target_property(links ${t} LINK_LIBRARIES)
+      if(links)
+        list(APPEND queue ${links})
+      endif()
+    endif()
+    get_target_property(interface_links ${t} INTERFACE_LINK_LIBRARIES)
+    if(interface_links)
+      list(APPEND queue ${interface_links})
+    endif()
+  endwhile()
+  set(${out} ${seen} PARENT_SCOPE)
+endfunction()
+foreach(compiler IN ITEMS cohort_cnl cohort_cdl cnlc cdlc)
+  cohort_linked_targets(${compiler} linked)
+  if(cohort_runtime IN_LIST linked)
+    message(FATAL_ERROR "${compiler} links the runtime (through: ${linked}); the compilers link cohort::support")
+  endif()
+endforeach()
