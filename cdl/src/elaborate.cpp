@@ -5,6 +5,7 @@
 // the CNL fsa procedure with a command selected by state.
 
 #include "cohort/cdl/compiler.hpp"
+#include "cohort/cdl/diagnostic_kinds.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -119,9 +120,11 @@ class Elaborator {
       // Each network is a file (--out-dir) and an executable: two of one name overwrite each other.
       for (const auto& earlier : out)
         if (earlier.network == r.network) {
-          error(b.where, "this binding makes network '" + r.network + "', as an earlier one does (agent '" + earlier.agent +
-                             "' on robot '" + earlier.robot + "'): bind each agent once per robot type, and give agents names "
-                             "that differ in more than case and '_'");
+          report(kinds::network_name_taken, b.where,
+                 "this binding makes network '" + r.network + "', as an earlier one does (agent '" + earlier.agent +
+                     "' on robot '" + earlier.robot +
+                     "'): bind each agent once per robot type, and give agents names "
+                     "that differ in more than case and '_'");
           break;
         }
       out.push_back(std::move(r));
@@ -130,7 +133,8 @@ class Elaborator {
       for (const auto& part : s.parts) {
         const Definition* d = definition(part.agent);
         if (d == nullptr || !d->is_agent)
-          error(part.where, "society '" + s.name + "' counts '" + part.agent + "', which is not an agent");
+          report(kinds::society_counts_non_agent, part.where,
+                 "society '" + s.name + "' counts '" + part.agent + "', which is not an agent");
       }
     definitions_unused();
     return d_.error_count() == errors_before;
@@ -141,34 +145,41 @@ class Elaborator {
   support::SourceLocation at(const Where& w) const {
     return {p_.files[static_cast<std::size_t>(w.file)], w.line, w.column};
   }
-  void error(const Where& w, std::string message) { d_.error(at(w), std::move(message)); }
-  void note(const Where& w, std::string message) { d_.note(at(w), std::move(message)); }
+  void report(const support::DiagnosticKindId& kind, const Where& w, std::string message) {
+    d_.report(kind, at(w), std::move(message));
+  }
 
   // Names -------------------------------------------------------------------------
   void index() {
-    auto first = [&](auto& map, const std::string& name, const Where& w, const char* what, auto* item) {
+    auto first = [&](const support::DiagnosticKindId& twice, auto& map, const std::string& name, const Where& w,
+                     const char* what, auto* item) {
       const auto [it, fresh] = map.emplace(name, item);
       if (!fresh) {
-        error(w, std::string(what) + " '" + name + "' is defined twice");
-        note(it->second->where, "first defined here");
+        report(twice, w, std::string(what) + " '" + name + "' is defined twice");
+        report(kinds::first_defined_here, it->second->where, "first defined here");
       }
     };
-    for (const auto& a : p_.architectures) first(architectures_, a.name, a.where, "architecture", &a);
+    for (const auto& a : p_.architectures)
+      first(kinds::architecture_defined_twice, architectures_, a.name, a.where, "architecture", &a);
     for (const auto& r : p_.robots) {
-      first(robots_, r.name, r.where, "robot type", &r);
+      first(kinds::robot_defined_twice, robots_, r.name, r.where, "robot type", &r);
       if (r.drive.empty())
-        error(r.where, "robot '" + r.name + "' has no drive (drive holonomic;, synchro or ackermann)");
+        report(kinds::robot_without_drive, r.where,
+               "robot '" + r.name + "' has no drive (drive holonomic;, synchro or ackermann)");
       else if (r.drive != "holonomic" && r.drive != "synchro" && r.drive != "ackermann")
-        error(r.drive_where, "unknown drive '" + r.drive + "' for robot '" + r.name + "': holonomic, synchro or ackermann");
+        report(kinds::unknown_drive, r.drive_where,
+               "unknown drive '" + r.drive + "' for robot '" + r.name + "': holonomic, synchro or ackermann");
     }
-    for (const auto& d : p_.definitions) first(definitions_, d.name, d.where, "definition", &d);
+    for (const auto& d : p_.definitions)
+      first(kinds::definition_defined_twice, definitions_, d.name, d.where, "definition", &d);
     for (const auto& a : p_.architectures) {
       std::map<std::string, const Primitive*> seen;
       for (const auto& prim : a.primitives) {
         const auto [it, fresh] = seen.emplace(prim.name, &prim);
         if (!fresh) {
-          error(prim.where, "architecture '" + a.name + "' defines '" + prim.name + "' twice");
-          note(it->second->where, "first defined here");
+          report(kinds::primitive_defined_twice, prim.where,
+                 "architecture '" + a.name + "' defines '" + prim.name + "' twice");
+          report(kinds::first_defined_here, it->second->where, "first defined here");
         }
         // A behavior's parts go to the coordination by channel, a trigger's to the fsa:
         // a part of another channel would be dropped (or wired to nothing).
@@ -177,8 +188,9 @@ class Elaborator {
           const bool known = prim.is_trigger ? (c == "trigger" || c == "bool")
                                              : (c == "vector" || c == "steer" || c == "speed" || c == "action");
           if (!known)
-            error(part.where, "unknown channel '" + c + "' for " + (prim.is_trigger ? "trigger '" : "behavior '") + prim.name +
-                                  (prim.is_trigger ? "': trigger or bool" : "': vector, steer, speed or action"));
+            report(prim.is_trigger ? kinds::unknown_trigger_channel : kinds::unknown_behavior_channel, part.where,
+                   "unknown channel '" + c + "' for " + (prim.is_trigger ? "trigger '" : "behavior '") + prim.name +
+                       (prim.is_trigger ? "': trigger or bool" : "': vector, steer, speed or action"));
         }
       }
     }
@@ -199,7 +211,8 @@ class Elaborator {
       if (d.where.file != p_.main_file || used_.count(d.name) != 0) continue;
       if (d.is_agent && p_.bindings.empty()) continue;  // a file of agents bound elsewhere
       if (!d.is_agent) continue;
-      d_.warning(at(d.where), "agent '" + d.name + "' is never bound to a robot (bind " + d.name + " to aura on holonomic;)");
+      report(kinds::agent_never_bound, d.where,
+             "agent '" + d.name + "' is never bound to a robot (bind " + d.name + " to aura on holonomic;)");
     }
   }
 
@@ -208,18 +221,19 @@ class Elaborator {
     const std::size_t errors_before = d_.error_count();
     const Definition* agent = definition(b.agent);
     if (agent == nullptr) {
-      error(b.where, "unknown agent '" + b.agent + "'");
+      report(kinds::unknown_agent, b.where, "unknown agent '" + b.agent + "'");
       return false;
     }
     if (!agent->is_agent) {
-      error(b.where, "'" + b.agent + "' is an assemblage; only an agent is bound to a robot");
-      note(agent->where, "defined here");
+      report(kinds::bound_assemblage, b.where, "'" + b.agent + "' is an assemblage; only an agent is bound to a robot");
+      report(kinds::defined_here, agent->where, "defined here");
       return false;
     }
     used_.insert(agent->name);
     const auto a = architectures_.find(b.architecture);
     if (a == architectures_.end()) {
-      error(b.architecture_where, "unknown architecture '" + b.architecture + "' (Cohort's are aura and ugv)");
+      report(kinds::unknown_architecture, b.architecture_where,
+             "unknown architecture '" + b.architecture + "' (Cohort's are aura and ugv)");
       return false;
     }
     const std::string robot_name = robot_override.empty() ? b.robot : robot_override;
@@ -227,15 +241,16 @@ class Elaborator {
     if (r == robots_.end()) {
       std::string known;
       for (const auto& [name, type] : robots_) known += (known.empty() ? "" : ", ") + name;
-      error(b.robot_where, "unknown robot type '" + robot_name + "' (known: " + known + ")");
+      report(kinds::unknown_robot, b.robot_where, "unknown robot type '" + robot_name + "' (known: " + known + ")");
       return false;
     }
     arch_ = a->second;
     robot_ = r->second;
     binding_ = &b;
     if (std::find(robot_->architectures.begin(), robot_->architectures.end(), arch_->name) == robot_->architectures.end()) {
-      error(b.architecture_where, "robot '" + robot_->name + "' does not run architecture '" + arch_->name + "'");
-      note(robot_->where, "robot '" + robot_->name + "' is defined here");
+      report(kinds::robot_lacks_architecture, b.architecture_where,
+             "robot '" + robot_->name + "' does not run architecture '" + arch_->name + "'");
+      report(kinds::robot_defined_here, robot_->where, "robot '" + robot_->name + "' is defined here");
       return false;
     }
     nodes_.clear();
@@ -257,8 +272,9 @@ class Elaborator {
     std::vector<const ParamDecl*> aliases;
     for (const auto& param : agent->params) {
       if (!param.has_default) {
-        error(param.where, "parameter '" + param.name + "' of agent '" + agent->name +
-                               "' has no default: an agent's parameters are its robot's settings");
+        report(kinds::agent_param_without_default, param.where,
+               "parameter '" + param.name + "' of agent '" + agent->name +
+                   "' has no default: an agent's parameters are its robot's settings");
         continue;
       }
       if (param.default_value.kind == Value::Kind::word) {
@@ -270,7 +286,8 @@ class Elaborator {
     for (const auto& [name, open] : open_params(*agent)) {
       if (scope.params.count(name) != 0) continue;
       if (!open.has_default) {
-        error(open.where, "parameter '" + name + "' reaches agent '" + agent->name + "' without a value or a default");
+        report(kinds::open_param_without_default, open.where,
+               "parameter '" + name + "' reaches agent '" + agent->name + "' without a value or a default");
         continue;
       }
       scope.params[name] = agent_value(name, open.type, open.default_value, open.where);
@@ -290,8 +307,10 @@ class Elaborator {
     auto clash = [&](const std::string& key, const Where& where) {
       for (const auto& n : nodes_)
         if (n.name == key) {
-          error(where, "parameter '" + key + "' has the name of a node cdlc makes in the network ('command', 'state', "
-                       "s_..., nN_...): call it something else");
+          report(kinds::key_named_like_node, where,
+                 "parameter '" + key +
+                     "' has the name of a node cdlc makes in the network ('command', 'state', "
+                     "s_..., nN_...): call it something else");
           break;
         }
     };
@@ -344,9 +363,9 @@ class Elaborator {
       }
       if (waiting.size() == pending.size()) {
         for (const ParamDecl* param : waiting)
-          error(param->default_value.where, "parameter '" + param->name + "' of agent '" + agent.name + "' aliases '" +
-                                                param->default_value.text +
-                                                "' in a chain of aliases that never reaches a value: give one of them a number");
+          report(kinds::alias_never_reaches_value, param->default_value.where,
+                 "parameter '" + param->name + "' of agent '" + agent.name + "' aliases '" + param->default_value.text +
+                     "' in a chain of aliases that never reaches a value: give one of them a number");
         return;
       }
       pending = std::move(waiting);
@@ -372,9 +391,10 @@ class Elaborator {
         if (declared.name == name) return;
       const auto [it, fresh] = open.emplace(name, param);
       if (!fresh && it->second.type != param.type && param.type != Type::unknown) {
-        error(param.where, "parameter '" + name + "' is pushed up as " + std::string(to_string(param.type)) + " here but as " +
-                               to_string(it->second.type) + " elsewhere");
-        note(it->second.where, "pushed up here first");
+        report(kinds::push_up_type_conflict, param.where,
+               "parameter '" + name + "' is pushed up as " + std::string(to_string(param.type)) + " here but as " +
+                   to_string(it->second.type) + " elsewhere");
+        report(kinds::pushed_up_here_first, it->second.where, "pushed up here first");
       }
     };
     std::function<void(const Call&)> call = [&](const Call& c) {
@@ -447,7 +467,8 @@ class Elaborator {
   // default is `param_default`, for the mission's fields), in `scope`.
   Src literal(const Value& v, Type type, const Scope& scope, const std::string& param, const Value* param_default) {
     auto mismatch = [&](const char* what) {
-      error(v.where, "'" + param + "' takes " + std::string(article(type)) + " but this is " + what);
+      report(kinds::value_type_mismatch, v.where,
+             "'" + param + "' takes " + std::string(article(type)) + " but this is " + what);
       return Src{"{}", Type::unknown};
     };
     switch (v.kind) {
@@ -467,27 +488,31 @@ class Elaborator {
         const auto it = scope.params.find(v.text);
         if (it != scope.params.end()) {
           if (it->second.type != type && it->second.type != Type::unknown) {
-            error(v.where, "'" + param + "' takes " + std::string(article(type)) + " but '" + v.text + "' is " +
-                               article(it->second.type));
+            report(kinds::parameter_type_mismatch, v.where,
+                   "'" + param + "' takes " + std::string(article(type)) + " but '" + v.text + "' is " +
+                       article(it->second.type));
           }
           return it->second;
         }
         if (type == Type::command) {
           for (const char* c : kMissionCommands)
             if (v.text == c) return {"{cohort::runtime::MissionCommand::" + v.text + "}", Type::command};
-          error(v.where, "unknown mission command '" + v.text +
-                             "' (start, moveto, sweepto, follow, occupy, telop, stop, quit)");
+          report(
+              kinds::unknown_mission_command, v.where,
+              "unknown mission command '" + v.text + "' (start, moveto, sweepto, follow, occupy, telop, stop, quit)");
           return {"{}", Type::unknown};
         }
-        error(v.where, "unknown name '" + v.text + "': not a parameter of " +
-                           (scope.definition ? "'" + scope.definition->name + "'" : std::string("this definition")));
+        report(kinds::unknown_name, v.where,
+               "unknown name '" + v.text + "': not a parameter of " +
+                   (scope.definition ? "'" + scope.definition->name + "'" : std::string("this definition")));
         return {"{}", Type::unknown};
       }
       case Value::Kind::push_up: {
         const std::string name = v.text.empty() ? param : v.text;
         const auto it = scope.params.find(name);
         if (it == scope.params.end()) {
-          error(v.where, "'^" + name + "' has nowhere to go: no enclosing definition takes '" + name + "'");
+          report(kinds::push_up_nowhere, v.where,
+                 "'^" + name + "' has nowhere to go: no enclosing definition takes '" + name + "'");
           return {"{}", Type::unknown};
         }
         return it->second;
@@ -513,14 +538,17 @@ class Elaborator {
   Src mission(const Value& v, Type type, const std::string& param, const Value* param_default) {
     const std::string step = shared("mission", v.where);
     if (v.text == "goal") {
-      if (type != Type::point) error(v.where, "'" + param + "' takes " + std::string(article(type)) + " but mission.goal is a point");
+      if (type != Type::point)
+        report(kinds::mission_goal_type, v.where,
+               "'" + param + "' takes " + std::string(article(type)) + " but mission.goal is a point");
       // Without a goal the goal is where the robot is, so moving to it is standing still.
       return {shared_node("mission_goal", "mission_goal", {{"step", step}, {"otherwise_m", shared("own_position", v.where)}}),
               Type::point};
     }
     if (v.text == "success_radius") {
       if (type != Type::number)
-        error(v.where, "'" + param + "' takes " + std::string(article(type)) + " but mission.success_radius is a number");
+        report(kinds::mission_radius_type, v.where,
+               "'" + param + "' takes " + std::string(article(type)) + " but mission.success_radius is a number");
       const std::string fallback =
           param_default != nullptr && param_default->kind == Value::Kind::number ? number_text(param_default->number) : "0";
       return {shared_node("mission_radius_" + std::to_string(shared_.size()), "mission_success_radius",
@@ -528,10 +556,13 @@ class Elaborator {
               Type::number};
     }
     if (v.text == "speed") {
-      if (type != Type::number) error(v.where, "'" + param + "' takes " + std::string(article(type)) + " but mission.speed is a number");
+      if (type != Type::number)
+        report(kinds::mission_speed_type, v.where,
+               "'" + param + "' takes " + std::string(article(type)) + " but mission.speed is a number");
       return {speed_node(v.where), Type::number};
     }
-    error(v.where, "unknown field 'mission." + v.text + "' (goal, success_radius or speed)");
+    report(kinds::unknown_mission_field, v.where,
+           "unknown field 'mission." + v.text + "' (goal, success_radius or speed)");
     return {"{}", Type::unknown};
   }
 
@@ -558,7 +589,7 @@ class Elaborator {
     for (const auto& s : arch_->sensors) {
       if (s.name != name) continue;
       if (std::find(sensor_stack_.begin(), sensor_stack_.end(), name) != sensor_stack_.end()) {
-        error(s.where, "sensor '" + name + "' reads itself");
+        report(kinds::sensor_reads_itself, s.where, "sensor '" + name + "' reads itself");
         return "s_" + name;
       }
       sensor_stack_.push_back(name);
@@ -589,7 +620,8 @@ class Elaborator {
       keys_.emplace(key, Key{value, ap.where});
       return key;
     }
-    if (missing_keys_.insert(key).second) error(where, "architecture '" + arch_->name + "' has no parameter '" + key + "'");
+    if (missing_keys_.insert(key).second)
+      report(kinds::unknown_arch_param, where, "architecture '" + arch_->name + "' has no parameter '" + key + "'");
     return key;
   }
 
@@ -642,8 +674,9 @@ class Elaborator {
       if (a.name.empty()) {
         if (k < params.size()) target = &params[k];
         else {
-          error(a.where, what + " '" + c.name + "' takes " + std::to_string(params.size()) + " argument" +
-                             (params.size() == 1 ? "" : "s") + "; this is argument " + std::to_string(k + 1));
+          report(kinds::too_many_arguments, a.where,
+                 what + " '" + c.name + "' takes " + std::to_string(params.size()) + " argument" +
+                     (params.size() == 1 ? "" : "s") + "; this is argument " + std::to_string(k + 1));
           continue;
         }
       } else {
@@ -652,13 +685,15 @@ class Elaborator {
         if (target == nullptr) {
           std::string list;
           for (const auto& q : params) list += (list.empty() ? "" : ", ") + q.name;
-          error(a.where, what + " '" + c.name + "' has no parameter '" + a.name + "'" +
-                             (list.empty() ? " (it takes none)" : "; its parameters are " + list));
+          report(list.empty() ? kinds::unknown_argument_none : kinds::unknown_argument, a.where,
+                 what + " '" + c.name + "' has no parameter '" + a.name + "'" +
+                     (list.empty() ? " (it takes none)" : "; its parameters are " + list));
           continue;
         }
       }
       if (!given.insert(target->name).second) {
-        error(a.where, "parameter '" + target->name + "' of '" + c.name + "' is given twice");
+        report(kinds::argument_given_twice, a.where,
+               "parameter '" + target->name + "' of '" + c.name + "' is given twice");
         continue;
       }
       Value v = a.value;
@@ -668,7 +703,8 @@ class Elaborator {
     for (const auto& q : params) {
       if (given.count(q.name) != 0) continue;
       if (!q.has_default) {
-        error(c.where, what + " '" + c.name + "' needs parameter '" + q.name + "' (" + to_string(q.type) + ")");
+        report(kinds::missing_argument, c.where,
+               what + " '" + c.name + "' needs parameter '" + q.name + "' (" + to_string(q.type) + ")");
         values[q.name] = Src{"{}", Type::unknown};  // reported: no second error where it is used
         continue;
       }
@@ -681,7 +717,8 @@ class Elaborator {
   Compiled primitive_call(const Call& c, const Primitive& prim, const Scope& scope, const Src& gain) {
     Compiled out;
     if (prim.is_trigger) {
-      error(c.where, "'" + c.name + "' is a trigger: it goes in a transition's condition (A -> B when " + c.name + "(...);)");
+      report(kinds::trigger_as_behavior, c.where,
+             "'" + c.name + "' is a trigger: it goes in a transition's condition (A -> B when " + c.name + "(...);)");
       out.ok = false;
       return out;
     }
@@ -700,20 +737,23 @@ class Elaborator {
   void needs(const Call& c, const Primitive& prim) {
     for (std::size_t k = 0; k < prim.needs.size(); ++k) {
       if (std::find(robot_->has.begin(), robot_->has.end(), prim.needs[k]) != robot_->has.end()) continue;
-      error(c.where, "'" + prim.name + "' needs " + prim.needs[k] + ", which robot '" + robot_->name + "' does not have");
-      note(robot_->where, "robot '" + robot_->name + "' is defined here");
+      report(kinds::missing_capability, c.where,
+             "'" + prim.name + "' needs " + prim.needs[k] + ", which robot '" + robot_->name + "' does not have");
+      report(kinds::robot_defined_here, robot_->where, "robot '" + robot_->name + "' is defined here");
     }
   }
 
   Compiled assemblage_call(const Call& c, const Definition& def, const Scope& caller, const Src& gain) {
     Compiled out;
     if (def.is_agent) {
-      error(c.where, "'" + c.name + "' is an agent; an agent is a whole robot's behavior, bound with 'bind', not called");
+      report(kinds::agent_called, c.where,
+             "'" + c.name + "' is an agent; an agent is a whole robot's behavior, bound with 'bind', not called");
       out.ok = false;
       return out;
     }
     if (stack_.size() >= kMaxAssemblageDepth) {
-      error(c.where, "assemblages nested more than " + std::to_string(kMaxAssemblageDepth) + " deep (at '" + def.name + "')");
+      report(kinds::assemblages_nested_too_deep, c.where,
+             "assemblages nested more than " + std::to_string(kMaxAssemblageDepth) + " deep (at '" + def.name + "')");
       abandoned_ = true;
       out.ok = false;
       return out;
@@ -721,7 +761,7 @@ class Elaborator {
     if (std::find(stack_.begin(), stack_.end(), &def) != stack_.end()) {
       std::string path;
       for (const auto* d : stack_) path += d->name + " -> ";
-      error(c.where, "assemblage '" + def.name + "' uses itself: " + path + def.name);
+      report(kinds::assemblage_uses_itself, c.where, "assemblage '" + def.name + "' uses itself: " + path + def.name);
       abandoned_ = true;  // the open parameters of a cycle's assemblages are cut at the cycle
       out.ok = false;
       return out;
@@ -768,8 +808,9 @@ class Elaborator {
     // abandoned: what follows would only repeat the error (or follow from it).
     // Assemblages called many times over multiply: 2 calls a level, 30 levels, 2^30 nodes.
     if (!abandoned_ && nodes_.size() > kMaxNodes) {
-      error(binding_->where, "agent '" + binding_->agent + "' makes more than " + std::to_string(kMaxNodes) +
-                                 " CNL nodes (assemblages calling assemblages many times over)");
+      report(kinds::network_too_big, binding_->where,
+             "agent '" + binding_->agent + "' makes more than " + std::to_string(kMaxNodes) +
+                 " CNL nodes (assemblages calling assemblages many times over)");
       abandoned_ = true;
     }
     if (abandoned_) {
@@ -779,8 +820,9 @@ class Elaborator {
     }
     if (const Primitive* prim = primitive(c.name)) return primitive_call(c, *prim, scope, gain);
     if (const Definition* def = definition(c.name)) return assemblage_call(c, *def, scope, gain);
-    error(c.where, "unknown behavior '" + c.name + "': architecture '" + arch_->name +
-                       "' has no behavior of that name, and no assemblage is called so");
+    report(kinds::unknown_behavior, c.where,
+           "unknown behavior '" + c.name + "': architecture '" + arch_->name +
+               "' has no behavior of that name, and no assemblage is called so");
     Compiled out;
     out.ok = false;
     return out;
@@ -801,7 +843,8 @@ class Elaborator {
           }
           Compiled part = call(m.call, scope, g);
           if (!part.command.empty()) {
-            error(m.where, "'" + m.call.name + "' is an fsa: it sequences whole behaviors and cannot be a member of coop");
+            report(kinds::fsa_in_coop, m.where,
+                   "'" + m.call.name + "' is an fsa: it sequences whole behaviors and cannot be a member of coop");
             out.ok = false;
           }
           out.ok = out.ok && part.ok;
@@ -826,8 +869,9 @@ class Elaborator {
   Compiled compete(const Expression& e, const Scope& scope, const Src& gain) {
     Compiled out;
     if (arch_->name != "aura") {
-      error(e.where, "compete selects one vector and is AuRA's; under " + arch_->name +
-                         " behaviors vote, so use coop (the arbiters weigh the votes)");
+      report(kinds::compete_not_aura, e.where,
+             "compete selects one vector and is AuRA's; under " + arch_->name +
+                 " behaviors vote, so use coop (the arbiters weigh the votes)");
       out.ok = false;
       return out;
     }
@@ -943,7 +987,7 @@ class Elaborator {
       case Condition::Kind::negation: {
         const auto inner = triggers(c.operands[0], scope);
         if (inner.size() != 1) {
-          error(c.where, "'not' of an 'or' of triggers: write it as separate conditions");
+          report(kinds::not_of_or, c.where, "'not' of an 'or' of triggers: write it as separate conditions");
           return {};
         }
         const std::string n = fresh("not");
@@ -978,8 +1022,9 @@ class Elaborator {
         if (prim == nullptr) return {};
         const auto parts = trigger_parts(c.call, *prim, scope);
         if (parts.boolean.empty()) {
-          error(c.call.where, "'" + c.call.name + "' is evaluated by the fsa itself (it knows when the state began) and " +
-                                  "cannot be combined with 'and'; give it a transition of its own");
+          report(kinds::and_of_fsa_trigger, c.call.where,
+                 "'" + c.call.name + "' is evaluated by the fsa itself (it knows when the state began) and " +
+                     "cannot be combined with 'and'; give it a transition of its own");
         }
         return parts.boolean;
       }
@@ -1011,9 +1056,9 @@ class Elaborator {
     const Primitive* prim = primitive(c.name);
     if (prim != nullptr && prim->is_trigger) return prim;
     if (prim != nullptr || definition(c.name) != nullptr)
-      error(c.where, "'" + c.name + "' is a behavior, not a trigger");
+      report(kinds::behavior_as_trigger, c.where, "'" + c.name + "' is a behavior, not a trigger");
     else
-      error(c.where, "unknown trigger '" + c.name + "' (architecture '" + arch_->name + "')");
+      report(kinds::unknown_trigger, c.where, "unknown trigger '" + c.name + "' (architecture '" + arch_->name + "')");
     return nullptr;
   }
 
@@ -1047,32 +1092,40 @@ class Elaborator {
       const auto& s = e.states[i];
       const auto [it, fresh_state] = index.emplace(s.name, i);
       if (!fresh_state) {
-        error(s.where, "state '" + s.name + "' is defined twice in this fsa");
-        note(e.states[it->second].where, "first defined here");
+        report(kinds::state_defined_twice, s.where, "state '" + s.name + "' is defined twice in this fsa");
+        report(kinds::first_defined_here, e.states[it->second].where, "first defined here");
       }
-      if (s.name == "any") error(s.where, "'any' names every state in a transition; call the state something else");
+      if (s.name == "any")
+        report(kinds::state_named_any, s.where,
+               "'any' names every state in a transition; call the state something else");
       if (s.is_start) {
         if (start != nullptr) {
-          error(s.where, "a second start state ('" + s.name + "'); the fsa starts in '" + start->name + "'");
-          note(start->where, "the start state");
+          report(kinds::second_start_state, s.where,
+                 "a second start state ('" + s.name + "'); the fsa starts in '" + start->name + "'");
+          report(kinds::the_start_state, start->where, "the start state");
         }
         start = &s;
       }
     }
     if (e.states.empty()) {
-      error(e.where, "this fsa has no states");
+      report(kinds::fsa_without_states, e.where, "this fsa has no states");
       return {};
     }
-    if (start == nullptr) error(e.where, "this fsa has no start state (start state NAME = ...;)");
+    if (start == nullptr)
+      report(kinds::fsa_without_start, e.where, "this fsa has no start state (start state NAME = ...;)");
     std::vector<bool> reached(e.states.size(), false);
     if (start != nullptr) reached[index[start->name]] = true;
     for (const auto& t : e.transitions) {
-      if (t.from != "any" && index.count(t.from) == 0) error(t.from_where, "unknown state '" + t.from + "'");
-      if (index.count(t.to) == 0) error(t.to_where, "unknown state '" + t.to + "'");
+      if (t.from != "any" && index.count(t.from) == 0)
+        report(kinds::unknown_state, t.from_where, "unknown state '" + t.from + "'");
+      if (index.count(t.to) == 0)
+        report(kinds::unknown_state, t.to_where, "unknown state '" + t.to + "'");
       else reached[index[t.to]] = true;
     }
     for (std::size_t i = 0; i < e.states.size(); ++i)
-      if (!reached[i]) d_.warning(at(e.states[i].where), "state '" + e.states[i].name + "' is never entered: no transition goes to it");
+      if (!reached[i])
+        report(kinds::state_never_entered, e.states[i].where,
+               "state '" + e.states[i].name + "' is never entered: no transition goes to it");
     if (d_.error_count() > errors_before) return {};
 
     uses_fsa_ = true;

@@ -1,5 +1,7 @@
 #include "lexer.hpp"
 
+#include "cohort/cdl/diagnostic_kinds.hpp"
+
 #include <charconv>
 #include <cstdio>
 #include <string>
@@ -98,7 +100,7 @@ Token Lexer::next() {
     t.text = std::string(text_.substr(begin, pos_ - begin));
     const auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), t.number);
     if (r.ec != std::errc() || r.ptr != t.text.data() + t.text.size()) {
-      diagnostics_.error(location(t.line, t.column), "'" + t.text + "' is not a number");
+      diagnostics_.report(kinds::bad_number, location(t.line, t.column), "'" + t.text + "' is not a number");
       t.kind = TokenKind::invalid;
     } else {
       t.kind = TokenKind::number;
@@ -110,7 +112,8 @@ Token Lexer::next() {
     for (;;) {
       const char d = peek();
       if (pos_ >= text_.size() || d == '\n') {
-        diagnostics_.error(location(t.line, t.column), "unterminated string: a string ends with '\"' on the line it starts");
+        diagnostics_.report(kinds::unterminated_string, location(t.line, t.column),
+                            "unterminated string: a string ends with '\"' on the line it starts");
         t.kind = TokenKind::invalid;
         return t;
       }
@@ -150,7 +153,7 @@ Token Lexer::next() {
   }
   t.kind = TokenKind::invalid;
   t.text = std::string(1, c);
-  diagnostics_.error(location(t.line, t.column), "unexpected character " + show_byte(c));
+  diagnostics_.report(kinds::unexpected_character, location(t.line, t.column), "unexpected character " + show_byte(c));
   return t;
 }
 
@@ -180,7 +183,8 @@ Token Lexer::constant(int line, int column) {
     }
     advance();
   }
-  diagnostics_.error(location(t.line, t.column), "unterminated constant: no '}' matches this '{'");
+  diagnostics_.report(kinds::unterminated_constant, location(t.line, t.column),
+                      "unterminated constant: no '}' matches this '{'");
   t.kind = TokenKind::invalid;
   return t;
 }

@@ -1,4 +1,5 @@
 #include "cohort/cdl/compiler.hpp"
+#include "cohort/cdl/diagnostic_kinds.hpp"
 #include "cohort/cdl/parser.hpp"
 #include "cohort/support/path.hpp"
 
@@ -19,7 +20,7 @@ class Loader {
   bool main(const std::string& path) {
     std::string text, error;
     if (!loader_.load(path, &text, &error)) {
-      diagnostics_.error({path, 1, 1}, "cannot read: " + error);
+      diagnostics_.report(kinds::cannot_read_main, {path, 1, 1}, "cannot read: " + error);
       return false;
     }
     seen_.insert(path);
@@ -34,13 +35,14 @@ class Loader {
       const std::string& from = program_.files[static_cast<std::size_t>(im.where.file)];
       std::string found = find(im.path, folder_of(from), true);
       if (found.empty()) {
-        diagnostics_.error(where(im.where), "cannot find \"" + im.path + "\"" + looked(im.path, folder_of(from), true));
+        diagnostics_.report(kinds::cannot_find_import, where(im.where),
+                            "cannot find \"" + im.path + "\"" + looked(im.path, folder_of(from), true));
         continue;
       }
       if (!seen_.insert(found).second) continue;
       std::string text, error;
       if (!loader_.load(found, &text, &error)) {
-        diagnostics_.error(where(im.where), "cannot read \"" + found + "\": " + error);
+        diagnostics_.report(kinds::cannot_read_file, where(im.where), "cannot read \"" + found + "\": " + error);
         continue;
       }
       add(found, text);
@@ -51,13 +53,14 @@ class Loader {
   void library(const std::string& file, const Where& needed_at) {
     const std::string found = find(file, "", false);
     if (found.empty()) {
-      diagnostics_.error(where(needed_at), "cannot find the library file \"" + file + "\"" + looked(file, "", false));
+      diagnostics_.report(kinds::cannot_find_library, where(needed_at),
+                          "cannot find the library file \"" + file + "\"" + looked(file, "", false));
       return;
     }
     if (!seen_.insert(found).second) return;
     std::string text, error;
     if (!loader_.load(found, &text, &error)) {
-      diagnostics_.error(where(needed_at), "cannot read \"" + found + "\": " + error);
+      diagnostics_.report(kinds::cannot_read_file, where(needed_at), "cannot read \"" + found + "\": " + error);
       return;
     }
     const std::size_t imports_before = program_.imports.size();

@@ -1,5 +1,7 @@
 #include "cohort/cdl/parser.hpp"
 
+#include "cohort/cdl/diagnostic_kinds.hpp"
+
 #include "lexer.hpp"
 
 #include <string>
@@ -83,24 +85,26 @@ class Parser {
   bool at(std::string_view keyword) const { return token_.kind == TokenKind::identifier && token_.text == keyword; }
   bool at(TokenKind kind) const { return token_.kind == kind; }
 
-  [[noreturn]] void fail(const std::string& message) {
-    if (token_.kind != TokenKind::invalid) diagnostics_.error(lexer_.location(token_.line, token_.column), message);
+  [[noreturn]] void fail(const support::DiagnosticKindId& kind, const std::string& message) {
+    if (token_.kind != TokenKind::invalid)
+      diagnostics_.report(kind, lexer_.location(token_.line, token_.column), message);
     throw SyntaxError{};
   }
-  void error_at(const Where& w, const std::string& message) {
-    diagnostics_.error(lexer_.location(w.line, w.column), message);
+  void error_at(const support::DiagnosticKindId& kind, const Where& w, const std::string& message) {
+    diagnostics_.report(kind, lexer_.location(w.line, w.column), message);
   }
 
-  void expect(TokenKind kind, const std::string& context) {
-    if (token_.kind != kind) fail(std::string("expected ") + describe(kind) + " " + context + ", found " + show(token_));
+  void expect(const support::DiagnosticKindId& kind, TokenKind token, const std::string& context) {
+    if (token_.kind != token)
+      fail(kind, std::string("expected ") + describe(token) + " " + context + ", found " + show(token_));
     take();
   }
-  void expect_keyword(std::string_view keyword, const std::string& context) {
-    if (!at(keyword)) fail("expected '" + std::string(keyword) + "' " + context + ", found " + show(token_));
+  void expect_keyword(const support::DiagnosticKindId& kind, std::string_view keyword, const std::string& context) {
+    if (!at(keyword)) fail(kind, "expected '" + std::string(keyword) + "' " + context + ", found " + show(token_));
     take();
   }
-  std::string name(const std::string& what, Where* where = nullptr) {
-    if (token_.kind != TokenKind::identifier) fail("expected " + what + ", found " + show(token_));
+  std::string name(const support::DiagnosticKindId& kind, const std::string& what, Where* where = nullptr) {
+    if (token_.kind != TokenKind::identifier) fail(kind, "expected " + what + ", found " + show(token_));
     if (where != nullptr) *where = here();
     std::string n = token_.text;
     take();
@@ -137,30 +141,35 @@ class Parser {
     if (at("assemblage") || at("agent")) return definition();
     if (at("society")) return society();
     if (at("bind")) return bind();
-    fail("expected a definition (import, architecture, robot, assemblage, agent, society or bind), found " +
-         show(token_));
+    fail(kinds::expected_definition,
+         "expected a definition (import, architecture, robot, assemblage, agent, society or bind), found " +
+             show(token_));
   }
 
   void import() {
     take();
     Import i;
     i.where = here();
-    if (!at(TokenKind::string)) fail("expected the file to import as a string (import \"team.cdl\";), found " + show(token_));
+    if (!at(TokenKind::string))
+      fail(kinds::expected_import_file,
+           "expected the file to import as a string (import \"team.cdl\";), found " + show(token_));
     i.path = token_.text;
     take();
-    expect(TokenKind::semicolon, "after the file name");
+    expect(kinds::expected_after_import, TokenKind::semicolon, "after the file name");
     program_.imports.push_back(std::move(i));
   }
 
   // `name: type [= default]`
   ParamDecl param_decl() {
     ParamDecl p;
-    p.name = name("a parameter's name", &p.where);
-    expect(TokenKind::colon, "after parameter '" + p.name + "' (name: type)");
-    p.type_name = name("the parameter's type (number, bool, point, label or command)", &p.type_where);
+    p.name = name(kinds::expected_param_name, "a parameter's name", &p.where);
+    expect(kinds::expected_param_colon, TokenKind::colon, "after parameter '" + p.name + "' (name: type)");
+    p.type_name =
+        name(kinds::expected_param_type, "the parameter's type (number, bool, point, label or command)", &p.type_where);
     p.type = type_named(p.type_name);
     if (p.type == Type::unknown) {
-      error_at(p.type_where, "unknown type '" + p.type_name + "': a parameter is a number, bool, point, label or command");
+      error_at(kinds::unknown_type, p.type_where,
+               "unknown type '" + p.type_name + "': a parameter is a number, bool, point, label or command");
     }
     if (at(TokenKind::equals)) {
       take();
@@ -172,7 +181,7 @@ class Parser {
 
   std::vector<ParamDecl> param_list() {
     std::vector<ParamDecl> params;
-    expect(TokenKind::left_paren, "before the parameters");
+    expect(kinds::expected_before_params, TokenKind::left_paren, "before the parameters");
     if (!at(TokenKind::right_paren)) {
       params.push_back(param_decl());
       while (at(TokenKind::comma)) {
@@ -180,7 +189,7 @@ class Parser {
         params.push_back(param_decl());
       }
     }
-    expect(TokenKind::right_paren, "after the parameters");
+    expect(kinds::expected_after_params, TokenKind::right_paren, "after the parameters");
     return params;
   }
 
@@ -201,12 +210,16 @@ class Parser {
       case TokenKind::caret:
         v.kind = Value::Kind::push_up;
         take();
-        if (at(TokenKind::identifier)) v.text = name("");
+        if (at(TokenKind::identifier)) {
+          v.text = token_.text;
+          take();
+        }
         if (at(TokenKind::equals)) {
           take();
           auto d = std::make_shared<Value>(value());
           if (d->kind == Value::Kind::push_up || d->kind == Value::Kind::word || d->kind == Value::Kind::mission) {
-            error_at(d->where, "a pushed-up parameter's default is a number, a \"label\", (x, y), true or false");
+            error_at(kinds::push_default_not_literal, d->where,
+                     "a pushed-up parameter's default is a number, a \"label\", (x, y), true or false");
           }
           v.push_default = std::move(d);
         }
@@ -214,14 +227,16 @@ class Parser {
       case TokenKind::left_paren: {
         take();
         v.kind = Value::Kind::point;
-        if (!at(TokenKind::number)) fail("expected the point's x (a number), found " + show(token_));
+        if (!at(TokenKind::number))
+          fail(kinds::expected_point_x, "expected the point's x (a number), found " + show(token_));
         v.number = token_.number;
         take();
-        expect(TokenKind::comma, "between the point's x and y");
-        if (!at(TokenKind::number)) fail("expected the point's y (a number), found " + show(token_));
+        expect(kinds::expected_point_comma, TokenKind::comma, "between the point's x and y");
+        if (!at(TokenKind::number))
+          fail(kinds::expected_point_y, "expected the point's y (a number), found " + show(token_));
         v.y = token_.number;
         take();
-        expect(TokenKind::right_paren, "after the point");
+        expect(kinds::expected_after_point, TokenKind::right_paren, "after the point");
         return v;
       }
       case TokenKind::identifier:
@@ -233,9 +248,9 @@ class Parser {
         }
         if (at("mission")) {
           take();
-          expect(TokenKind::dot, "after 'mission' (mission.goal)");
+          expect(kinds::expected_mission_dot, TokenKind::dot, "after 'mission' (mission.goal)");
           v.kind = Value::Kind::mission;
-          v.text = name("a field of the mission step (goal, success_radius or speed)");
+          v.text = name(kinds::expected_mission_field, "a field of the mission step (goal, success_radius or speed)");
           return v;
         }
         v.kind = Value::Kind::word;
@@ -244,14 +259,16 @@ class Parser {
         return v;
       default: break;
     }
-    fail("expected a value (a number, a \"label\", (x, y), true/false, a parameter, ^ or mission.field), found " +
-         show(token_));
+    fail(kinds::expected_value,
+         "expected a value (a number, a \"label\", (x, y), true/false, a parameter, ^ or mission.field), found " +
+             show(token_));
   }
 
-  Call call(const std::string& what) {
+  Call call(const support::DiagnosticKindId& kind, const std::string& what) {
     Call c;
-    c.name = name(what, &c.where);
-    expect(TokenKind::left_paren, "after '" + c.name + "' (a call takes its arguments in parentheses)");
+    c.name = name(kind, what, &c.where);
+    expect(kinds::expected_call_paren, TokenKind::left_paren,
+           "after '" + c.name + "' (a call takes its arguments in parentheses)");
     if (!at(TokenKind::right_paren)) {
       for (;;) {
         Argument a;
@@ -277,7 +294,7 @@ class Parser {
         take();
       }
     }
-    expect(TokenKind::right_paren, "after the arguments of '" + c.name + "'");
+    expect(kinds::expected_after_arguments, TokenKind::right_paren, "after the arguments of '" + c.name + "'");
     return c;
   }
 
@@ -311,7 +328,7 @@ class Parser {
   struct Depth {
     Parser& parser;
     explicit Depth(Parser& p) : parser(p) {
-      if (parser.depth_ >= kMaxDepth) parser.fail("nested too deep (more than 64 levels)");
+      if (parser.depth_ >= kMaxDepth) parser.fail(kinds::nested_too_deep, "nested too deep (more than 64 levels)");
       ++parser.depth_;
     }
     ~Depth() { --parser.depth_; }
@@ -333,11 +350,11 @@ class Parser {
     if (at(TokenKind::left_paren)) {
       take();
       c = condition();
-      expect(TokenKind::right_paren, "to close the condition");
+      expect(kinds::expected_close_condition, TokenKind::right_paren, "to close the condition");
       return c;
     }
     c.kind = Condition::Kind::call;
-    c.call = call("a trigger");
+    c.call = call(kinds::expected_trigger, "a trigger");
     return c;
   }
 
@@ -349,18 +366,19 @@ class Parser {
       e.kind = at("coop") ? Expression::Kind::coop : Expression::Kind::compete;
       const std::string block = token_.text;
       take();
-      expect(TokenKind::left_brace, "after '" + block + "'");
+      expect(kinds::expected_block_brace, TokenKind::left_brace, "after '" + block + "'");
       while (!at(TokenKind::right_brace)) {
-        if (at(TokenKind::end)) fail("expected '}' to close the " + block + " block, found " + show(token_));
+        if (at(TokenKind::end))
+          fail(kinds::expected_close_block, "expected '}' to close the " + block + " block, found " + show(token_));
         Member m;
         m.where = here();
-        m.call = call("a behavior or an assemblage");
+        m.call = call(kinds::expected_member, "a behavior or an assemblage");
         if (at("gain")) {
           take();
           m.has_gain = true;
           m.gain = value();
         }
-        expect(TokenKind::semicolon, "after a member of the " + block + " block");
+        expect(kinds::expected_after_member, TokenKind::semicolon, "after a member of the " + block + " block");
         e.members.push_back(std::move(m));
       }
       take();
@@ -369,16 +387,16 @@ class Parser {
     if (at("fsa")) {
       e.kind = Expression::Kind::fsa;
       take();
-      expect(TokenKind::left_brace, "after 'fsa'");
+      expect(kinds::expected_block_brace, TokenKind::left_brace, "after 'fsa'");
       while (!at(TokenKind::right_brace)) {
-        if (at(TokenKind::end)) fail("expected '}' to close the fsa, found " + show(token_));
+        if (at(TokenKind::end)) fail(kinds::expected_close_fsa, "expected '}' to close the fsa, found " + show(token_));
         fsa_item(e);
       }
       take();
       return e;
     }
     e.kind = Expression::Kind::call;
-    e.call = call("a behavior, an assemblage, coop, compete or fsa");
+    e.call = call(kinds::expected_expression, "a behavior, an assemblage, coop, compete or fsa");
     return e;
   }
 
@@ -389,22 +407,22 @@ class Parser {
         s.is_start = true;
         take();
       }
-      expect_keyword("state", "after 'start'");
-      s.name = name("the state's name", &s.where);
-      expect(TokenKind::equals, "after the state's name (state NAME = behavior;)");
+      expect_keyword(kinds::expected_state_keyword, "state", "after 'start'");
+      s.name = name(kinds::expected_state_name, "the state's name", &s.where);
+      expect(kinds::expected_state_equals, TokenKind::equals, "after the state's name (state NAME = behavior;)");
       s.behavior = std::make_shared<Expression>(expression());
-      expect(TokenKind::semicolon, "after state '" + s.name + "'");
+      expect(kinds::expected_after_state, TokenKind::semicolon, "after state '" + s.name + "'");
       e.states.push_back(std::move(s));
       return;
     }
     TransitionDecl t;
     t.where = here();
-    t.from = name("a state, or a transition (FROM -> TO when trigger;)", &t.from_where);
-    expect(TokenKind::arrow, "after '" + t.from + "' (FROM -> TO when trigger;)");
-    t.to = name("the state the transition goes to", &t.to_where);
-    expect_keyword("when", "after the transition's states");
+    t.from = name(kinds::expected_transition, "a state, or a transition (FROM -> TO when trigger;)", &t.from_where);
+    expect(kinds::expected_arrow, TokenKind::arrow, "after '" + t.from + "' (FROM -> TO when trigger;)");
+    t.to = name(kinds::expected_transition_target, "the state the transition goes to", &t.to_where);
+    expect_keyword(kinds::expected_when, "when", "after the transition's states");
     t.condition = condition();
-    expect(TokenKind::semicolon, "after the transition");
+    expect(kinds::expected_after_transition, TokenKind::semicolon, "after the transition");
     e.transitions.push_back(std::move(t));
   }
 
@@ -412,51 +430,60 @@ class Parser {
     Definition d;
     d.is_agent = at("agent");
     take();
-    d.name = name(d.is_agent ? "the agent's name" : "the assemblage's name", &d.where);
+    d.name = name(d.is_agent ? kinds::expected_agent_name : kinds::expected_assemblage_name,
+                  d.is_agent ? "the agent's name" : "the assemblage's name", &d.where);
     if (at(TokenKind::left_paren)) d.params = param_list();
-    expect(TokenKind::equals, "after the " + std::string(d.is_agent ? "agent" : "assemblage") + "'s parameters");
+    expect(d.is_agent ? kinds::expected_agent_equals : kinds::expected_assemblage_equals, TokenKind::equals,
+           "after the " + std::string(d.is_agent ? "agent" : "assemblage") + "'s parameters");
     d.body = expression();
-    expect(TokenKind::semicolon, "after the definition of '" + d.name + "'");
+    expect(kinds::expected_after_definition, TokenKind::semicolon, "after the definition of '" + d.name + "'");
     program_.definitions.push_back(std::move(d));
   }
 
   void architecture() {
     take();
     Architecture a;
-    a.name = name("the architecture's name", &a.where);
-    expect(TokenKind::left_brace, "after the architecture's name");
+    a.name = name(kinds::expected_architecture_name, "the architecture's name", &a.where);
+    expect(kinds::expected_architecture_brace, TokenKind::left_brace, "after the architecture's name");
     while (!at(TokenKind::right_brace)) {
-      if (at(TokenKind::end)) fail("expected '}' to close architecture '" + a.name + "', found " + show(token_));
+      if (at(TokenKind::end))
+        fail(kinds::expected_close_architecture,
+             "expected '}' to close architecture '" + a.name + "', found " + show(token_));
       try {
         if (at("cnl")) {
           take();
-          if (!at(TokenKind::string)) fail("expected the CNL file as a string (cnl \"aura.cnl\";), found " + show(token_));
+          if (!at(TokenKind::string))
+            fail(kinds::expected_cnl_file,
+                 "expected the CNL file as a string (cnl \"aura.cnl\";), found " + show(token_));
           a.cnl_files.push_back(token_.text);
           take();
-          expect(TokenKind::semicolon, "after the CNL file");
+          expect(kinds::expected_after_cnl_file, TokenKind::semicolon, "after the CNL file");
         } else if (at("behavior") || at("trigger")) {
           a.primitives.push_back(primitive());
         } else if (at("sensor")) {
           take();
           SensorDecl d;
-          d.name = name("the sensor's name", &d.where);
-          expect(TokenKind::equals, "after the sensor's name (sensor NAME = procedure(...);)");
+          d.name = name(kinds::expected_sensor_name, "the sensor's name", &d.where);
+          expect(kinds::expected_sensor_equals, TokenKind::equals,
+                 "after the sensor's name (sensor NAME = procedure(...);)");
           d.part.where = here();
           cnl_call(d.part);
-          expect(TokenKind::semicolon, "after the sensor");
+          expect(kinds::expected_after_sensor, TokenKind::semicolon, "after the sensor");
           a.sensors.push_back(std::move(d));
         } else if (at("param")) {
           take();
           ArchParam p;
-          p.key = name("the parameter's key", &p.where);
-          expect(TokenKind::equals, "after the parameter's key");
-          if (!at(TokenKind::number)) fail("expected the parameter's value (a number), found " + show(token_));
+          p.key = name(kinds::expected_param_key, "the parameter's key", &p.where);
+          expect(kinds::expected_param_key_equals, TokenKind::equals, "after the parameter's key");
+          if (!at(TokenKind::number))
+            fail(kinds::expected_param_value, "expected the parameter's value (a number), found " + show(token_));
           p.value = token_.number;
           take();
-          expect(TokenKind::semicolon, "after the parameter");
+          expect(kinds::expected_after_arch_param, TokenKind::semicolon, "after the parameter");
           a.params.push_back(std::move(p));
         } else {
-          fail("expected cnl, param, sensor, behavior or trigger in architecture '" + a.name + "', found " + show(token_));
+          fail(kinds::expected_architecture_item, "expected cnl, param, sensor, behavior or trigger in architecture '" +
+                                                      a.name + "', found " + show(token_));
         }
       } catch (const SyntaxError&) {
         while (!at(TokenKind::end) && !at(TokenKind::semicolon) && !at(TokenKind::right_brace)) take();
@@ -472,28 +499,31 @@ class Parser {
     Primitive p;
     p.is_trigger = at("trigger");
     take();
-    p.name = name(p.is_trigger ? "the trigger's name" : "the behavior's name", &p.where);
+    p.name = name(p.is_trigger ? kinds::expected_trigger_name : kinds::expected_behavior_name,
+                  p.is_trigger ? "the trigger's name" : "the behavior's name", &p.where);
     p.params = param_list();
     if (at("needs")) {
       take();
       for (;;) {
         Where w;
-        p.needs.push_back(name("a capability the robot must have", &w));
+        p.needs.push_back(name(kinds::expected_capability, "a capability the robot must have", &w));
         p.needs_where.push_back(w);
         if (!at(TokenKind::comma)) break;
         take();
       }
     }
-    expect(TokenKind::equals, "before the behavior's CNL parts (= vector move_to_point(...))");
+    expect(kinds::expected_parts_equals, TokenKind::equals,
+           "before the behavior's CNL parts (= vector move_to_point(...))");
     for (;;) {
       ImplementationPart part;
-      part.channel = name("the part's channel (vector, steer, speed, action or bool)", &part.where);
+      part.channel =
+          name(kinds::expected_channel, "the part's channel (vector, steer, speed, action or bool)", &part.where);
       cnl_call(part);
       p.parts.push_back(std::move(part));
       if (!at(TokenKind::comma)) break;
       take();
     }
-    expect(TokenKind::semicolon, "after the behavior");
+    expect(kinds::expected_after_behavior, TokenKind::semicolon, "after the behavior");
     return p;
   }
 
@@ -501,17 +531,17 @@ class Parser {
   void cnl_call(ImplementationPart& part) {
     {
       Where ignored;
-      part.procedure = name("the CNL procedure", &ignored);
+      part.procedure = name(kinds::expected_cnl_procedure, "the CNL procedure", &ignored);
       if (at(TokenKind::left_paren)) {
         take();
         while (!at(TokenKind::right_paren)) {
           ImplementationPart::Input in;
-          in.name = name("a CNL input", &in.where);
-          expect(TokenKind::equals, "after the CNL input's name");
+          in.name = name(kinds::expected_cnl_input, "a CNL input", &in.where);
+          expect(kinds::expected_cnl_input_equals, TokenKind::equals, "after the CNL input's name");
           if (at(TokenKind::at)) {
             take();
             in.kind = ImplementationPart::Input::Kind::sensor;
-            in.text = name("a sensor procedure after '@'");
+            in.text = name(kinds::expected_sensor_procedure, "a sensor procedure after '@'");
           } else if (at("gain")) {
             take();
             in.kind = ImplementationPart::Input::Kind::gain;
@@ -527,13 +557,13 @@ class Parser {
             take();
           } else {
             in.kind = ImplementationPart::Input::Kind::param;
-            in.text = name("a parameter, @sensor, gain or {constant}");
+            in.text = name(kinds::expected_cnl_source, "a parameter, @sensor, gain or {constant}");
           }
           part.inputs.push_back(std::move(in));
           if (!at(TokenKind::comma)) break;
           take();
         }
-        expect(TokenKind::right_paren, "after the CNL inputs");
+        expect(kinds::expected_after_cnl_inputs, TokenKind::right_paren, "after the CNL inputs");
       }
     }
   }
@@ -541,35 +571,38 @@ class Parser {
   void robot() {
     take();
     RobotType r;
-    r.name = name("the robot type's name", &r.where);
-    expect(TokenKind::left_brace, "after the robot type's name");
+    r.name = name(kinds::expected_robot_name, "the robot type's name", &r.where);
+    expect(kinds::expected_robot_brace, TokenKind::left_brace, "after the robot type's name");
     while (!at(TokenKind::right_brace)) {
-      if (at(TokenKind::end)) fail("expected '}' to close robot '" + r.name + "', found " + show(token_));
+      if (at(TokenKind::end))
+        fail(kinds::expected_close_robot, "expected '}' to close robot '" + r.name + "', found " + show(token_));
       try {
         if (at("drive")) {
           take();
-          r.drive = name("the drive (holonomic, synchro or ackermann)", &r.drive_where);
+          r.drive = name(kinds::expected_drive, "the drive (holonomic, synchro or ackermann)", &r.drive_where);
         } else if (at("architectures") || at("has")) {
           auto& list = at("has") ? r.has : r.architectures;
           take();
           for (;;) {
-            list.push_back(name("a name"));
+            list.push_back(name(kinds::expected_list_name, "a name"));
             if (!at(TokenKind::comma)) break;
             take();
           }
         } else if (at("param")) {
           take();
           RobotType::Setting s;
-          s.key = name("the parameter's key", &s.where);
-          expect(TokenKind::equals, "after the parameter's key");
-          if (!at(TokenKind::number)) fail("expected the parameter's value (a number), found " + show(token_));
+          s.key = name(kinds::expected_param_key, "the parameter's key", &s.where);
+          expect(kinds::expected_param_key_equals, TokenKind::equals, "after the parameter's key");
+          if (!at(TokenKind::number))
+            fail(kinds::expected_param_value, "expected the parameter's value (a number), found " + show(token_));
           s.value = token_.number;
           take();
           r.settings.push_back(std::move(s));
         } else {
-          fail("expected drive, architectures, has or param in robot '" + r.name + "', found " + show(token_));
+          fail(kinds::expected_robot_item,
+               "expected drive, architectures, has or param in robot '" + r.name + "', found " + show(token_));
         }
-        expect(TokenKind::semicolon, "after the robot's line");
+        expect(kinds::expected_after_robot_line, TokenKind::semicolon, "after the robot's line");
       } catch (const SyntaxError&) {
         while (!at(TokenKind::end) && !at(TokenKind::semicolon) && !at(TokenKind::right_brace)) take();
         if (at(TokenKind::semicolon)) take();
@@ -582,24 +615,25 @@ class Parser {
   void society() {
     take();
     Society s;
-    s.name = name("the society's name", &s.where);
-    expect(TokenKind::equals, "after the society's name");
+    s.name = name(kinds::expected_society_name, "the society's name", &s.where);
+    expect(kinds::expected_society_equals, TokenKind::equals, "after the society's name");
     for (;;) {
       Society::Part part;
       part.where = here();
       if (at(TokenKind::number)) {
         if (token_.number < 1 || token_.number > 10000 || token_.number != static_cast<int>(token_.number))
-          fail("a society counts its robots in whole numbers from 1 to 10000, not " + token_.text);
+          fail(kinds::bad_society_count,
+               "a society counts its robots in whole numbers from 1 to 10000, not " + token_.text);
         part.count = static_cast<int>(token_.number);
         take();
-        expect(TokenKind::star, "after the count (4 * Scout)");
+        expect(kinds::expected_count_star, TokenKind::star, "after the count (4 * Scout)");
       }
-      part.agent = name("an agent");
+      part.agent = name(kinds::expected_society_agent, "an agent");
       s.parts.push_back(std::move(part));
       if (!at(TokenKind::comma)) break;
       take();
     }
-    expect(TokenKind::semicolon, "after the society");
+    expect(kinds::expected_after_society, TokenKind::semicolon, "after the society");
     program_.societies.push_back(std::move(s));
   }
 
@@ -607,12 +641,12 @@ class Parser {
     take();
     Binding b;
     b.where = here();
-    b.agent = name("the agent to bind");
-    expect_keyword("to", "after the agent (bind AGENT to ARCHITECTURE on ROBOT;)");
-    b.architecture = name("the architecture (aura or ugv)", &b.architecture_where);
-    expect_keyword("on", "after the architecture (bind AGENT to ARCHITECTURE on ROBOT;)");
-    b.robot = name("the robot type", &b.robot_where);
-    expect(TokenKind::semicolon, "after the binding");
+    b.agent = name(kinds::expected_bind_agent, "the agent to bind");
+    expect_keyword(kinds::expected_to, "to", "after the agent (bind AGENT to ARCHITECTURE on ROBOT;)");
+    b.architecture = name(kinds::expected_bind_architecture, "the architecture (aura or ugv)", &b.architecture_where);
+    expect_keyword(kinds::expected_on, "on", "after the architecture (bind AGENT to ARCHITECTURE on ROBOT;)");
+    b.robot = name(kinds::expected_bind_robot, "the robot type", &b.robot_where);
+    expect(kinds::expected_after_binding, TokenKind::semicolon, "after the binding");
     program_.bindings.push_back(std::move(b));
   }
 

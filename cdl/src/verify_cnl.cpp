@@ -4,6 +4,7 @@
 // library and a refusal is reported at the binding, with cnlc's own diagnostics.
 
 #include "cohort/cdl/compiler.hpp"
+#include "cohort/cdl/diagnostic_kinds.hpp"
 
 #include "cohort/cnl/checker.hpp"
 
@@ -51,14 +52,14 @@ bool verify_cnl(const Program& program, const std::vector<CompiledRobot>& robots
       if (b.agent == robot.agent) at = b.where;
     std::string first;
     for (const auto& d : cnl_diagnostics.all()) {
-      if (d.severity != support::Severity::error) continue;
+      if (d.severity() != support::Severity::error) continue;
       first = d.file + ":" + std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message;
       break;
     }
-    diagnostics.error({program.files[static_cast<std::size_t>(at.file)], at.line, at.column},
-                      "the CNL network made for agent '" + robot.agent + "' under '" + robot.architecture +
-                          "' does not compile (is architecture '" + robot.architecture + "' right?): " + first +
-                          " (cdlc --dump-cnl shows the network)");
+    diagnostics.report(kinds::cnl_refused, {program.files[static_cast<std::size_t>(at.file)], at.line, at.column},
+                       "the CNL network made for agent '" + robot.agent + "' under '" + robot.architecture +
+                           "' does not compile (is architecture '" + robot.architecture + "' right?): " + first +
+                           " (cdlc --dump-cnl shows the network)");
   }
   return ok;
 }

@@ -1,5 +1,6 @@
 #include "cohort/cnl/checker.hpp"
 
+#include "cohort/cnl/diagnostic_kinds.hpp"
 #include "cohort/cnl/emitter.hpp"
 
 #include <algorithm>
@@ -59,7 +60,9 @@ class Checker {
     return program_.files[static_cast<std::size_t>(w.file)] + ":" + std::to_string(w.line) + ":" +
            std::to_string(w.column);
   }
-  void error(const Where& w, std::string message) { diagnostics_.error(at(w), std::move(message)); }
+  void report(const support::DiagnosticKindId& kind, const Where& w, std::string message) {
+    diagnostics_.report(kind, at(w), std::move(message));
+  }
   bool failed() const { return diagnostics_.error_count() > errors_before_; }
 
   // Names become C++ names in the output (structs, parameters, members, accessors).
@@ -83,15 +86,17 @@ class Checker {
       for (const auto k : kKeywords)
         if (k.size() == name.size() && k[0] == name[0] && k == name) keyword = true;
     const bool reserved = name.find("__") != std::string::npos || (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z');
-    if (keyword || reserved) error(w, std::string(what) + " '" + name + "' is a name C++ reserves; choose another");
+    if (keyword || reserved)
+      report(kinds::cpp_reserved_name, w, std::string(what) + " '" + name + "' is a name C++ reserves; choose another");
   }
 
   // The generated C++ names std:: and cohort:: from inside the network's namespace and
   // the procedures' structs: a struct or namespace of either name there would hide them.
   void namespace_name(const Where& w, const std::string& name, const char* what) {
     if (name == "std" || name == "cohort") {
-      error(w, std::string(what) + " '" + name + "' would hide namespace '" + name +
-                   "' from the generated C++; choose another");
+      report(kinds::cpp_namespace_name, w,
+             std::string(what) + " '" + name + "' would hide namespace '" + name +
+                 "' from the generated C++; choose another");
     }
   }
 
@@ -112,7 +117,9 @@ class Checker {
   void types() {
     for (const auto& t : program_.types) {
       const auto [it, fresh] = types_.emplace(t.name, &t);
-      if (!fresh) error(t.where, "type '" + t.name + "' is declared twice (first at " + show(it->second->where) + ")");
+      if (!fresh)
+        report(kinds::type_declared_twice, t.where,
+               "type '" + t.name + "' is declared twice (first at " + show(it->second->where) + ")");
     }
   }
 
@@ -121,40 +128,52 @@ class Checker {
       const auto& p = program_.procedures[i];
       const auto [it, fresh] = procedures_.emplace(p.name, static_cast<int>(i));
       if (!fresh) {
-        error(p.where, "procedure '" + p.name + "' is declared twice (first at " +
-                           show(program_.procedures[static_cast<std::size_t>(it->second)].where) + ")");
+        report(kinds::procedure_declared_twice, p.where,
+               "procedure '" + p.name + "' is declared twice (first at " +
+                   show(program_.procedures[static_cast<std::size_t>(it->second)].where) + ")");
       }
       cpp_name(p.where, p.name, "procedure");
       if (p.name == "step" || p.name == "output" || p.name == "check" ||
           (p.name == "start" && p.start.present && !p.start.text.empty())) {
-        error(p.where, "a procedure cannot be called '" + p.name + "': the C++ it becomes has a member of that name");
+        report(kinds::procedure_member_name, p.where,
+               "a procedure cannot be called '" + p.name + "': the C++ it becomes has a member of that name");
       }
       namespace_name(p.where, p.name, "procedure");
-      if (!known_type(p.type)) error(p.type_where, "unknown type '" + p.type + "' for the output of procedure '" + p.name + "'");
+      if (!known_type(p.type))
+        report(kinds::unknown_output_type, p.type_where,
+               "unknown type '" + p.type + "' for the output of procedure '" + p.name + "'");
       std::map<std::string, const InputDecl*, std::less<>> inputs;
       for (const auto& in : p.inputs) {
-        if (!known_type(in.type)) error(in.type_where, "unknown type '" + in.type + "' for input '" + in.name + "' of procedure '" + p.name + "'");
+        if (!known_type(in.type))
+          report(kinds::unknown_input_type, in.type_where,
+                 "unknown type '" + in.type + "' for input '" + in.name + "' of procedure '" + p.name + "'");
         cpp_name(in.where, in.name, "input");
         if (in.name == "output" || in.name == "perception" || in.name == "check" || in.name == "seed" || in.name == "error") {
-          error(in.where, "'" + in.name + "' is a name the procedure's C++ sections already use; call the input something else");
+          report(kinds::input_name_taken, in.where,
+                 "'" + in.name + "' is a name the procedure's C++ sections already use; call the input something else");
         }
         const auto [jt, new_input] = inputs.emplace(in.name, &in);
-        if (!new_input) error(in.where, "procedure '" + p.name + "' has two inputs named '" + in.name + "'");
+        if (!new_input)
+          report(kinds::duplicate_input, in.where, "procedure '" + p.name + "' has two inputs named '" + in.name + "'");
       }
       for (std::size_t k = 0; k < p.checked.size(); ++k) {
         const auto named = inputs.find(p.checked[k]);
         if (named == inputs.end()) {
-          error(p.checked_where[k], "the check of procedure '" + p.name + "' names '" + p.checked[k] + "', which is not one of its inputs");
+          report(
+              kinds::check_names_unknown, p.checked_where[k],
+              "the check of procedure '" + p.name + "' names '" + p.checked[k] + "', which is not one of its inputs");
         } else if (named->second->list) {
-          error(p.checked_where[k], "the check of procedure '" + p.name + "' names list input '" + p.checked[k] +
-                                        "'; a check takes configuration: single inputs wired to parameters or constants");
+          report(kinds::check_names_list, p.checked_where[k],
+                 "the check of procedure '" + p.name + "' names list input '" + p.checked[k] +
+                     "'; a check takes configuration: single inputs wired to parameters or constants");
         }
       }
       for (const auto& in : p.inputs) {
         if (in.matches.empty()) continue;
         const auto other = inputs.find(in.matches);
         if (other == inputs.end() || other->second == &in || !other->second->list) {
-          error(in.matches_where, "'" + in.matches + "' is not another list input of procedure '" + p.name + "'");
+          report(kinds::matches_not_list, in.matches_where,
+                 "'" + in.matches + "' is not another list input of procedure '" + p.name + "'");
         }
       }
     }
@@ -165,22 +184,28 @@ class Checker {
     for (std::size_t i = 0; i < program_.params.size(); ++i) {
       const auto& p = program_.params[i];
       const auto [it, fresh] = sources_.emplace(p.name, Named{true, static_cast<int>(i), p.where});
-      if (!fresh) error(p.where, "'" + p.name + "' is declared twice (first at " + show(it->second.where) + ")");
+      if (!fresh)
+        report(kinds::name_declared_twice, p.where,
+               "'" + p.name + "' is declared twice (first at " + show(it->second.where) + ")");
     }
     for (std::size_t i = 0; i < program_.nodes.size(); ++i) {
       const auto& n = program_.nodes[i];
       if (n.is_public) cpp_name(n.where, n.name, "public node");
       if (n.is_public && (n.name == "step" || n.name == "parameters" || n.name == "name" || n.name == "create" ||
                           n.name == "validate" || n.name == "visit_public" || n.name == "bind_parameters")) {
-        error(n.where, "a public node cannot be called '" + n.name + "': every controller has a method of that name");
+        report(kinds::public_method_name, n.where,
+               "a public node cannot be called '" + n.name + "': every controller has a method of that name");
       }
       if (n.is_public && (n.name.back() == '_' || n.name == class_name(program_.network.present ? program_.network.name
                                                                                                  : default_name()))) {
-        error(n.where, "a public node cannot be called '" + n.name +
-                           "': the controller class uses that name (its own, or a member's: names ending in '_')");
+        report(kinds::public_member_name, n.where,
+               "a public node cannot be called '" + n.name +
+                   "': the controller class uses that name (its own, or a member's: names ending in '_')");
       }
       const auto [it, fresh] = sources_.emplace(n.name, Named{false, static_cast<int>(i), n.where});
-      if (!fresh) error(n.where, "'" + n.name + "' is declared twice (first at " + show(it->second.where) + ")");
+      if (!fresh)
+        report(kinds::name_declared_twice, n.where,
+               "'" + n.name + "' is declared twice (first at " + show(it->second.where) + ")");
     }
   }
 
@@ -189,29 +214,35 @@ class Checker {
       if (!p.alias_of.empty()) {
         const auto it = sources_.find(p.alias_of);
         if (it == sources_.end() || !it->second.param) {
-          error(p.value_where, "parameter '" + p.name + "' aliases '" + p.alias_of + "', which is not a parameter");
+          report(kinds::alias_unknown, p.value_where,
+                 "parameter '" + p.name + "' aliases '" + p.alias_of + "', which is not a parameter");
         } else {
           const auto& target = program_.params[static_cast<std::size_t>(it->second.index)];
           if (!target.alias_of.empty()) {
-            error(p.value_where, "parameter '" + p.name + "' aliases '" + p.alias_of + "', itself an alias; alias '" +
-                                     target.alias_of + "' instead");
+            report(kinds::alias_of_alias, p.value_where,
+                   "parameter '" + p.name + "' aliases '" + p.alias_of + "', itself an alias; alias '" +
+                       target.alias_of + "' instead");
           } else if (target.type != p.type) {
-            error(p.type_where, "parameter '" + p.name + "' is " + article(p.type) + " but '" + p.alias_of + "' is " +
-                                    article(target.type));
+            report(kinds::alias_type, p.type_where,
+                   "parameter '" + p.name + "' is " + article(p.type) + " but '" + p.alias_of + "' is " +
+                       article(target.type));
           }
         }
         continue;
       }
       if (!known_type(p.type)) {
-        error(p.type_where, "unknown type '" + p.type + "' for parameter '" + p.name + "'");
+        report(kinds::param_unknown_type, p.type_where, "unknown type '" + p.type + "' for parameter '" + p.name + "'");
       } else if (cpp_type(program_, p.type) != "double") {
-        error(p.type_where, "parameter '" + p.name + "' has type '" + p.type + "': a parameter is a number (C++ double)");
+        report(kinds::param_not_number, p.type_where,
+               "parameter '" + p.name + "' has type '" + p.type + "': a parameter is a number (C++ double)");
       }
       if (p.has_range && !(p.min <= p.max)) {
-        error(p.range_where, "parameter '" + p.name + "' has an empty range [" + number(p.min) + ", " + number(p.max) + "]");
+        report(kinds::param_empty_range, p.range_where,
+               "parameter '" + p.name + "' has an empty range [" + number(p.min) + ", " + number(p.max) + "]");
       } else if (p.has_range && (p.value < p.min || p.value > p.max)) {
-        error(p.value_where, "parameter '" + p.name + "' = " + number(p.value) + " is outside its range [" +
-                                 number(p.min) + ", " + number(p.max) + "]");
+        report(kinds::param_out_of_range, p.value_where,
+               "parameter '" + p.name + "' = " + number(p.value) + " is outside its range [" + number(p.min) + ", " +
+                   number(p.max) + "]");
       }
     }
   }
@@ -240,7 +271,8 @@ class Checker {
       r.decl = &n;
       const auto p = procedures_.find(n.procedure);
       if (p == procedures_.end()) {
-        error(n.procedure_where, "unknown procedure '" + n.procedure + "' for node '" + n.name + "'");
+        report(kinds::unknown_procedure, n.procedure_where,
+               "unknown procedure '" + n.procedure + "' for node '" + n.name + "'");
         continue;
       }
       r.procedure_index = p->second;
@@ -249,7 +281,9 @@ class Checker {
       const ProcedureDecl& proc = *r.procedure;
       for (const auto& w : n.wirings) {
         const bool known = std::any_of(proc.inputs.begin(), proc.inputs.end(), [&](const InputDecl& in) { return in.name == w.input; });
-        if (!known) error(w.where, "procedure '" + proc.name + "' has no input '" + w.input + "'" + input_list(proc));
+        if (!known)
+          report(kinds::unknown_input, w.where,
+                 "procedure '" + proc.name + "' has no input '" + w.input + "'" + input_list(proc));
       }
       for (const auto& in : proc.inputs) {
         ResolvedInput ri;
@@ -259,22 +293,25 @@ class Checker {
           if (candidate.input == in.name) w = &candidate;
         if (w == nullptr) {
           if (!in.has_default) {
-            error(n.where, "input '" + in.name + "' of node '" + n.name + "' (procedure '" + proc.name + "') is not wired");
+            report(kinds::input_not_wired, n.where,
+                   "input '" + in.name + "' of node '" + n.name + "' (procedure '" + proc.name + "') is not wired");
           }
           r.inputs.push_back(std::move(ri));
           continue;
         }
         if (!in.list && w->sources.size() > 1) {
-          error(w->sources[1].where, "input '" + in.name + "' of procedure '" + proc.name +
-                                         "' takes one source; a list input takes several");
+          report(
+              kinds::several_sources, w->sources[1].where,
+              "input '" + in.name + "' of procedure '" + proc.name + "' takes one source; a list input takes several");
         }
         for (const auto& s : w->sources) ri.sources.push_back(resolve(s, in, n));
         // A checked input is configuration: its value is known before the first cycle.
         const bool checked = std::find(proc.checked.begin(), proc.checked.end(), in.name) != proc.checked.end();
         if (checked && !in.list && !w->sources.empty() && ri.sources[0].kind == ResolvedSource::Kind::node) {
-          error(w->sources[0].where, "input '" + in.name + "' of node '" + n.name + "' is checked before the network runs (procedure '" +
-                                         proc.name + "' checks it), so it takes a parameter or a constant, not node '" +
-                                         w->sources[0].text + "'");
+          report(kinds::checked_input_from_node, w->sources[0].where,
+                 "input '" + in.name + "' of node '" + n.name + "' is checked before the network runs (procedure '" +
+                     proc.name + "' checks it), so it takes a parameter or a constant, not node '" +
+                     w->sources[0].text + "'");
         }
         r.inputs.push_back(std::move(ri));
       }
@@ -290,10 +327,10 @@ class Checker {
             const Wiring* w = nullptr;
             for (const auto& candidate : n.wirings)
               if (candidate.input == in.name) w = &candidate;
-            error(w != nullptr ? w->where : n.where, "input '" + in.name + "' of node '" + n.name + "' has " +
-                                                         std::to_string(a) + " source" + (a == 1 ? "" : "s") + " but '" +
-                                                         in.matches + "' has " + std::to_string(b) +
-                                                         "; they are taken in pairs");
+            report(kinds::list_count_mismatch, w != nullptr ? w->where : n.where,
+                   "input '" + in.name + "' of node '" + n.name + "' has " + std::to_string(a) + " source" +
+                       (a == 1 ? "" : "s") + " but '" + in.matches + "' has " + std::to_string(b) +
+                       "; they are taken in pairs");
           }
         }
       }
@@ -321,15 +358,17 @@ class Checker {
     }
     const auto it = sources_.find(s.text);
     if (it == sources_.end()) {
-      error(s.where, "unknown node or parameter '" + s.text + "' wired to input '" + in.name + "' of node '" + n.name + "'");
+      report(kinds::unknown_source, s.where,
+             "unknown node or parameter '" + s.text + "' wired to input '" + in.name + "' of node '" + n.name + "'");
       return r;
     }
     r.kind = it->second.param ? ResolvedSource::Kind::param : ResolvedSource::Kind::node;
     r.index = it->second.index;
     const std::string type = source_type(it->second);
     if (!type.empty() && type != in.type) {
-      error(s.where, "type mismatch: '" + s.text + "' is " + article(type) + " but input '" + in.name + "' of node '" +
-                         n.name + "' takes " + article(in.type));
+      report(kinds::type_mismatch, s.where,
+             "type mismatch: '" + s.text + "' is " + article(type) + " but input '" + in.name + "' of node '" + n.name +
+                 "' takes " + article(in.type));
     }
     return r;
   }
@@ -412,8 +451,8 @@ class Checker {
           std::string text;
           for (int c : cycle) text += program_.nodes[static_cast<std::size_t>(c)].name + " -> ";
           text += program_.nodes[static_cast<std::size_t>(cycle.front())].name;
-          error(program_.nodes[static_cast<std::size_t>(cycle.front())].where,
-                "cycle: " + text + " (each node reads the next one's output in the same cycle)");
+          report(kinds::cycle, program_.nodes[static_cast<std::size_t>(cycle.front())].where,
+                 "cycle: " + text + " (each node reads the next one's output in the same cycle)");
         } else if (colour[static_cast<std::size_t>(m)] == 0) {
           dfs(m, colour, path, reported, waiting);
         }
@@ -436,15 +475,18 @@ class Checker {
     if (commands.empty()) {
       Where w{program_.main_file, 1, 1};
       if (program_.network.present) w = program_.network.where;
-      error(w, "the network has no command: make one node of type Command public (public node drive is ...)");
+      report(kinds::no_command, w,
+             "the network has no command: make one node of type Command public (public node drive is ...)");
     }
     for (std::size_t k = 1; k < commands.size(); ++k) {
-      error(program_.nodes[static_cast<std::size_t>(commands[k])].where,
-            "a second public node of type Command; the command is '" + program_.nodes[static_cast<std::size_t>(commands[0])].name + "'");
+      report(kinds::second_command, program_.nodes[static_cast<std::size_t>(commands[k])].where,
+             "a second public node of type Command; the command is '" +
+                 program_.nodes[static_cast<std::size_t>(commands[0])].name + "'");
     }
     for (std::size_t k = 1; k < states.size(); ++k) {
-      error(program_.nodes[static_cast<std::size_t>(states[k])].where,
-            "a second public node of type State; the FSA state is '" + program_.nodes[static_cast<std::size_t>(states[0])].name + "'");
+      report(kinds::second_state, program_.nodes[static_cast<std::size_t>(states[k])].where,
+             "a second public node of type State; the FSA state is '" +
+                 program_.nodes[static_cast<std::size_t>(states[0])].name + "'");
     }
     if (!commands.empty()) network_.command_node = commands[0];
     if (!states.empty()) network_.state_node = states[0];
@@ -453,7 +495,8 @@ class Checker {
   void unused() {
     for (const auto& r : network_.nodes) {
       if (r.used) continue;
-      diagnostics_.warning(at(r.decl->where), "node '" + r.decl->name + "' is never used: no node reads it and it is not public");
+      report(kinds::unused_node, r.decl->where,
+             "node '" + r.decl->name + "' is never used: no node reads it and it is not public");
     }
   }
 

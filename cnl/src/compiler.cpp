@@ -1,6 +1,7 @@
 #include "cohort/cnl/compiler.hpp"
 
 #include "cohort/cnl/checker.hpp"
+#include "cohort/cnl/diagnostic_kinds.hpp"
 #include "cohort/cnl/parser.hpp"
 #include "cohort/support/path.hpp"
 
@@ -71,8 +72,9 @@ void append_fragment(const Program& fragment, Program& into, support::Diagnostic
   }
   if (fragment.network.present) {
     if (into.network.present) {
-      diagnostics.error({into.files.back(), fragment.network.where.line, fragment.network.where.column},
-                        "the network is named twice (first '" + into.network.name + "')");
+      diagnostics.report(kinds::network_named_twice,
+                         {into.files.back(), fragment.network.where.line, fragment.network.where.column},
+                         "the network is named twice (first '" + into.network.name + "')");
     } else {
       into.network = fragment.network;
       into.network.where = fix(into.network.where);
@@ -98,12 +100,12 @@ bool load_program(const std::string& main_file, const LoadOptions& options, supp
       std::string error;
       if (!loader.load(path, &text, &error)) {
         if (next == 0) {
-          diagnostics.error({path, 1, 1}, "cannot read: " + error);
+          diagnostics.report(kinds::cannot_read_main, {path, 1, 1}, "cannot read: " + error);
           if (io_failure != nullptr) *io_failure = true;
           return false;
         }
         const auto& [from, w] = used_at[path];
-        diagnostics.error({from, w.line, w.column}, "cannot read \"" + path + "\": " + error);
+        diagnostics.report(kinds::cannot_read_used, {from, w.line, w.column}, "cannot read \"" + path + "\": " + error);
         continue;
       }
       auto shared = std::make_shared<const std::string>(std::move(text));
@@ -126,8 +128,7 @@ bool load_program(const std::string& main_file, const LoadOptions& options, supp
     }
     if (cached != nullptr) {
       diagnostics.add_source(path, cached->fragment.texts.front());
-      for (const auto& d : cached->diagnostics)
-        diagnostics.report(d.severity, {path, d.line, d.column}, d.message);
+      for (const auto& d : cached->diagnostics) diagnostics.report(d.kind, {path, d.line, d.column}, d.message);
       append_fragment(cached->fragment, program, diagnostics);
     }
     // Each `use` is looked for beside the using file, then on the search path.
@@ -147,7 +148,7 @@ bool load_program(const std::string& main_file, const LoadOptions& options, supp
         for (const auto& c : candidates) looked += (looked.empty() ? "" : ", ") + c;
         const support::SourceLocation where{program.files[static_cast<std::size_t>(use.where.file)], use.where.line,
                                             use.where.column};
-        diagnostics.error(where, "cannot find \"" + use.path + "\" (looked for " + looked + ")");
+        diagnostics.report(kinds::use_not_found, where, "cannot find \"" + use.path + "\" (looked for " + looked + ")");
         continue;
       }
       if (seen.insert(found).second) {

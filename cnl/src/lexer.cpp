@@ -1,5 +1,7 @@
 #include "lexer.hpp"
 
+#include "cohort/cnl/diagnostic_kinds.hpp"
+
 #include <charconv>
 #include <cstdio>
 #include <string>
@@ -112,7 +114,8 @@ Token Lexer::next() {
   }
   token.kind = TokenKind::invalid;
   token.text = std::string(1, c);
-  diagnostics_.error(location(token.line, token.column), "unexpected character " + show_byte(c));
+  diagnostics_.report(kinds::unexpected_character, location(token.line, token.column),
+                      "unexpected character " + show_byte(c));
   return token;
 }
 
@@ -137,7 +140,7 @@ Token Lexer::lex_number(int line, int column) {
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
   const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), token.number);
   if (result.ec != std::errc() || result.ptr != digits.data() + digits.size()) {
-    diagnostics_.error(location(line, column), "'" + token.text + "' is not a number");
+    diagnostics_.report(kinds::bad_number, location(line, column), "'" + token.text + "' is not a number");
     token.kind = TokenKind::invalid;
   }
   return token;
@@ -152,7 +155,8 @@ Token Lexer::lex_string(int line, int column) {
   for (;;) {
     const char c = peek();
     if (pos_ >= text_.size() || c == '\n') {
-      diagnostics_.error(location(line, column), "unterminated string: a string ends with '\"' on the line it starts");
+      diagnostics_.report(kinds::unterminated_string, location(line, column),
+                          "unterminated string: a string ends with '\"' on the line it starts");
       token.kind = TokenKind::invalid;
       return token;
     }
@@ -200,14 +204,16 @@ Token Lexer::lex_constant(int line, int column) {
       advance();
       const auto first = token.text.find_first_not_of(" \t\r\n");
       if (first == std::string::npos) {
-        diagnostics_.error(location(line, column), "empty constant '{}': write the C++ value between the braces");
+        diagnostics_.report(kinds::empty_constant, location(line, column),
+                            "empty constant '{}': write the C++ value between the braces");
         token.kind = TokenKind::invalid;
       }
       return token;
     }
     advance();
   }
-  diagnostics_.error(location(line, column), "unterminated constant: no '}' matches this '{'");
+  diagnostics_.report(kinds::unterminated_constant, location(line, column),
+                      "unterminated constant: no '}' matches this '{'");
   token.kind = TokenKind::invalid;
   return token;
 }
@@ -229,8 +235,8 @@ CppText Lexer::section(std::initializer_list<std::string_view> ends, std::string
   if (peek() == '-' && peek(1) == '-')
     while (pos_ < text_.size() && peek() != '\n') advance();
   if (pos_ < text_.size() && peek() != '\n') {
-    diagnostics_.error(location(line_, column_),
-                       "a section keyword stands alone on its line: the C++ text starts on the next line");
+    diagnostics_.report(kinds::section_not_alone, location(line_, column_),
+                        "a section keyword stands alone on its line: the C++ text starts on the next line");
     while (pos_ < text_.size() && peek() != '\n') advance();
   }
   advance();  // the newline

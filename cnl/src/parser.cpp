@@ -1,5 +1,7 @@
 #include "cohort/cnl/parser.hpp"
 
+#include "cohort/cnl/diagnostic_kinds.hpp"
+
 #include "lexer.hpp"
 
 #include <algorithm>
@@ -52,40 +54,43 @@ class Parser {
   Where here() const { return lexer_.where(token_.line, token_.column); }
   bool at(std::string_view keyword) const { return token_.kind == TokenKind::identifier && token_.text == keyword; }
 
-  void error_at(const Token& t, const std::string& message) {
-    diagnostics_.error(lexer_.location(t.line, t.column), message);
+  void error_at(const support::DiagnosticKindId& kind, const Token& t, const std::string& message) {
+    diagnostics_.report(kind, lexer_.location(t.line, t.column), message);
   }
-  void error_here(const std::string& message) {
+  void error_at(const support::DiagnosticKindId& kind, const Where& w, const std::string& message) {
+    diagnostics_.report(kind, lexer_.location(w.line, w.column), message);
+  }
+  void error_here(const support::DiagnosticKindId& kind, const std::string& message) {
     // An invalid token was reported by the lexer already.
-    if (token_.kind != TokenKind::invalid) error_at(token_, message);
+    if (token_.kind != TokenKind::invalid) error_at(kind, token_, message);
   }
 
-  bool expect(TokenKind kind, const char* context) {
-    if (token_.kind == kind) {
+  bool expect(const support::DiagnosticKindId& kind, TokenKind token, const char* context) {
+    if (token_.kind == token) {
       take();
       return true;
     }
-    error_here(std::string("expected ") + describe(kind) + " " + context + ", found " + show(token_));
+    error_here(kind, std::string("expected ") + describe(token) + " " + context + ", found " + show(token_));
     return false;
   }
 
-  bool expect_keyword(std::string_view keyword, const char* context) {
+  bool expect_keyword(const support::DiagnosticKindId& kind, std::string_view keyword, const char* context) {
     if (at(keyword)) {
       take();
       return true;
     }
-    error_here("expected '" + std::string(keyword) + "' " + context + ", found " + show(token_));
+    error_here(kind, "expected '" + std::string(keyword) + "' " + context + ", found " + show(token_));
     return false;
   }
 
-  bool name(std::string* out, Where* where, const char* what) {
+  bool name(const support::DiagnosticKindId& kind, std::string* out, Where* where, const char* what) {
     if (token_.kind == TokenKind::identifier) {
       *out = token_.text;
       *where = here();
       take();
       return true;
     }
-    error_here(std::string("expected ") + what + ", found " + show(token_));
+    error_here(kind, std::string("expected ") + what + ", found " + show(token_));
     return false;
   }
 
@@ -116,14 +121,16 @@ class Parser {
     if (at("public") || at("node")) return node();
     if (at("network")) return network();
     if (is_section_keyword(token_) || at("pend") || at("iend")) {
-      error_here("'" + token_.text + "' outside " + (at("iend") ? "an init block" : "a procedure"));
+      error_here(at("iend") ? kinds::stray_iend : kinds::stray_section_keyword,
+                 "'" + token_.text + "' outside " + (at("iend") ? "an init block" : "a procedure"));
     } else if (at("nend")) {
-      error_here("'nend' without a node");
+      error_here(kinds::nend_without_node, "'nend' without a node");
       take();
       return;
     } else {
-      error_here("expected a statement (use, init, type, procedure, param, node, public node or network), found " +
-                 show(token_));
+      error_here(kinds::expected_statement,
+                 "expected a statement (use, init, type, procedure, param, node, public node or network), found " +
+                     show(token_));
     }
     take();
     recover();
@@ -134,12 +141,13 @@ class Parser {
     UseDecl u;
     u.where = here();
     if (token_.kind != TokenKind::string) {
-      error_here("expected the file to use as a string (use \"aura.cnl\";), found " + show(token_));
+      error_here(kinds::use_not_string,
+                 "expected the file to use as a string (use \"aura.cnl\";), found " + show(token_));
       return recover();
     }
     u.path = token_.text;
     take();
-    if (!expect(TokenKind::semicolon, "after the file name")) return recover();
+    if (!expect(kinds::expected_after_use_file, TokenKind::semicolon, "after the file name")) return recover();
     program_.uses.push_back(std::move(u));
   }
 
@@ -148,7 +156,7 @@ class Parser {
     std::string found;
     Where found_where;
     CppText text = lexer_.section({"iend"}, &found, &found_where);
-    if (found.empty()) error_at(keyword, "this init block has no 'iend'");
+    if (found.empty()) error_at(kinds::init_without_iend, keyword, "this init block has no 'iend'");
     program_.inits.push_back(std::move(text));
     take();
   }
@@ -156,20 +164,21 @@ class Parser {
   void type() {
     take();
     TypeDecl t;
-    if (!name(&t.name, &t.where, "the type's name")) return recover();
-    if (!expect(TokenKind::equals, "after the type's name")) return recover();
+    if (!name(kinds::expected_type_name, &t.name, &t.where, "the type's name")) return recover();
+    if (!expect(kinds::expected_after_type_name, TokenKind::equals, "after the type's name")) return recover();
     if (token_.kind != TokenKind::string) {
-      error_here("expected the C++ type as a string (type number = \"double\";), found " + show(token_));
+      error_here(kinds::type_not_string,
+                 "expected the C++ type as a string (type number = \"double\";), found " + show(token_));
       return recover();
     }
     t.cpp = token_.text;
     if (t.cpp.find_first_not_of(" \t") == std::string::npos) {
-      error_here("the C++ type of '" + t.name + "' is empty");
+      error_here(kinds::empty_cpp_type, "the C++ type of '" + t.name + "' is empty");
       take();
       return recover();
     }
     take();
-    if (!expect(TokenKind::semicolon, "after the type")) return recover();
+    if (!expect(kinds::expected_after_type, TokenKind::semicolon, "after the type")) return recover();
     program_.types.push_back(std::move(t));
   }
 
@@ -180,11 +189,11 @@ class Parser {
       in.list = true;
       take();
     }
-    if (!name(&in.type, &in.type_where, "an input's type")) return false;
-    if (!name(&in.name, &in.where, "the input's name")) return false;
+    if (!name(kinds::expected_input_type, &in.type, &in.type_where, "an input's type")) return false;
+    if (!name(kinds::expected_input_name, &in.name, &in.where, "the input's name")) return false;
     if (std::find(kTopLevel.begin(), kTopLevel.end(), in.name) != kTopLevel.end()) {
-      diagnostics_.error(lexer_.location(in.where.line, in.where.column),
-                         "an input cannot be called '" + in.name + "': a node could not wire it (it starts a statement)");
+      error_at(kinds::input_keyword_name, in.where,
+               "an input cannot be called '" + in.name + "': a node could not wire it (it starts a statement)");
     }
     if (token_.kind == TokenKind::equals) {
       take();
@@ -193,19 +202,21 @@ class Parser {
         in.default_cpp = token_.text;
         take();
       } else {
-        error_here("expected a default value ({...} or a number) for input '" + in.name + "', found " + show(token_));
+        error_here(kinds::bad_default,
+                   "expected a default value ({...} or a number) for input '" + in.name + "', found " + show(token_));
         return false;
       }
     }
     if (at("matches")) {
       take();
-      if (!name(&in.matches, &in.matches_where, "the list input it matches")) return false;
+      if (!name(kinds::expected_matches_name, &in.matches, &in.matches_where, "the list input it matches"))
+        return false;
       if (!in.list) {
-        diagnostics_.error(lexer_.location(in.matches_where.line, in.matches_where.column),
-                           "only a list input can match another list: '" + in.name + "' is not a list");
+        error_at(kinds::matches_on_single, in.matches_where,
+                 "only a list input can match another list: '" + in.name + "' is not a list");
       }
     }
-    if (!expect(TokenKind::semicolon, "after the input")) return false;
+    if (!expect(kinds::expected_after_input, TokenKind::semicolon, "after the input")) return false;
     p.inputs.push_back(std::move(in));
     return true;
   }
@@ -214,8 +225,10 @@ class Parser {
     const Token keyword = token_;
     take();
     ProcedureDecl p;
-    if (!name(&p.type, &p.type_where, "the procedure's type (procedure TYPE NAME with ...)")) return recover();
-    if (!name(&p.name, &p.where, "the procedure's name")) return recover();
+    if (!name(kinds::expected_procedure_type, &p.type, &p.type_where,
+              "the procedure's type (procedure TYPE NAME with ...)"))
+      return recover();
+    if (!name(kinds::expected_procedure_name, &p.name, &p.where, "the procedure's name")) return recover();
     if (at("with")) {
       take();
       while (token_.kind != TokenKind::end && !is_section_keyword(token_) && !at("pend")) {
@@ -229,7 +242,8 @@ class Parser {
       }
     }
     if (!is_section_keyword(token_)) {
-      error_here("expected 'header', 'start', 'check' or 'body' in procedure '" + p.name + "', found " + show(token_));
+      error_here(kinds::expected_section,
+                 "expected 'header', 'start', 'check' or 'body' in procedure '" + p.name + "', found " + show(token_));
       return recover();
     }
     // Sections in their order; each runs to the next keyword.
@@ -247,16 +261,16 @@ class Parser {
       CppText text = lexer_.section({"header", "start", "check", "body", "pend"}, &found, &found_where);
       const int this_rank = section_rank(current);
       if (this_rank <= rank) {
-        diagnostics_.error(lexer_.location(text.where.line - 1, 1),
-                           "section '" + current + "' of procedure '" + p.name +
-                               "' is out of place: the order is header, start, check, body");
+        diagnostics_.report(kinds::section_out_of_order, lexer_.location(text.where.line - 1, 1),
+                            "section '" + current + "' of procedure '" + p.name +
+                                "' is out of place: the order is header, start, check, body");
       }
       rank = std::max(rank, this_rank);
       CppText* slot = current == "header" ? &p.header : current == "start" ? &p.start : current == "check" ? &p.check : &p.body;
       *slot = std::move(text);
       if (current == "body") saw_body = true;
       if (found.empty()) {
-        error_at(keyword, "procedure '" + p.name + "' has no 'pend'");
+        error_at(kinds::procedure_without_pend, keyword, "procedure '" + p.name + "' has no 'pend'");
         take();
         return;
       }
@@ -265,7 +279,7 @@ class Parser {
     }
     take();
     if (!saw_body) {
-      error_at(first_section, "procedure '" + p.name + "' has no body");
+      error_at(kinds::procedure_without_body, first_section, "procedure '" + p.name + "' has no body");
       return;
     }
     program_.procedures.push_back(std::move(p));
@@ -291,9 +305,9 @@ class Parser {
         continue;
       }
       if (!name_start || !expect_name) {
-        diagnostics_.error(lexer_.location(line, column + static_cast<int>(i)),
-                           "expected the names of the inputs the check validates (check a, b), found '" +
-                               std::string(1, c) + "'");
+        diagnostics_.report(
+            kinds::check_names_syntax, lexer_.location(line, column + static_cast<int>(i)),
+            "expected the names of the inputs the check validates (check a, b), found '" + std::string(1, c) + "'");
         return;
       }
       std::size_t end = i;
@@ -306,19 +320,19 @@ class Parser {
       i = end;
     }
     if (expect_name && !p.checked.empty()) {
-      diagnostics_.error(lexer_.location(line, column + static_cast<int>(rest.size())),
-                         "expected an input's name after ','");
+      diagnostics_.report(kinds::check_trailing_comma, lexer_.location(line, column + static_cast<int>(rest.size())),
+                          "expected an input's name after ','");
     }
   }
 
-  bool number(double* out, Where* where, const char* what) {
+  bool number(const support::DiagnosticKindId& kind, double* out, Where* where, const char* what) {
     if (token_.kind == TokenKind::number) {
       *out = token_.number;
       *where = here();
       take();
       return true;
     }
-    error_here(std::string("expected ") + what + ", found " + show(token_));
+    error_here(kind, std::string("expected ") + what + ", found " + show(token_));
     return false;
   }
 
@@ -326,27 +340,31 @@ class Parser {
   void param() {
     take();
     ParamDecl p;
-    if (!name(&p.type, &p.type_where, "the parameter's type (param number NAME = value;)")) return recover();
-    if (!name(&p.name, &p.where, "the parameter's name")) return recover();
-    if (!expect(TokenKind::equals, "after the parameter's name")) return recover();
+    if (!name(kinds::expected_param_type, &p.type, &p.type_where, "the parameter's type (param number NAME = value;)"))
+      return recover();
+    if (!name(kinds::expected_param_name, &p.name, &p.where, "the parameter's name")) return recover();
+    if (!expect(kinds::expected_after_param_name, TokenKind::equals, "after the parameter's name")) return recover();
     if (token_.kind == TokenKind::identifier) {
       p.alias_of = token_.text;
       p.value_where = here();
       take();
-      if (!expect(TokenKind::semicolon, "after the parameter it aliases")) return recover();
+      if (!expect(kinds::expected_after_param_alias, TokenKind::semicolon, "after the parameter it aliases"))
+        return recover();
       program_.params.push_back(std::move(p));
       return;
     }
-    if (!number(&p.value, &p.value_where, "the parameter's value (a number, or the parameter it aliases)")) return recover();
+    if (!number(kinds::expected_param_value, &p.value, &p.value_where,
+                "the parameter's value (a number, or the parameter it aliases)"))
+      return recover();
     if (at("in")) {
       take();
       p.range_where = here();
-      if (!expect(TokenKind::left_bracket, "before the range")) return recover();
-      if (!number(&p.min, &p.range_where, "the range's lowest value")) return recover();
-      if (!expect(TokenKind::comma, "between the range's ends")) return recover();
+      if (!expect(kinds::expected_before_range, TokenKind::left_bracket, "before the range")) return recover();
+      if (!number(kinds::expected_range_low, &p.min, &p.range_where, "the range's lowest value")) return recover();
+      if (!expect(kinds::expected_between_range_ends, TokenKind::comma, "between the range's ends")) return recover();
       Where ignored;
-      if (!number(&p.max, &ignored, "the range's highest value")) return recover();
-      if (!expect(TokenKind::right_bracket, "after the range")) return recover();
+      if (!number(kinds::expected_range_high, &p.max, &ignored, "the range's highest value")) return recover();
+      if (!expect(kinds::expected_after_range, TokenKind::right_bracket, "after the range")) return recover();
       p.has_range = true;
     }
     if (token_.kind == TokenKind::string) {
@@ -357,7 +375,7 @@ class Parser {
         take();
       }
     }
-    if (!expect(TokenKind::semicolon, "after the parameter")) return recover();
+    if (!expect(kinds::expected_after_param, TokenKind::semicolon, "after the parameter")) return recover();
     program_.params.push_back(std::move(p));
   }
 
@@ -369,8 +387,8 @@ class Parser {
     } else if (token_.kind == TokenKind::constant || token_.kind == TokenKind::number) {
       s.kind = Source::Kind::constant;
     } else {
-      error_here("expected a source (a node, a parameter, {constant} or a number) for input '" + w.input +
-                 "', found " + show(token_));
+      error_here(kinds::expected_source, "expected a source (a node, a parameter, {constant} or a number) for input '" +
+                                             w.input + "', found " + show(token_));
       return false;
     }
     s.text = token_.text;
@@ -381,14 +399,14 @@ class Parser {
 
   bool wiring(NodeDecl& n) {
     Wiring w;
-    if (!name(&w.input, &w.where, "an input's name (input = source;)")) return false;
-    if (!expect(TokenKind::equals, "after the input's name")) return false;
+    if (!name(kinds::expected_wiring_name, &w.input, &w.where, "an input's name (input = source;)")) return false;
+    if (!expect(kinds::expected_after_wiring_input, TokenKind::equals, "after the input's name")) return false;
     if (!source(w)) return false;
     while (token_.kind == TokenKind::comma) {
       take();
       if (!source(w)) return false;
     }
-    if (!expect(TokenKind::semicolon, "after the input's sources")) return false;
+    if (!expect(kinds::expected_after_sources, TokenKind::semicolon, "after the input's sources")) return false;
     // Repeated lines for one input add to its list.
     for (auto& existing : n.wirings) {
       if (existing.input == w.input) {
@@ -405,25 +423,27 @@ class Parser {
     if (at("public")) {
       n.is_public = true;
       take();
-      if (!expect_keyword("node", "after 'public'")) return recover();
+      if (!expect_keyword(kinds::expected_after_public, "node", "after 'public'")) return recover();
     } else {
       take();
     }
     // `node is stop;` lacks the name; "is" read as one would only blame "stop".
     if (at("is")) {
-      error_here("expected the node's name, found 'is'");
+      error_here(kinds::expected_node_name, "expected the node's name, found 'is'");
       return recover();
     }
-    if (!name(&n.name, &n.where, "the node's name")) return recover();
-    if (!expect_keyword("is", "after the node's name (node NAME is PROCEDURE ...)")) return recover();
-    if (!name(&n.procedure, &n.procedure_where, "the procedure's name")) return recover();
+    if (!name(kinds::expected_node_name, &n.name, &n.where, "the node's name")) return recover();
+    if (!expect_keyword(kinds::expected_is, "is", "after the node's name (node NAME is PROCEDURE ...)"))
+      return recover();
+    if (!name(kinds::expected_procedure_name, &n.procedure, &n.procedure_where, "the procedure's name"))
+      return recover();
     if (token_.kind == TokenKind::semicolon) {
       take();
     } else if (at("with")) {
       take();
       while (!at("nend")) {
         if (token_.kind == TokenKind::end || (is_top_level(token_) && !at("nend"))) {
-          error_here("expected 'nend' to close node '" + n.name + "', found " + show(token_));
+          error_here(kinds::expected_nend, "expected 'nend' to close node '" + n.name + "', found " + show(token_));
           program_.nodes.push_back(std::move(n));
           return;
         }
@@ -434,7 +454,8 @@ class Parser {
       }
       take();
     } else {
-      error_here("expected 'with' or ';' after 'node " + n.name + " is " + n.procedure + "', found " + show(token_));
+      error_here(kinds::expected_with,
+                 "expected 'with' or ';' after 'node " + n.name + " is " + n.procedure + "', found " + show(token_));
       program_.nodes.push_back(std::move(n));
       return recover();
     }
@@ -445,11 +466,11 @@ class Parser {
     const Token keyword = token_;
     take();
     NetworkDecl d;
-    if (!name(&d.name, &d.where, "the network's name")) return recover();
-    if (!expect(TokenKind::semicolon, "after the network's name")) return recover();
+    if (!name(kinds::expected_network_name, &d.name, &d.where, "the network's name")) return recover();
+    if (!expect(kinds::expected_after_network_name, TokenKind::semicolon, "after the network's name")) return recover();
     if (program_.network.present) {
-      diagnostics_.error(lexer_.location(d.where.line, d.where.column),
-                         "the network is named twice (first '" + program_.network.name + "')");
+      error_at(kinds::network_named_twice, d.where,
+               "the network is named twice (first '" + program_.network.name + "')");
       return;
     }
     d.present = true;

@@ -73,15 +73,15 @@ void Diagnostics::add_source(std::string_view file, std::shared_ptr<const std::s
   sources_.insert_or_assign(std::string(file), std::move(text));
 }
 
-void Diagnostics::report(Severity severity, const SourceLocation& where, std::string message) {
-  diagnostics_.push_back({severity, std::string(where.file), where.line, where.column, std::move(message)});
-  if (severity == Severity::error) ++errors_;
-  if (severity == Severity::warning) ++warnings_;
+void Diagnostics::report(const DiagnosticKindId& kind, const SourceLocation& where, std::string message) {
+  diagnostics_.push_back({kind, std::string(where.file), where.line, where.column, std::move(message)});
+  if (kind.severity == Severity::error) ++errors_;
+  if (kind.severity == Severity::warning) ++warnings_;
 }
 
 std::string Diagnostics::render(const Diagnostic& d) const {
   const auto source = sources_.find(d.file);
-  return render_diagnostic({d.file, d.line, d.column}, to_string(d.severity), d.message,
+  return render_diagnostic({d.file, d.line, d.column}, to_string(d.severity()), d.message,
                            source == sources_.end() ? std::string_view() : std::string_view(*source->second));
 }
 

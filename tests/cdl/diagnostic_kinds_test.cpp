@@ -1,6 +1,6 @@
-// The catalogue of cdlc's diagnostics (cohort/cdl/diagnostic_kinds.hpp): its patterns,
-// and the kinds no golden file can show: files that cannot be read, and a library
-// file missing from the search path.
+// The catalogue of cdlc's diagnostics (cohort/cdl/diagnostic_kinds.hpp): its entries,
+// found by the kind a diagnostic carries, and the kinds no golden file can show: files
+// that cannot be read, and a library file missing from the search path.
 
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cdl/diagnostic_kinds.hpp"
@@ -8,20 +8,13 @@
 
 #include <catch2/catch.hpp>
 
-#include <set>
 #include <string>
 
 using namespace cohort::cdl;
+using cohort::support::Diagnostic;
 using cohort::support::Diagnostics;
 
 namespace {
-
-const DiagnosticKind& kind(std::string_view id) {
-  for (const auto& k : diagnostic_kinds())
-    if (k.id == id) return k;
-  FAIL("no kind " << std::string(id));
-  return diagnostic_kinds().front();
-}
 
 // The main file from memory, any other file from disk.
 struct MemoryThenDisk final : cohort::support::SourceLoader {
@@ -35,44 +28,33 @@ struct MemoryThenDisk final : cohort::support::SourceLoader {
 
 }  // namespace
 
-TEST_CASE("the CDL catalogue's ids are unique snake_case names with a pattern and a summary") {
-  std::set<std::string_view> ids;
+TEST_CASE("the CDL catalogue's names are snake_case, each with a summary") {
   for (const auto& k : diagnostic_kinds()) {
-    INFO(std::string(k.id));
-    CHECK(ids.insert(k.id).second);
-    CHECK(k.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos);
-    CHECK_FALSE(k.pattern.empty());
+    INFO(std::string(k.name));
+    CHECK(k.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos);
     CHECK_FALSE(k.summary.empty());
-    // A pattern is never all wildcard: it has to recognise its messages.
-    CHECK(k.pattern.find_first_not_of("* '") != std::string_view::npos);
   }
   CHECK(diagnostic_kinds().size() >= 140);
 }
 
-TEST_CASE("a CDL pattern matches the whole message, a star any text") {
-  const auto& unknown = kind("unknown_agent");
-  CHECK(matches(unknown, "unknown agent 'Scout'"));
-  CHECK(matches(unknown, "unknown agent ''"));
-  CHECK_FALSE(matches(unknown, "unknown agent 'Scout' and more"));
-  CHECK_FALSE(matches(unknown, "an unknown agent 'Scout'"));
-  cohort::support::Diagnostic d;
-  d.message = "architecture 'aura' has no parameter 'speed'";
-  CHECK(kind_of(d) == &kind("unknown_arch_param"));
+TEST_CASE("a CDL diagnostic's entry is found by the kind it carries, whatever its text") {
+  Diagnostic d;
+  d.kind = kinds::unknown_argument_none;
   d.message = "behavior 'noise' has no parameter 'speed'; its parameters are persistence_cycles";
-  CHECK(kind_of(d) == &kind("unknown_argument"));
-  d.message = "behavior 'stop' has no parameter 'speed' (it takes none)";
-  CHECK(kind_of(d) == &kind("unknown_argument_none"));
-  d.message = "'x' takes a number but mission.goal is a point";
-  CHECK(kind_of(d) == &kind("mission_goal_type"));
-  d.message = "'x' takes a number but 'p' is a point";
-  CHECK(kind_of(d) == &kind("parameter_type_mismatch"));
-  d.severity = cohort::support::Severity::warning;
+  REQUIRE(kind_of(d) != nullptr);
+  CHECK(kind_of(d)->name == "unknown_argument_none");
+  CHECK(kind_of(d)->stage == DiagnosticStage::elaborator);
+  d.kind = kinds::state_never_entered;
+  REQUIRE(kind_of(d) != nullptr);
+  CHECK(kind_of(d)->name == "state_never_entered");
+  CHECK(d.severity() == cohort::support::Severity::warning);
+  d.kind = kinds::first_defined_here;
+  CHECK(d.severity() == cohort::support::Severity::note);
+  // No kind, or another catalogue's: no CDL entry.
+  d.kind = {};
   CHECK(kind_of(d) == nullptr);
-  d.message = "state 'T' is never entered: no transition goes to it";
-  CHECK(kind_of(d) == &kind("state_never_entered"));
-  d.severity = cohort::support::Severity::note;
-  d.message = "first defined here";
-  CHECK(kind_of(d) == &kind("first_defined_here"));
+  d.kind = {"cnl", kinds::first_defined_here.index, cohort::support::Severity::note};
+  CHECK(kind_of(d) == nullptr);
 }
 
 TEST_CASE("a CDL main file that cannot be read is a cannot_read_main error and an I/O failure") {
@@ -84,7 +66,7 @@ TEST_CASE("a CDL main file that cannot be read is a cannot_read_main error and a
   CHECK_FALSE(load_program(missing, {}, loader, program, diagnostics, &io_failure));
   CHECK(io_failure);
   REQUIRE(diagnostics.all().size() == 1);
-  CHECK(kind_of(diagnostics.all()[0]) == &kind("cannot_read_main"));
+  CHECK(diagnostics.all()[0].kind == kinds::cannot_read_main);
   CHECK(diagnostics.all()[0].message == "cannot read: No such file or directory");
   CHECK(diagnostics.all()[0].file == missing);
 }
@@ -101,7 +83,7 @@ TEST_CASE("an imported CDL file that exists but cannot be read is a cannot_read_
   CHECK_FALSE(io_failure);
   REQUIRE(diagnostics.all().size() == 1);
   const auto& d = diagnostics.all()[0];
-  CHECK(kind_of(d) == &kind("cannot_read_file"));
+  CHECK(d.kind == kinds::cannot_read_file);
   CHECK(d.message.rfind("cannot read \"/proc/self/mem\": ", 0) == 0);
   CHECK(d.line == 1);
   CHECK(d.column == 8);
@@ -118,10 +100,10 @@ TEST_CASE("a binding whose library files are on no search path is a cannot_find_
   CHECK_FALSE(load_program("team.cdl", options, loader, program, diagnostics, &io_failure));
   CHECK_FALSE(io_failure);
   REQUIRE(diagnostics.all().size() == 2);
-  CHECK(kind_of(diagnostics.all()[0]) == &kind("cannot_find_library"));
+  CHECK(diagnostics.all()[0].kind == kinds::cannot_find_library);
   CHECK(diagnostics.all()[0].message == "cannot find the library file \"robots.cdl\" (looked for nowhere/robots.cdl)");
   CHECK(diagnostics.all()[0].line == 2);
-  CHECK(kind_of(diagnostics.all()[1]) == &kind("cannot_find_library"));
+  CHECK(diagnostics.all()[1].kind == kinds::cannot_find_library);
   CHECK(diagnostics.all()[1].message == "cannot find the library file \"aura.cdl\" (looked for nowhere/aura.cdl)");
   // At the architecture's name in the binding.
   CHECK(diagnostics.all()[1].column == 11);

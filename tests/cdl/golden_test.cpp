@@ -142,18 +142,18 @@ TEST_CASE("each fail_*.cdl makes cdlc print exactly its .expected file, carets a
   }
 }
 
-TEST_CASE("every CDL diagnostic kind has a failing example, and every example's message has one kind") {
+TEST_CASE("every CDL diagnostic kind has a failing example, and every example's diagnostic has a CDL kind") {
   using cohort::cdl::diagnostic_kinds;
   using cohort::cdl::kind_of;
   for (const auto& kind : diagnostic_kinds()) {
-    if (kind.needs_special_files) continue;  // diagnostic_kinds_test.cpp
-    const std::string name = "fail_" + std::string(kind.id) + ".cdl";
+    if (kind.example == cohort::cdl::DiagnosticExample::special) continue;  // diagnostic_kinds_test.cpp
+    const std::string name = "fail_" + std::string(kind.name) + ".cdl";
     INFO(name);
     REQUIRE(fs::exists(kTestData / name));
     Elaborated e;
     elaborate_file(name, e);
     const bool shown = std::any_of(e.diagnostics.all().begin(), e.diagnostics.all().end(),
-                                   [&](const auto& d) { return kind_of(d) == &kind; });
+                                   [&](const auto& d) { return d.kind == kind.id; });
     CHECK(shown);
   }
   for (const auto& path : files("fail_")) {

@@ -125,16 +125,16 @@ TEST_CASE("each fail_*.cnl makes cnlc print exactly its .expected file, carets a
   }
 }
 
-TEST_CASE("every CNL diagnostic kind has a failing example, and every example's message has one kind") {
+TEST_CASE("every CNL diagnostic kind has a failing example, and every example's diagnostic has a CNL kind") {
   for (const auto& kind : diagnostic_kinds()) {
-    if (kind.needs_unreadable_file) continue;  // diagnostic_kinds_test.cpp
-    const std::string name = "fail_" + std::string(kind.id) + ".cnl";
+    if (kind.example == DiagnosticExample::special) continue;  // diagnostic_kinds_test.cpp
+    const std::string name = "fail_" + std::string(kind.name) + ".cnl";
     INFO(name);
     REQUIRE(fs::exists(kTestData / name));
     Compiled c;
     compile_file(name, c);
     const bool shown = std::any_of(c.diagnostics.all().begin(), c.diagnostics.all().end(),
-                                   [&](const auto& d) { return kind_of(d) == &kind; });
+                                   [&](const auto& d) { return d.kind == kind.id; });
     CHECK(shown);
   }
   for (const auto& path : files("fail_")) {

@@ -59,8 +59,9 @@ std::vector<Diagnostic> diagnostics_of(const std::string& name) {
 // ODL's kind of a diagnostic from a control measure (the overlay's, or one written in
 // the script), by its catalogue's fragments.
 bool is_odl_kind(const Diagnostic& d) {
-  return std::any_of(cohort::sim::odl::diagnostic_kinds().begin(), cohort::sim::odl::diagnostic_kinds().end(),
-                     [&](const auto& k) { return k.severity == d.severity && d.message.find(k.fragment) != std::string::npos; });
+  return std::any_of(
+      cohort::sim::odl::diagnostic_kinds().begin(), cohort::sim::odl::diagnostic_kinds().end(),
+      [&](const auto& k) { return k.severity == d.severity() && d.message.find(k.fragment) != std::string::npos; });
 }
 
 }  // namespace
@@ -110,7 +111,7 @@ TEST_CASE("the CMDL catalogue's ids are unique snake_case names with a pattern a
   }
   // No pattern swallows another kind's example message.
   Diagnostic d;
-  d.severity = cohort::support::Severity::error;
+  d.kind.severity = cohort::support::Severity::error;
   d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name";
   CHECK(cmdl::kind_of(d) != nullptr);
   d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name, or so";

@@ -221,7 +221,7 @@ TEST_CASE("the CMDL parser stops with a note after kMaxErrors errors") {
   const Parsed p = parse(text);
   CHECK(p.diags.error_count() == static_cast<std::size_t>(kMaxErrors));
   REQUIRE(p.diags.all().size() == static_cast<std::size_t>(kMaxErrors) + 1);
-  CHECK(p.diags.all().back().severity == cohort::support::Severity::note);
+  CHECK(p.diags.all().back().severity() == cohort::support::Severity::note);
   CHECK(p.diags.all().back().line == kMaxErrors + 1);
   // Errors inside a script's overlay statements count toward the same limit.
   std::string odl;

@@ -54,7 +54,7 @@ Parsed parse_file(const fs::path& path) {
 const DiagnosticKind* kind_of(const cohort::support::Diagnostic& d) {
   const DiagnosticKind* found = nullptr;
   for (const auto& k : diagnostic_kinds()) {
-    if (k.severity != d.severity || d.message.find(k.fragment) == std::string::npos) continue;
+    if (k.severity != d.severity() || d.message.find(k.fragment) == std::string::npos) continue;
     if (found != nullptr) return nullptr;
     found = &k;
   }

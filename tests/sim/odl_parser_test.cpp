@@ -247,7 +247,7 @@ TEST_CASE("after twenty errors the parser notes that it stops") {
   CHECK(p.diags.error_count() == static_cast<std::size_t>(kMaxErrors));
   REQUIRE(p.diags.all().size() == static_cast<std::size_t>(kMaxErrors) + 1);
   const auto& last = p.diags.all().back();
-  CHECK(last.severity == Severity::note);
+  CHECK(last.severity() == Severity::note);
   CHECK(last.line == 2 + kMaxErrors);
   CHECK(last.message == "too many errors, stopping here");
   // Twenty exactly is not too many.
@@ -277,7 +277,7 @@ TEST_CASE("a file that cannot be read is an error naming the path and the reason
   CHECK_FALSE(load_overlay(path, &o, diags));
   REQUIRE(diags.all().size() == 1);
   const auto& d = diags.all()[0];
-  CHECK(d.severity == Severity::error);
+  CHECK(d.severity() == Severity::error);
   CHECK(d.file == path);
   CHECK(d.line == 1);
   CHECK(d.message == "cannot read '/nonexistent-cohort-dir/world.ovl': No such file or directory");

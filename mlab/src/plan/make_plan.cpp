@@ -10,7 +10,7 @@ namespace cohort::mlab {
 namespace plan {
 
 void Builder::add(support::Severity severity, const SourcePlace& at, std::string message) {
-  support::Diagnostic d{severity, at.file, at.line, at.column, std::move(message)};
+  support::Diagnostic d{support::DiagnosticKindId{{}, -1, severity}, at.file, at.line, at.column, std::move(message)};
   if (severity == support::Severity::note && !reports_.empty()) {
     reports_.back().push_back(std::move(d));
     return;
@@ -24,7 +24,7 @@ void Builder::flush() {
     return std::make_pair(a.front().line, a.front().column) < std::make_pair(b.front().line, b.front().column);
   });
   for (const auto& group : reports_)
-    for (const auto& d : group) diags.report(d.severity, {d.file, d.line, d.column}, d.message);
+    for (const auto& d : group) diags.report(d.kind, {d.file, d.line, d.column}, d.message);
   reports_.clear();
 }
 

@@ -1,10 +1,11 @@
 #pragma once
-/// The catalogue of every diagnostic cdlc reports: one entry per kind of message, with
-/// the message's pattern. The golden tests check that every kind has a failing example
-/// (tests/cdl/testdata/fail_<id>.cdl; the kinds about files that cannot be read or
+/// The catalogue of every diagnostic cdlc reports (diagnostic_kinds.def lists them), and
+/// one constant per kind to report it with: `diagnostics.report(kinds::unknown_agent,
+/// where, message)`. The golden tests check that every kind has a failing example
+/// (tests/cdl/testdata/fail_<name>.cdl; the kinds about files that cannot be read or
 /// found, which no file in the repository can show, are shown by
-/// tests/cdl/diagnostic_kinds_test.cpp instead) and that every message the examples
-/// produce belongs to exactly one kind listed here.
+/// tests/cdl/diagnostic_kinds_test.cpp instead) and that every diagnostic the examples
+/// produce carries a kind of this catalogue.
 
 #include "cohort/support/diagnostic.hpp"
 
@@ -13,33 +14,46 @@
 
 namespace cohort::cdl {
 
+/// The catalogue's name in a support::DiagnosticKindId.
+inline constexpr std::string_view kDiagnosticCatalogue = "cdl";
+
 /// Which part of cdlc reports a kind.
 enum class DiagnosticStage { lexer, parser, loader, elaborator };
 
-/// One kind of CDL diagnostic.
-struct DiagnosticKind {
-  std::string_view id;  ///< snake_case; names the golden file fail_<id>.cdl.
-  support::Severity severity;
-  DiagnosticStage stage;
-  /// The whole message, with `*` standing for any text (a name, a number, a token):
-  /// "unknown agent '*'".
-  std::string_view pattern;
-  std::string_view summary;  ///< What the kind means, for docs/cdlc.md.
-  /// True for the kinds about a file that cannot be read, or a library file that is
-  /// not on the search path, which no golden file can show (the golden tests run with
-  /// Cohort's library on the search path).
-  bool needs_special_files = false;
+/// How a kind's failing example is shown.
+enum class DiagnosticExample {
+  golden,   ///< tests/cdl/testdata/fail_<name>.cdl.
+  special,  ///< A file that cannot be read or found; a unit test shows it.
 };
 
-/// Every kind cdlc can report, in a fixed order (lexer, parser, loader, elaborator).
+/// The kinds, each a constant named as the kind (kinds::unexpected_character, ...).
+namespace kinds {
+/// Each kind's place in the catalogue.
+enum class Index {
+#define COHORT_CDL_KIND(name, severity, stage, example, summary) name,
+#include "cohort/cdl/diagnostic_kinds.def"
+#undef COHORT_CDL_KIND
+};
+#define COHORT_CDL_KIND(name, severity, stage, example, summary)                                       \
+  inline constexpr support::DiagnosticKindId name{kDiagnosticCatalogue, static_cast<int>(Index::name), \
+                                                  support::Severity::severity};
+#include "cohort/cdl/diagnostic_kinds.def"
+#undef COHORT_CDL_KIND
+}  // namespace kinds
+
+/// One kind of CDL diagnostic: its entry in the catalogue.
+struct DiagnosticKind {
+  support::DiagnosticKindId id;  ///< What a diagnostic of the kind carries.
+  std::string_view name;         ///< snake_case; names the golden file fail_<name>.cdl.
+  DiagnosticStage stage;
+  DiagnosticExample example;
+  std::string_view summary;  ///< What the kind means, for docs/cdlc.md.
+};
+
+/// Every kind cdlc can report, in the catalogue's order (lexer, parser, loader, elaborator).
 std::span<const DiagnosticKind> diagnostic_kinds();
 
-/// Whether `message` is a message of `kind`: its pattern matches the whole message,
-/// each `*` matching any text, the empty text included.
-bool matches(const DiagnosticKind& kind, std::string_view message);
-
-/// The one kind of `diagnostic` (its severity and a matching pattern); null when no
-/// kind or several kinds match.
+/// The entry of the kind `diagnostic` carries; null when it carries no kind of CDL's.
 const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic);
 
 }  // namespace cohort::cdl

@@ -1,9 +1,10 @@
 #pragma once
-/// The catalogue of every diagnostic cnlc reports: one entry per kind of message, with
-/// the message's pattern. The golden tests check that every kind has a failing example
-/// (tests/cnl/testdata/fail_<id>.cnl; the two kinds about unreadable files are shown
-/// by tests/cnl/diagnostic_kinds_test.cpp instead) and that every message the
-/// examples produce belongs to exactly one kind listed here.
+/// The catalogue of every diagnostic cnlc reports (diagnostic_kinds.def lists them), and
+/// one constant per kind to report it with: `diagnostics.report(kinds::cycle, where,
+/// message)`. The golden tests check that every kind has a failing example
+/// (tests/cnl/testdata/fail_<name>.cnl; the two kinds about unreadable files are shown
+/// by tests/cnl/diagnostic_kinds_test.cpp instead) and that every diagnostic the
+/// examples produce carries a kind of this catalogue.
 
 #include "cohort/support/diagnostic.hpp"
 
@@ -12,32 +13,46 @@
 
 namespace cohort::cnl {
 
+/// The catalogue's name in a support::DiagnosticKindId.
+inline constexpr std::string_view kDiagnosticCatalogue = "cnl";
+
 /// Which part of cnlc reports a kind.
 enum class DiagnosticStage { lexer, parser, loader, checker };
 
-/// One kind of CNL diagnostic.
-struct DiagnosticKind {
-  std::string_view id;  ///< snake_case; names the golden file fail_<id>.cnl.
-  support::Severity severity;
-  DiagnosticStage stage;
-  /// The whole message, with `*` standing for any text (a name, a number, a token):
-  /// "unknown procedure '*' for node '*'".
-  std::string_view pattern;
-  std::string_view summary;  ///< What the kind means, for docs/cnlc.md.
-  /// True for the kinds about a file that exists but cannot be read, which no file
-  /// in the repository can show.
-  bool needs_unreadable_file = false;
+/// How a kind's failing example is shown.
+enum class DiagnosticExample {
+  golden,   ///< tests/cnl/testdata/fail_<name>.cnl.
+  special,  ///< A file that cannot be read; a unit test shows it.
 };
 
-/// Every kind cnlc can report, in a fixed order (lexer, parser, loader, checker).
+/// The kinds, each a constant named as the kind (kinds::unexpected_character, ...).
+namespace kinds {
+/// Each kind's place in the catalogue.
+enum class Index {
+#define COHORT_CNL_KIND(name, severity, stage, example, summary) name,
+#include "cohort/cnl/diagnostic_kinds.def"
+#undef COHORT_CNL_KIND
+};
+#define COHORT_CNL_KIND(name, severity, stage, example, summary)                                       \
+  inline constexpr support::DiagnosticKindId name{kDiagnosticCatalogue, static_cast<int>(Index::name), \
+                                                  support::Severity::severity};
+#include "cohort/cnl/diagnostic_kinds.def"
+#undef COHORT_CNL_KIND
+}  // namespace kinds
+
+/// One kind of CNL diagnostic: its entry in the catalogue.
+struct DiagnosticKind {
+  support::DiagnosticKindId id;  ///< What a diagnostic of the kind carries.
+  std::string_view name;         ///< snake_case; names the golden file fail_<name>.cnl.
+  DiagnosticStage stage;
+  DiagnosticExample example;
+  std::string_view summary;  ///< What the kind means, for docs/cnlc.md.
+};
+
+/// Every kind cnlc can report, in the catalogue's order (lexer, parser, loader, checker).
 std::span<const DiagnosticKind> diagnostic_kinds();
 
-/// Whether `message` is a message of `kind`: its pattern matches the whole message,
-/// each `*` matching any text, the empty text included.
-bool matches(const DiagnosticKind& kind, std::string_view message);
-
-/// The one kind of `diagnostic` (its severity and a matching pattern); null when no
-/// kind or several kinds match.
+/// The entry of the kind `diagnostic` carries; null when it carries no kind of CNL's.
 const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic);
 
 }  // namespace cohort::cnl

@@ -2,7 +2,9 @@
 /// Source locations and GCC-style diagnostics for every Cohort language and file
 /// format (personality files, ODL, CMDL, CNL, CDL): `file:line:col: error: message`,
 /// then the source line and a caret. Library code reports into a `Diagnostics`
-/// collector; only a tool's main prints.
+/// collector; only a tool's main prints. Each diagnostic carries its kind, an entry of
+/// its language's catalogue, so that tests and tools tell kinds apart by id and never
+/// by their text.
 
 #include <map>
 #include <memory>
@@ -26,19 +28,29 @@ std::string render_diagnostic(const SourceLocation& where, std::string_view seve
 
 enum class Severity { error, warning, note };
 
-/// Whether `text` is all of `pattern`, where `*` stands for any run of characters:
-/// how a catalogue of diagnostic kinds recognises each message.
-bool matches_pattern(std::string_view pattern, std::string_view text);
-
 std::string_view to_string(Severity severity);
+
+/// Which kind of problem a diagnostic reports: the catalogue that lists the kind (one
+/// per language or file format: "cnl", "cdl", "cmdl", "odl") and its place there, and
+/// the severity every diagnostic of the kind has. Each catalogue defines one constant
+/// per kind (cnl::kinds::cycle, odl::kinds::bad_number, ...) to report with.
+struct DiagnosticKindId {
+  std::string_view catalogue;  ///< Empty in a Diagnostic built by hand.
+  int index = -1;              ///< The kind's place in its catalogue, from 0.
+  Severity severity = Severity::error;
+
+  friend constexpr bool operator==(const DiagnosticKindId&, const DiagnosticKindId&) = default;
+};
 
 /// One reported problem. Owns its strings, so it outlives the parser that made it.
 struct Diagnostic {
-  Severity severity = Severity::error;
+  DiagnosticKindId kind;
   std::string file;
   int line = 1;
   int column = 1;
   std::string message;
+
+  Severity severity() const { return kind.severity; }
 };
 
 /// Collects diagnostics in the order they are reported, and the text of each source
@@ -50,7 +62,11 @@ class Diagnostics {
   /// Registers shared text without copying it (a compiler that keeps its files).
   void add_source(std::string_view file, std::shared_ptr<const std::string> text);
 
-  void report(Severity severity, const SourceLocation& where, std::string message);
+  /// Reports a diagnostic of `kind` (which gives its severity) at `where`.
+  void report(const DiagnosticKindId& kind, const SourceLocation& where, std::string message);
+  void report(Severity severity, const SourceLocation& where, std::string message) {
+    report(DiagnosticKindId{{}, -1, severity}, where, std::move(message));
+  }
   void error(const SourceLocation& where, std::string message) { report(Severity::error, where, std::move(message)); }
   void warning(const SourceLocation& where, std::string message) {
     report(Severity::warning, where, std::move(message));
@@ -74,14 +90,13 @@ class Diagnostics {
   std::size_t warnings_ = 0;
 };
 
-/// The one kind in a catalogue (`kinds`: entries with `severity` and `pattern`) that
-/// `diagnostic` is of: the same severity and a pattern matching the whole message.
-/// Null when no kind or several kinds match.
+bool matches_pattern(std::string_view pattern, std::string_view text);
+
 template <class Kind, class Kinds>
 const Kind* unique_kind_of(const Kinds& kinds, const Diagnostic& diagnostic) {
   const Kind* found = nullptr;
   for (const Kind& k : kinds) {
-    if (k.severity != diagnostic.severity || !matches_pattern(k.pattern, diagnostic.message)) continue;
+    if (k.severity != diagnostic.severity() || !matches_pattern(k.pattern, diagnostic.message)) continue;
     if (found != nullptr) return nullptr;
     found = &k;
   }
