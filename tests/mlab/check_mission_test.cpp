@@ -2,6 +2,7 @@
 
 #include "check_support.hpp"
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
+#include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
 
 #include <catch2/catch.hpp>
@@ -50,12 +51,17 @@ TEST_CASE("mlab check exits 2 for a script it cannot read, naming the file and t
   CHECK(c.out.empty());
   const std::string path = kTestData + "/no_such_mission";
   CHECK(c.err == path + ": error: cannot read '" + path + "': No such file or directory\n");
-  // That message is the catalogue's cannot_read_script kind, which no golden file shows.
-  cohort::support::Diagnostic d;
-  d.message = "cannot read '" + path + "': No such file or directory";
-  REQUIRE(cmdl::kind_of(d) != nullptr);
-  CHECK(cmdl::kind_of(d)->id == "cannot_read_script");
-  CHECK(cmdl::kind_of(d)->needs_special_files);
+  // That diagnostic is the catalogue's cannot_read_script kind, which no golden file shows.
+  cohort::support::Diagnostics diags;
+  Plan plan;
+  bool unreadable = false;
+  CHECK_FALSE(load_plan(path, &plan, diags, &unreadable));
+  CHECK(unreadable);
+  REQUIRE(diags.all().size() == 1);
+  CHECK(diags.all()[0].kind == cmdl::kinds::cannot_read_script);
+  CHECK(diags.all()[0].message == "cannot read '" + path + "': No such file or directory");
+  REQUIRE(cmdl::kind_of(diags.all()[0]) != nullptr);
+  CHECK(cmdl::kind_of(diags.all()[0])->example == cmdl::DiagnosticExample::special);
 }
 
 TEST_CASE("mlab check of a folder is an I/O error too") {

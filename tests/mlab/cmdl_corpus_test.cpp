@@ -34,7 +34,7 @@ Loaded load(const std::string& script) {
   for (const auto& d : diags.all()) {
     const auto* k = cmdl::kind_of(d);
     REQUIRE(k != nullptr);
-    l.kinds.emplace_back(k->id);
+    l.kinds.emplace_back(k->name);
   }
   return l;
 }

@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -55,15 +54,6 @@ std::vector<Diagnostic> diagnostics_of(const std::string& name) {
   load_plan(name, &plan, diags);
   return diags.all();
 }
-
-// ODL's kind of a diagnostic from a control measure (the overlay's, or one written in
-// the script), by its catalogue's fragments.
-bool is_odl_kind(const Diagnostic& d) {
-  return std::any_of(
-      cohort::sim::odl::diagnostic_kinds().begin(), cohort::sim::odl::diagnostic_kinds().end(),
-      [&](const auto& k) { return k.severity == d.severity() && d.message.find(k.fragment) != std::string::npos; });
-}
-
 }  // namespace
 
 TEST_CASE("each fail_*.cmdl checks to exactly the diagnostics in its .expected file, carets included") {
@@ -82,40 +72,31 @@ TEST_CASE("each fail_*.cmdl checks to exactly the diagnostics in its .expected f
   }
 }
 
-TEST_CASE("every CMDL diagnostic kind has a failing example, and every example's message has one kind") {
+TEST_CASE("every CMDL diagnostic kind has a failing example, and every example's diagnostic has a CMDL or ODL kind") {
   files("fail_");
   for (const auto& kind : cmdl::diagnostic_kinds()) {
-    if (kind.needs_special_files) continue;
-    INFO(std::string(kind.id));
-    const std::string name = "fail_" + std::string(kind.id) + ".cmdl";
+    if (kind.example == cmdl::DiagnosticExample::special) continue;  // check_mission_test.cpp
+    INFO(std::string(kind.name));
+    const std::string name = "fail_" + std::string(kind.name) + ".cmdl";
     REQUIRE(fs::exists(name));
     const auto all = diagnostics_of(name);
-    CHECK(std::any_of(all.begin(), all.end(), [&](const Diagnostic& d) { return cmdl::kind_of(d) == &kind; }));
+    CHECK(std::any_of(all.begin(), all.end(), [&](const Diagnostic& d) { return d.kind == kind.id; }));
   }
+  // Control measures, in the overlay or in the script, are ODL's.
   for (const auto& name : files("fail_")) {
     for (const auto& d : diagnostics_of(name)) {
       INFO(name << ": " << d.message);
-      CHECK((cmdl::kind_of(d) != nullptr || is_odl_kind(d)));
+      CHECK((cmdl::kind_of(d) != nullptr || cohort::sim::odl::kind_of(d) != nullptr));
     }
   }
 }
 
-TEST_CASE("the CMDL catalogue's ids are unique snake_case names with a pattern and a summary") {
-  std::set<std::string_view> ids;
+TEST_CASE("the CMDL catalogue's names are snake_case, each with a summary") {
   for (const auto& k : cmdl::diagnostic_kinds()) {
-    INFO(std::string(k.id));
-    CHECK(ids.insert(k.id).second);
-    CHECK(k.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos);
+    INFO(std::string(k.name));
+    CHECK(k.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos);
     CHECK_FALSE(k.summary.empty());
-    CHECK(k.pattern.find_first_not_of("* '") != std::string_view::npos);
   }
-  // No pattern swallows another kind's example message.
-  Diagnostic d;
-  d.kind.severity = cohort::support::Severity::error;
-  d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name";
-  CHECK(cmdl::kind_of(d) != nullptr);
-  d.message = "unknown point 'PP-Echo': overlay 'world.ovl' has no measure of that name, or so";
-  CHECK(cmdl::kind_of(d) == nullptr);
 }
 
 TEST_CASE("each ok_*.cmdl checks with no diagnostic and prints exactly the plan in its .expected file") {

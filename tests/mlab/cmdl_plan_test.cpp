@@ -56,7 +56,7 @@ Planned plan_of(const std::string& text, std::map<std::string, std::string> file
   p.ok = make_plan(script, options, &p.plan, p.diags);
   for (const auto& d : p.diags.all()) {
     const auto* k = cmdl::kind_of(d);
-    p.kinds.push_back(k != nullptr ? std::string(k->id) : "?" + d.message);
+    p.kinds.push_back(k != nullptr ? std::string(k->name) : "?" + d.message);
   }
   return p;
 }

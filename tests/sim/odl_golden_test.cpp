@@ -50,22 +50,11 @@ Parsed parse_file(const fs::path& path) {
   return p;
 }
 
-// The one kind whose severity and fragment match `d`; null when none or several do.
-const DiagnosticKind* kind_of(const cohort::support::Diagnostic& d) {
-  const DiagnosticKind* found = nullptr;
-  for (const auto& k : diagnostic_kinds()) {
-    if (k.severity != d.severity() || d.message.find(k.fragment) == std::string::npos) continue;
-    if (found != nullptr) return nullptr;
-    found = &k;
-  }
-  return found;
-}
-
 }  // namespace
 
 TEST_CASE("each fail_*.ovl renders exactly the diagnostics in its .expected file, carets included") {
   const auto fails = files("fail_");
-  REQUIRE(fails.size() >= diagnostic_kinds().size());
+  REQUIRE(fails.size() >= diagnostic_kinds().size() - 1);
   for (const auto& path : fails) {
     INFO(path.filename().string());
     const Parsed p = parse_file(path);
@@ -77,14 +66,15 @@ TEST_CASE("each fail_*.ovl renders exactly the diagnostics in its .expected file
   }
 }
 
-TEST_CASE("every ODL diagnostic kind has a failing example, and every example's message has a kind") {
+TEST_CASE("every ODL diagnostic kind has a failing example, and every example's diagnostic has an ODL kind") {
   for (const auto& kind : diagnostic_kinds()) {
-    INFO(std::string(kind.id));
-    const fs::path path = kTestData / ("fail_" + std::string(kind.id) + ".ovl");
+    if (kind.example == DiagnosticExample::special) continue;  // odl_parser_test.cpp
+    INFO(std::string(kind.name));
+    const fs::path path = kTestData / ("fail_" + std::string(kind.name) + ".ovl");
     REQUIRE(fs::exists(path));
     const Parsed p = parse_file(path);
-    const bool shown = std::any_of(p.diags.all().begin(), p.diags.all().end(),
-                                   [&](const auto& d) { return kind_of(d) == &kind; });
+    const bool shown =
+        std::any_of(p.diags.all().begin(), p.diags.all().end(), [&](const auto& d) { return d.kind == kind.id; });
     CHECK(shown);
   }
   for (const auto& path : files("fail_")) {
@@ -96,15 +86,12 @@ TEST_CASE("every ODL diagnostic kind has a failing example, and every example's 
   }
 }
 
-TEST_CASE("the catalogue's ids are unique and no fragment is found in another kind's example") {
-  const auto kinds = diagnostic_kinds();
-  for (std::size_t i = 0; i < kinds.size(); ++i)
-    for (std::size_t j = i + 1; j < kinds.size(); ++j) {
-      CHECK(kinds[i].id != kinds[j].id);
-      // Each message must match one kind only, so fragments may not contain each other.
-      CHECK(kinds[i].fragment.find(kinds[j].fragment) == std::string_view::npos);
-      CHECK(kinds[j].fragment.find(kinds[i].fragment) == std::string_view::npos);
-    }
+TEST_CASE("the ODL catalogue's names are snake_case, each with a summary") {
+  for (const auto& k : diagnostic_kinds()) {
+    INFO(std::string(k.name));
+    CHECK(k.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string_view::npos);
+    CHECK_FALSE(k.summary.empty());
+  }
 }
 
 TEST_CASE("each ok_*.ovl parses with no diagnostics and describes exactly as its .expected file") {

@@ -1,6 +1,7 @@
 // The ODL parser fed strings: what it reads, and its whole rendered diagnostics.
 
 #include "cohort/runtime/rng.hpp"
+#include "cohort/sim/odl/diagnostic_kinds.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 
@@ -269,7 +270,7 @@ TEST_CASE("a duplicate name of one kind is a warning with a note at the first, a
   CHECK(p.overlay.find(MeasureKind::pp, "CHARLIE")->points[0] == Vec2(1, 2));
 }
 
-TEST_CASE("a file that cannot be read is an error naming the path and the reason") {
+TEST_CASE("a file that cannot be read is a cannot_read error naming the path and the reason") {
   Diagnostics diags;
   Overlay o;
   o.scenario = "stale";
@@ -277,6 +278,7 @@ TEST_CASE("a file that cannot be read is an error naming the path and the reason
   CHECK_FALSE(load_overlay(path, &o, diags));
   REQUIRE(diags.all().size() == 1);
   const auto& d = diags.all()[0];
+  CHECK(d.kind == kinds::cannot_read);
   CHECK(d.severity() == Severity::error);
   CHECK(d.file == path);
   CHECK(d.line == 1);
@@ -291,6 +293,7 @@ TEST_CASE("a file that cannot be read is an error naming the path and the reason
   Diagnostics dir_diags;
   CHECK_FALSE(load_overlay(std::filesystem::temp_directory_path().string(), &o, dir_diags));
   REQUIRE(dir_diags.all().size() == 1);
+  CHECK(dir_diags.all()[0].kind == kinds::cannot_read);
   CHECK(dir_diags.all()[0].message.find("Is a directory") != std::string::npos);
 }
 

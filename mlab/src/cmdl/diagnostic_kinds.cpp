@@ -1,217 +1,26 @@
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
 
-#include <array>
+#include <iterator>
 
 namespace cohort::mlab::cmdl {
 namespace {
 
-using support::Severity;
-constexpr auto E = Severity::error;
-constexpr auto W = Severity::warning;
-constexpr auto N = Severity::note;
-constexpr auto parse = DiagnosticStage::parser;
-constexpr auto plan = DiagnosticStage::plan;
-
-constexpr std::array kKinds{
-    // The parser: tokens and statements.
-    DiagnosticKind{"unterminated_quote", E, parse, "unterminated string: the closing '\"' is missing on this line",
-                   "A quoted string has no closing '\"' on its line."},
-    DiagnosticKind{"unterminated_angle", E, parse, "unterminated unit name '<*': the closing '>' is missing",
-                   "A unit name in angle brackets has no closing '>'."},
-    DiagnosticKind{"bad_number", E, parse, "bad number '*'",
-                   "A word that starts like a number is not one (\"3x\", \"1.2.3\", \"1e999\")."},
-    DiagnosticKind{"expected_statement", E, parse, "expected a statement keyword, found *",
-                   "A line starts with a number, a string or punctuation where a statement should start."},
-    DiagnosticKind{"unknown_statement", E, parse, "unknown statement '*'",
-                   "A line starts with a word that is no CMDL or overlay keyword."},
-    DiagnosticKind{"repeated_statement", E, parse, "'*' is given twice (first at line *)",
-                   "MISSION NAME, SCENARIO, OVERLAY or COMMAND LIST: a second time."},
-    DiagnosticKind{"bad_mission_name", E, parse, "expected 'MISSION NAME \"...\"': 'NAME' is missing",
-                   "MISSION without NAME."},
-    DiagnosticKind{"missing_name", E, parse, "* needs a name: *",
-                   "MISSION NAME, SCENARIO, NEW-ROBOT, FORMATION, TECHNIQUE or PHASE-LINE without its name."},
-    DiagnosticKind{"missing_file", E, parse, "OVERLAY needs a file name: OVERLAY file.ovl", "OVERLAY without a file."},
-    DiagnosticKind{"missing_setting", E, parse, "SET needs the name of a setting: SET name [value]",
-                   "SET without a setting's name."},
-    DiagnosticKind{"missing_executable", E, parse, "NEW-ROBOT '*' needs an executable: *",
-                   "NEW-ROBOT with a name and nothing else."},
-    DiagnosticKind{"unexpected_token", E, parse, "unexpected * in the * statement",
-                   "Something left over at the end of a statement."},
-    // NEW-ROBOT's parameters.
-    DiagnosticKind{"missing_close", E, parse, "missing ')' to close the * opened at line *, column *",
-                   "A parameter list or a sub-unit without its ')'."},
-    DiagnosticKind{"expected_parameter", E, parse, "expected a parameter's name (key = value), found *",
-                   "Something other than a key where a NEW-ROBOT parameter should start."},
-    DiagnosticKind{"missing_equals", E, parse, "expected '=' after parameter '*', found *",
-                   "A NEW-ROBOT parameter without '=' after its key."},
-    DiagnosticKind{"missing_value", E, parse, "parameter '*' needs a value after '='",
-                   "A NEW-ROBOT parameter without a value."},
-    DiagnosticKind{"expected_comma", E, parse, "expected ',' or ')' after parameter '*', found *",
-                   "Two NEW-ROBOT parameters without a comma between them."},
-    // UNIT.
-    DiagnosticKind{"missing_unit_name", E, parse, "a unit needs a name in angle brackets: UNIT <name> members",
-                   "UNIT, or a sub-unit's '(', without the unit's name."},
-    DiagnosticKind{"unit_name_brackets", E, parse, "a unit's name is written in angle brackets: <*>",
-                   "UNIT scouts ... instead of UNIT <scouts> ...."},
-    DiagnosticKind{"empty_unit", E, parse, "unit '*' has no members: UNIT <name> ROBOT ROBOT, or (<sub> ...) groups",
-                   "A unit with neither robots nor sub-units."},
-    DiagnosticKind{"bad_member", E, parse,
-                   "expected a robot (a NEW-ROBOT name or ROBOT) or a sub-unit (<name> ...), found *",
-                   "A number, string or punctuation among a unit's members."},
-    DiagnosticKind{"units_too_deep", E, parse, "units nest too deep (more than * levels)",
-                   "Sub-units nested beyond the parser's limit."},
-    // The command list.
-    DiagnosticKind{"bad_command_list", E, parse, "expected 'COMMAND LIST:'; * is missing",
-                   "COMMAND without LIST, or without the colon."},
-    DiagnosticKind{"after_command_list", E, parse, "'*' must come before 'COMMAND LIST:' (line *)",
-                   "A declaration (SET, NEW-ROBOT, an overlay statement, ...) among the steps."},
-    DiagnosticKind{"expected_step", E, parse, "expected a numbered step ('0.', '2a.'), found *",
-                   "A line of the command list that starts with no step label."},
-    DiagnosticKind{"label_without_dot", E, parse, "step label '*' needs a '.' after it: '*.'",
-                   "A step label written without its dot (\"2a UNIT ...\")."},
-    DiagnosticKind{"empty_step", E, parse, "step '*' has no command", "A step label with nothing after it."},
-    DiagnosticKind{"dangling_and", E, parse, "AND must be followed by a command",
-                   "AND at the end of a step, or twice."},
-    DiagnosticKind{"missing_and", E, parse, "the commands of a step are joined by AND: write 'AND' before *",
-                   "A second command in a step, on its own line, without AND."},
-    DiagnosticKind{"quit_operands", E, parse, "QUIT takes nothing after it, found *", "QUIT with words after it."},
-    DiagnosticKind{"expected_command", E, parse, "expected a command (UNIT <unit> ... or QUIT), found *",
-                   "A step whose command starts with neither UNIT nor QUIT."},
-    DiagnosticKind{"missing_unit", E, parse, "UNIT needs the name of a unit: UNIT <unit> MOVETO point",
-                   "A command's UNIT without a unit's name."},
-    DiagnosticKind{"missing_verb", E, parse,
-                   "UNIT * needs a command: START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP or STOP",
-                   "UNIT <unit> with nothing after it."},
-    DiagnosticKind{"quit_with_unit", E, parse, "QUIT ends the mission and takes no unit: write '*. QUIT'",
-                   "UNIT <unit> QUIT."},
-    DiagnosticKind{"unknown_verb", E, parse,
-                   "unknown command '*': expected START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP, STOP or QUIT",
-                   "A command word CMDL does not have."},
-    DiagnosticKind{"missing_point", E, parse, "* needs a point: *",
-                   "START, MOVETO, SWEEPTO, FOLLOW or OCCUPY without its point."},
-    DiagnosticKind{"start_needs_dy", E, parse, "START's spacing needs both dx and dy, found only *",
-                   "START point dx without dy."},
-    DiagnosticKind{"unknown_clause", E, parse,
-                   "* is not a clause of *: expected FORMATION, TECHNIQUE, SPEED, UNTIL TIMEOUT, PHASE-LINE, "
-                   "ON-COMPLETION or AND",
-                   "A word after a command that is no clause."},
-    DiagnosticKind{"repeated_clause", E, parse, "* is given twice in one command (first at column *)",
-                   "The same clause twice in one command."},
-    DiagnosticKind{"missing_number", E, parse, "* needs a number*", "SPEED or UNTIL TIMEOUT without its number."},
-    DiagnosticKind{"bad_until", E, parse, "UNTIL needs TIMEOUT and a number of seconds: UNTIL TIMEOUT 10",
-                   "UNTIL without TIMEOUT."},
-    DiagnosticKind{"missing_on_completion", E, parse, "ON-COMPLETION needs what to do after it: ON-COMPLETION text",
-                   "ON-COMPLETION with nothing after it."},
-    DiagnosticKind{"too_many_errors", N, parse, "too many errors, stopping here",
-                   "The parser stops after kMaxErrors errors."},
-    DiagnosticKind{"cannot_read_script", E, parse, "cannot read '*': *", "The script cannot be read.", true},
-
-    // make_plan: the overlay and the world.
-    DiagnosticKind{"cannot_read_overlay", E, plan, "cannot read overlay '*': *",
-                   "The OVERLAY file cannot be read (reported at the OVERLAY line)."},
-    DiagnosticKind{"no_overlay", E, plan, "point '*' needs an overlay: the script has no OVERLAY statement",
-                   "A command names a point, and the script has neither OVERLAY nor measures of its own."},
-    DiagnosticKind{"unknown_point", E, plan, "unknown point '*': * has no measure of that name",
-                   "A command's point names no measure of the overlay (nor of the script)."},
-    DiagnosticKind{"point_of_other_kind", W, plan, "point '*' is * '*': there is no * named '*'",
-                   "KIND-name where the name belongs to a measure of another kind: example3's AXIS-Gamma1 is "
-                   "PP Gamma1. The original accepted it; so does mlab."},
-    DiagnosticKind{"script_measure_renamed", W, plan, "* has the name of * at *; missions refer to the first",
-                   "A control measure in the script has the kind and name of one before it."},
-    DiagnosticKind{"setting_repeated", W, plan, "SET * is given again (first at line *); the last one counts",
-                   "The same setting twice."},
-    DiagnosticKind{"setting_needs_value", E, plan, "SET * needs a value: SET * number",
-                   "A numeric setting without its number."},
-    DiagnosticKind{"setting_needs_number", E, plan, "SET * takes a number, found '*'",
-                   "A numeric setting with a word for its value."},
-    DiagnosticKind{"bad_switch", E, plan, "SET * takes ON or OFF, found '*'", "SHOW-TRAILS with a value not ON or OFF."},
-    DiagnosticKind{"bad_value", E, plan, "* must be *, found *",
-                   "A number out of its range: coverage outside 0..100, a radius, SPEED, UNTIL TIMEOUT, "
-                   "CYCLE-DURATION or ROBOT-LENGTH not positive, SEED not a whole number."},
-    DiagnosticKind{"min_above_max", E, plan, "MIN-OBSTACLE-RADIUS * is larger than MAX-OBSTACLE-RADIUS *",
-                   "The random obstacles' smallest radius above their largest."},
-    DiagnosticKind{"setting_ignored", W, plan, "SET * is not carried out yet: *",
-                   "HIGHLIGHT-REPELLING-OBSTACLES or SCALE-ROBOTS: known, not carried out."},
-    DiagnosticKind{"unknown_setting", W, plan, "SET * is not a setting mlab knows; it has no effect",
-                   "A SET name mlab does not know."},
-    DiagnosticKind{"coverage_without_create", W, plan,
-                   "SET OBSTACLE-COVERAGE without CREATE-OBSTACLES: no random obstacles are created",
-                   "Obstacle coverage set, but no CREATE-OBSTACLES."},
-    DiagnosticKind{"create_without_coverage", W, plan,
-                   "CREATE-OBSTACLES with no OBSTACLE-COVERAGE above 0 percent creates no obstacles",
-                   "CREATE-OBSTACLES with a coverage of 0."},
-    // The team.
-    DiagnosticKind{"robot_named_robot", E, plan, "NEW-ROBOT cannot be named '*': ROBOT is the built-in robot",
-                   "NEW-ROBOT ROBOT ..."},
-    DiagnosticKind{"duplicate_robot_kind", E, plan, "NEW-ROBOT '*' is declared again",
-                   "Two NEW-ROBOT statements with one name."},
-    DiagnosticKind{"first_declared", N, plan, "first declared here",
-                   "Follows a duplicate NEW-ROBOT, unit or parameter: where the name was first declared."},
-    DiagnosticKind{"host_ignored", W, plan, "NEW-ROBOT '*' names host '*': mlab runs every robot on this machine",
-                   "NEW-ROBOT's host: noted, not carried out."},
-    DiagnosticKind{"duplicate_parameter", E, plan, "parameter '*' is given twice",
-                   "A NEW-ROBOT parameter key twice in one list."},
-    DiagnosticKind{"robot_setting_ignored", W, plan, "parameter '*' is not carried out: *",
-                   "tty_num or run_type: the original console's way to reach a real robot."},
-    DiagnosticKind{"unused_robot_kind", W, plan, "NEW-ROBOT '*' is not a member of any unit",
-                   "A NEW-ROBOT no unit names."},
-    DiagnosticKind{"duplicate_unit", E, plan, "unit '*' is declared again", "Two units with one name."},
-    DiagnosticKind{"unit_too_large", E, plan, "unit '*' has * robots; a unit holds at most *",
-                   "More robots in one unit than a mission step carries."},
-    DiagnosticKind{"unit_as_member", E, plan,
-                   "'*' is a unit, not a robot: a robot belongs to one unit; nest units with parentheses, (<*> ...)",
-                   "A unit's name among another unit's members: that would put its robots in two units."},
-    DiagnosticKind{"unknown_robot", E, plan, "unknown robot '*' in unit '*': a member is a NEW-ROBOT name or ROBOT",
-                   "A member that is no NEW-ROBOT name and not ROBOT."},
-    DiagnosticKind{"no_units", E, plan, "the script declares no UNIT: a mission needs robots (UNIT <name> ROBOT ...)",
-                   "A script without a UNIT."},
-    // The steps.
-    DiagnosticKind{"no_command_list", W, plan, "the script has no COMMAND LIST: the mission has no steps",
-                   "A script without COMMAND LIST:."},
-    DiagnosticKind{"duplicate_label", W, plan, "step label '*' is given again (first at line *)",
-                   "Two steps with one label (tech-demo4 has two 1.); both run, in order."},
-    DiagnosticKind{"after_quit", W, plan,
-                   "step '*' comes after QUIT (line *) and is never reached, nor are the steps after it",
-                   "Steps after a step with QUIT."},
-    DiagnosticKind{"unknown_unit", E, plan, "unknown unit '*' (*)", "A command for a unit no UNIT declares."},
-    DiagnosticKind{"telop_skipped", W, plan, "TELOP is skipped: it needs an operator, and mlab runs headless",
-                   "TELOP: left out of the plan."},
-    DiagnosticKind{"two_commands", E, plan, "robot '*' gets two commands in step '*': from UNIT * and UNIT *",
-                   "Two commands of one step for the same robots (a unit and its sub-unit, or one unit twice)."},
-    DiagnosticKind{"start_again", W, plan,
-                   "UNIT * is already placed (by the START at line *): this START is not carried out",
-                   "A START for robots a START placed before: left out of the plan."},
-    DiagnosticKind{"command_before_start", E, plan,
-                   "UNIT * is commanded before it is placed: robot '*' has no START in an earlier step",
-                   "A command for robots no earlier step placed."},
-    DiagnosticKind{"never_placed", E, plan,
-                   "unit '*' has robots that are never placed (*): no START names it or a unit above it",
-                   "Robots no START ever places."},
-    DiagnosticKind{"unknown_formation", E, plan,
-                   "unknown formation '*': expected Line, Line-Left, Line-Right, Column, Diamond, Wedge, Wedge-Left, "
-                   "Wedge-Right, Sweep or No-Formation",
-                   "FORMATION with a name that is no formation."},
-    DiagnosticKind{"clause_no_effect", W, plan, "* has no effect on *: *",
-                   "FORMATION or SPEED on START or STOP, UNTIL TIMEOUT on anything but OCCUPY."},
-    DiagnosticKind{"technique_ignored", W, plan,
-                   "TECHNIQUE '*' is not carried out yet: the robots keep their own technique",
-                   "TECHNIQUE: passed through, not carried out."},
-    DiagnosticKind{"phase_line_ignored", W, plan,
-                   "PHASE-LINE '*' is not carried out yet: the unit does not stop at phase lines",
-                   "PHASE-LINE: passed through, not carried out."},
-    DiagnosticKind{"on_completion_ignored", W, plan,
-                   "ON-COMPLETION is not carried out yet: '*' is passed through as text",
-                   "ON-COMPLETION: passed through, not carried out."},
+constexpr DiagnosticKind kKinds[] = {
+#define COHORT_CMDL_KIND(name, severity, stage, example, summary) \
+  {kinds::name, #name, DiagnosticStage::stage, DiagnosticExample::example, summary},
+#include "cohort/mlab/cmdl/diagnostic_kinds.def"
+#undef COHORT_CMDL_KIND
 };
 
 }  // namespace
 
 std::span<const DiagnosticKind> diagnostic_kinds() { return kKinds; }
 
-bool matches(const DiagnosticKind& kind, std::string_view message) { return support::matches_pattern(kind.pattern, message); }
-
 const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic) {
-  return support::unique_kind_of<DiagnosticKind>(kKinds, diagnostic);
+  const support::DiagnosticKindId& id = diagnostic.kind;
+  if (id.catalogue != kDiagnosticCatalogue || id.index < 0 || id.index >= static_cast<int>(std::size(kKinds)))
+    return nullptr;
+  return &kKinds[id.index];
 }
 
 }  // namespace cohort::mlab::cmdl

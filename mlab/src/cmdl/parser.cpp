@@ -1,5 +1,7 @@
 #include "cohort/mlab/cmdl/parser.hpp"
 
+#include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
+
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/read_file.hpp"
@@ -61,9 +63,10 @@ class Parser {
     const Token& t = tokens_[pos_];
     if (t.type != TokenType::end) ++pos_;
     if (t.unterminated && t.type == TokenType::quoted)
-      error_at(t, "unterminated string: the closing '\"' is missing on this line");
+      error_at(kinds::unterminated_quote, t, "unterminated string: the closing '\"' is missing on this line");
     if (t.unterminated && t.type == TokenType::angle)
-      error_at(t, "unterminated unit name '<" + shown(t.text) + "': the closing '>' is missing");
+      error_at(kinds::unterminated_angle, t,
+               "unterminated unit name '<" + shown(t.text) + "': the closing '>' is missing");
     return t;
   }
 
@@ -103,32 +106,32 @@ class Parser {
   // --- diagnostics ----------------------------------------------------------------
   SourcePlace place(const Token& t) const { return {out_.file, t.line, t.column}; }
 
-  void report(support::Severity severity, int line, int column, std::string message) {
+  void report(const support::DiagnosticKindId& kind, int line, int column, std::string message) {
     if (stopped_) return;
-    if (severity == support::Severity::error) {
+    if (kind.severity == support::Severity::error) {
       if (errors_ >= kMaxErrors) {
-        diags_.note({out_.file, line, column}, "too many errors, stopping here");
+        diags_.report(kinds::too_many_errors, {out_.file, line, column}, "too many errors, stopping here");
         stopped_ = true;
         return;
       }
       ++errors_;
     }
-    diags_.report(severity, {out_.file, line, column}, std::move(message));
+    diags_.report(kind, {out_.file, line, column}, std::move(message));
   }
-  void error_at(const Token& t, std::string message) {
-    report(support::Severity::error, t.line, t.column, std::move(message));
+  void error_at(const support::DiagnosticKindId& kind, const Token& t, std::string message) {
+    report(kind, t.line, t.column, std::move(message));
   }
   // Just after `t`: where something missing should have been.
-  void error_after(const Token& t, std::string message) {
-    report(support::Severity::error, t.line, t.column + t.length, std::move(message));
+  void error_after(const support::DiagnosticKindId& kind, const Token& t, std::string message) {
+    report(kind, t.line, t.column + t.length, std::move(message));
   }
   // About the next token, or just after `last` when the statement has ended. An
   // unterminated token is reported when moved past, which says more.
-  void missing(const Token& last, bool present, std::string message) {
+  void missing(const support::DiagnosticKindId& kind, const Token& last, bool present, std::string message) {
     if (!present) {
-      error_after(last, std::move(message));
+      error_after(kind, last, std::move(message));
     } else if (!peek().unterminated) {
-      error_at(peek(), std::move(message));
+      error_at(kind, peek(), std::move(message));
     }
   }
 
@@ -138,7 +141,7 @@ class Parser {
   std::optional<Number> number(const Token& t) {
     const auto value = read_number(t.text);
     if (!value) {
-      error_at(t, "bad number '" + shown(t.text) + "'");
+      error_at(kinds::bad_number, t, "bad number '" + shown(t.text) + "'");
       return std::nullopt;
     }
     return Number{*value, std::string(t.text), place(t)};
@@ -160,7 +163,9 @@ class Parser {
   // The end of a one-line statement: anything left on its line is an error.
   bool finish_line(std::string_view statement) {
     if (!on_line()) return true;
-    if (!peek().unterminated) error_at(peek(), "unexpected " + quoted(peek()) + " in the " + std::string(statement) + " statement");
+    if (!peek().unterminated)
+      error_at(kinds::unexpected_token, peek(),
+               "unexpected " + quoted(peek()) + " in the " + std::string(statement) + " statement");
     skip_line();
     return false;
   }
@@ -170,7 +175,7 @@ class Parser {
     const Token& t = peek();
     // An unknown line is skipped alone: the next line may be a statement of its own.
     if (!is_word(t) || is_number(t)) {
-      if (!t.unterminated) error_at(t, "expected a statement keyword, found " + quoted(t));
+      if (!t.unterminated) error_at(kinds::expected_statement, t, "expected a statement keyword, found " + quoted(t));
       advance();
       skip_line();
       return;
@@ -195,7 +200,7 @@ class Parser {
     } else if (is_overlay_keyword(t.text)) {
       overlay_statement();
     } else {
-      error_at(t, "unknown statement '" + shown(t.text) + "'");
+      error_at(kinds::unknown_statement, t, "unknown statement '" + shown(t.text) + "'");
       advance();
       skip_line();
     }
@@ -204,7 +209,8 @@ class Parser {
   // Whether a once-only statement was seen before; reported when it was.
   bool repeated(const Token& keyword, std::string_view what, int* first_line) {
     if (*first_line != 0) {
-      error_at(keyword, "'" + std::string(what) + "' is given twice (first at line " + std::to_string(*first_line) + ")");
+      error_at(kinds::repeated_statement, keyword,
+               "'" + std::string(what) + "' is given twice (first at line " + std::to_string(*first_line) + ")");
       return true;
     }
     *first_line = keyword.line;
@@ -212,9 +218,10 @@ class Parser {
   }
 
   // The name after a keyword (a quoted string or a bare word), on the keyword's line.
-  std::optional<Word> name_after(const Token& keyword, const std::string& message) {
+  std::optional<Word> name_after(const support::DiagnosticKindId& kind, const Token& keyword,
+                                 const std::string& message) {
     if (!on_line() || !is_name(peek())) {
-      missing(keyword, on_line(), message);
+      missing(kind, keyword, on_line(), message);
       skip_line();
       return std::nullopt;
     }
@@ -229,12 +236,12 @@ class Parser {
   void mission_name() {
     const Token& keyword = advance();
     if (!on_line() || !is(peek(), "NAME")) {
-      missing(keyword, on_line(), "expected 'MISSION NAME \"...\"': 'NAME' is missing");
+      missing(kinds::bad_mission_name, keyword, on_line(), "expected 'MISSION NAME \"...\"': 'NAME' is missing");
       skip_line();
       return;
     }
     const Token& name_keyword = advance();
-    auto name = name_after(name_keyword, "MISSION NAME needs a name: MISSION NAME \"...\"");
+    auto name = name_after(kinds::missing_name, name_keyword, "MISSION NAME needs a name: MISSION NAME \"...\"");
     if (!name || !finish_line("MISSION NAME")) return;
     if (repeated(keyword, "MISSION NAME", &mission_line_)) return;
     out_.statements.emplace_back(MissionName{std::move(*name), place(keyword)});
@@ -242,7 +249,7 @@ class Parser {
 
   void scenario() {
     const Token& keyword = advance();
-    auto name = name_after(keyword, "SCENARIO needs a name: SCENARIO \"...\"");
+    auto name = name_after(kinds::missing_name, keyword, "SCENARIO needs a name: SCENARIO \"...\"");
     if (!name || !finish_line("SCENARIO")) return;
     if (repeated(keyword, "SCENARIO", &scenario_line_)) return;
     out_.statements.emplace_back(Scenario{std::move(*name), place(keyword)});
@@ -250,7 +257,7 @@ class Parser {
 
   void overlay_file() {
     const Token& keyword = advance();
-    auto path = name_after(keyword, "OVERLAY needs a file name: OVERLAY file.ovl");
+    auto path = name_after(kinds::missing_file, keyword, "OVERLAY needs a file name: OVERLAY file.ovl");
     if (!path || !finish_line("OVERLAY")) return;
     if (repeated(keyword, "OVERLAY", &overlay_line_)) return;
     out_.statements.emplace_back(OverlayFile{std::move(*path), place(keyword)});
@@ -259,7 +266,7 @@ class Parser {
   void set() {
     const Token& keyword = advance();
     if (!on_line() || !is_word(peek()) || is_number(peek())) {
-      missing(keyword, on_line(), "SET needs the name of a setting: SET name [value]");
+      missing(kinds::missing_setting, keyword, on_line(), "SET needs the name of a setting: SET name [value]");
       skip_line();
       return;
     }
@@ -294,9 +301,10 @@ class Parser {
     if (words.size() < 2) {
       const std::string syntax = "NEW-ROBOT name executable [colour [host]] [(key = value, ...)]";
       if (words.empty()) {
-        missing(*last, in_statement(), "NEW-ROBOT needs a name: " + syntax);
+        missing(kinds::missing_name, *last, in_statement(), "NEW-ROBOT needs a name: " + syntax);
       } else {
-        missing(*last, in_statement(), "NEW-ROBOT '" + shown(words[0].text) + "' needs an executable: " + syntax);
+        missing(kinds::missing_executable, *last, in_statement(),
+                "NEW-ROBOT '" + shown(words[0].text) + "' needs an executable: " + syntax);
       }
       skip_statement();
       return;
@@ -310,7 +318,7 @@ class Parser {
     }
     if (in_statement()) {
       if (!peek().unterminated)
-        error_at(peek(), "unexpected " + quoted(peek()) + " in the NEW-ROBOT statement");
+        error_at(kinds::unexpected_token, peek(), "unexpected " + quoted(peek()) + " in the NEW-ROBOT statement");
       skip_statement();
       return;
     }
@@ -321,9 +329,9 @@ class Parser {
     const std::string message = "missing ')' to close the " + std::string(what) + " opened at line " +
                                 std::to_string(open.line) + ", column " + std::to_string(open.column);
     if (in_statement() && !peek().unterminated) {
-      error_at(peek(), message + ", found " + quoted(peek()));
+      error_at(kinds::missing_close, peek(), message + ", found " + quoted(peek()));
     } else if (!in_statement()) {
-      error_after(tokens_[pos_ - 1], message);
+      error_after(kinds::missing_close, tokens_[pos_ - 1], message);
     }
   }
 
@@ -340,19 +348,22 @@ class Parser {
         if (!in_statement()) {
           missing_close(open, "parameter list");
         } else if (!peek().unterminated) {
-          error_at(peek(), "expected a parameter's name (key = value), found " + quoted(peek()));
+          error_at(kinds::expected_parameter, peek(),
+                   "expected a parameter's name (key = value), found " + quoted(peek()));
         }
         return false;
       }
       const Token& key = advance();
       if (!in_statement() || peek().type != TokenType::equals) {
-        missing(key, in_statement(), "expected '=' after parameter '" + shown(key.text) + "', found " +
-                                          (in_statement() ? quoted(peek()) : std::string("the end of the statement")));
+        missing(kinds::missing_equals, key, in_statement(),
+                "expected '=' after parameter '" + shown(key.text) + "', found " +
+                    (in_statement() ? quoted(peek()) : std::string("the end of the statement")));
         return false;
       }
       const Token& equals = advance();
       if (!in_statement() || !is_value(peek())) {
-        missing(equals, in_statement(), "parameter '" + shown(key.text) + "' needs a value after '='");
+        missing(kinds::missing_value, equals, in_statement(),
+                "parameter '" + shown(key.text) + "' needs a value after '='");
         return false;
       }
       const Token& v = peek();
@@ -367,7 +378,8 @@ class Parser {
       if (!in_statement()) {
         missing_close(open, "parameter list");
       } else if (!peek().unterminated) {
-        error_at(peek(), "expected ',' or ')' after parameter '" + shown(key.text) + "', found " + quoted(peek()));
+        error_at(kinds::expected_comma, peek(),
+                 "expected ',' or ')' after parameter '" + shown(key.text) + "', found " + quoted(peek()));
       }
       return false;
     }
@@ -389,7 +401,8 @@ class Parser {
       return;
     }
     if (on_line()) {
-      if (!peek().unterminated) error_at(peek(), "unexpected " + quoted(peek()) + " in the UNIT statement");
+      if (!peek().unterminated)
+        error_at(kinds::unexpected_token, peek(), "unexpected " + quoted(peek()) + " in the UNIT statement");
       skip_statement();
       return;
     }
@@ -400,20 +413,22 @@ class Parser {
   bool unit_body(const Token& opener, int depth, UnitGroup* u) {
     const bool present = depth > 0 ? in_statement() : on_line();
     if (!present || (peek().type != TokenType::angle && !is_name(peek()))) {
-      missing(opener, present, "a unit needs a name in angle brackets: UNIT <name> members");
+      missing(kinds::missing_unit_name, opener, present, "a unit needs a name in angle brackets: UNIT <name> members");
       return false;
     }
     const Token& name = advance();
     if (name.unterminated) return false;
     if (name.type != TokenType::angle)
-      error_at(name, "a unit's name is written in angle brackets: <" + shown(name.text) + ">");
+      error_at(kinds::unit_name_brackets, name,
+               "a unit's name is written in angle brackets: <" + shown(name.text) + ">");
     u->name = word_of(name);
     while (in_unit(depth)) {
       const Token& t = peek();
       if (t.type == TokenType::close_paren) break;
       if (t.type == TokenType::open_paren) {
         if (depth + 1 >= kMaxUnitDepth) {
-          error_at(t, "units nest too deep (more than " + std::to_string(kMaxUnitDepth) + " levels)");
+          error_at(kinds::units_too_deep, t,
+                   "units nest too deep (more than " + std::to_string(kMaxUnitDepth) + " levels)");
           return false;
         }
         const Token& open = advance();
@@ -431,13 +446,15 @@ class Parser {
       }
       if (!is_word(t) || is_number(t)) {
         if (!t.unterminated)
-          error_at(t, "expected a robot (a NEW-ROBOT name or ROBOT) or a sub-unit (<name> ...), found " + quoted(t));
+          error_at(kinds::bad_member, t,
+                   "expected a robot (a NEW-ROBOT name or ROBOT) or a sub-unit (<name> ...), found " + quoted(t));
         return false;
       }
       u->members.push_back({word_of(advance()), -1});
     }
     if (u->members.empty()) {
-      error_at(name, "unit '" + shown(name.text) + "' has no members: UNIT <name> ROBOT ROBOT, or (<sub> ...) groups");
+      error_at(kinds::empty_unit, name,
+               "unit '" + shown(name.text) + "' has no members: UNIT <name> ROBOT ROBOT, or (<sub> ...) groups");
       return false;
     }
     return true;
@@ -451,11 +468,11 @@ class Parser {
       if (on_line() && peek().type == TokenType::colon) {
         advance();
       } else {
-        error_after(list, "expected 'COMMAND LIST:'; the ':' is missing");
+        error_after(kinds::bad_command_list, list, "expected 'COMMAND LIST:'; the ':' is missing");
         ok = false;
       }
     } else {
-      error_after(keyword, "expected 'COMMAND LIST:'; 'LIST' is missing");
+      error_after(kinds::bad_command_list, keyword, "expected 'COMMAND LIST:'; 'LIST' is missing");
       ok = false;
     }
     if (!ok) {
@@ -501,14 +518,16 @@ class Parser {
   void step() {
     const Token& t = peek();
     if (is(t, "COMMAND") && t.first_on_line) {
-      error_at(t, "'COMMAND LIST:' is given twice (first at line " + std::to_string(out_.command_list->line) + ")");
+      error_at(kinds::repeated_statement, t,
+               "'COMMAND LIST:' is given twice (first at line " + std::to_string(out_.command_list->line) + ")");
       advance();
       skip_line();
       return;
     }
     if (is_word(t) && t.first_on_line && is_declaration_keyword(t.text) && !is(t, "UNIT")) {
-      error_at(t, "'" + upper_text(t.text) + "' must come before 'COMMAND LIST:' (line " +
-                      std::to_string(out_.command_list->line) + ")");
+      error_at(kinds::after_command_list, t,
+               "'" + upper_text(t.text) + "' must come before 'COMMAND LIST:' (line " +
+                   std::to_string(out_.command_list->line) + ")");
       advance();
       skip_statement();
       return;
@@ -519,18 +538,20 @@ class Parser {
       s.label = std::string(t.text.substr(0, t.text.size() - 1));
       advance();
     } else if (label_without_dot(t)) {
-      error_at(t, "step label '" + shown(t.text) + "' needs a '.' after it: '" + shown(t.text) + ".'");
+      error_at(kinds::label_without_dot, t,
+               "step label '" + shown(t.text) + "' needs a '.' after it: '" + shown(t.text) + ".'");
       s.label = std::string(t.text);
       advance();
     } else {
-      if (!t.unterminated) error_at(t, "expected a numbered step ('0.', '2a.'), found " + quoted(t));
+      if (!t.unterminated)
+        error_at(kinds::expected_step, t, "expected a numbered step ('0.', '2a.'), found " + quoted(t));
       advance();
       while (!at_step_end()) advance();
       return;
     }
     const Token& label = tokens_[pos_ - 1];
     if (at_step_end()) {
-      error_after(label, "step '" + s.label + "' has no command");
+      error_after(kinds::empty_step, label, "step '" + s.label + "' has no command");
       return;
     }
     while (true) {
@@ -538,7 +559,7 @@ class Parser {
       if (is(peek(), "AND")) {
         const Token& and_word = advance();
         if (at_step_end() || is(peek(), "AND")) {
-          error_after(and_word, "AND must be followed by a command");
+          error_after(kinds::dangling_and, and_word, "AND must be followed by a command");
           while (!at_step_end()) advance();
           break;
         }
@@ -546,7 +567,8 @@ class Parser {
       }
       if (at_step_end()) break;
       // A command on a new line without AND before it.
-      error_at(peek(), "the commands of a step are joined by AND: write 'AND' before " + quoted(peek()));
+      error_at(kinds::missing_and, peek(),
+               "the commands of a step are joined by AND: write 'AND' before " + quoted(peek()));
     }
     out_.steps.push_back(std::move(s));
   }
@@ -560,21 +582,25 @@ class Parser {
       c.verb = MissionCommand::quit;
       c.verb_word = word_of(advance());
       if (!at_command_end()) {
-        if (!peek().unterminated) error_at(peek(), "QUIT takes nothing after it, found " + quoted(peek()));
+        if (!peek().unterminated)
+          error_at(kinds::quit_operands, peek(), "QUIT takes nothing after it, found " + quoted(peek()));
         skip_command();
       }
       s->commands.push_back(std::move(c));
       return;
     }
     if (!is(first, "UNIT")) {
-      if (!first.unterminated) error_at(first, "expected a command (UNIT <unit> ... or QUIT), found " + quoted(first));
+      if (!first.unterminated)
+        error_at(kinds::expected_command, first,
+                 "expected a command (UNIT <unit> ... or QUIT), found " + quoted(first));
       advance();
       skip_command();
       return;
     }
     const Token& unit_keyword = advance();
     if (at_command_end() || (peek().type != TokenType::angle && !is_name(peek()))) {
-      missing(unit_keyword, !at_command_end(), "UNIT needs the name of a unit: UNIT <unit> MOVETO point");
+      missing(kinds::missing_unit, unit_keyword, !at_command_end(),
+              "UNIT needs the name of a unit: UNIT <unit> MOVETO point");
       skip_command();
       return;
     }
@@ -583,7 +609,7 @@ class Parser {
     c.unit = word_of(unit_name);
     const std::string who = "UNIT " + shown(unit_name.text);
     if (at_command_end() || !is_word(peek())) {
-      missing(unit_name, !at_command_end(),
+      missing(kinds::missing_verb, unit_name, !at_command_end(),
               who + " needs a command: START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP or STOP");
       skip_command();
       return;
@@ -592,13 +618,14 @@ class Parser {
     c.verb = verb_named(verb.text);
     c.verb_word = word_of(verb);
     if (c.verb == MissionCommand::quit) {
-      error_at(verb, "QUIT ends the mission and takes no unit: write '" + s->label + ". QUIT'");
+      error_at(kinds::quit_with_unit, verb, "QUIT ends the mission and takes no unit: write '" + s->label + ". QUIT'");
       skip_command();
       return;
     }
     if (c.verb == MissionCommand::none) {
-      error_at(verb, "unknown command '" + shown(verb.text) +
-                         "': expected START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP, STOP or QUIT");
+      error_at(kinds::unknown_verb, verb,
+               "unknown command '" + shown(verb.text) +
+                   "': expected START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP, STOP or QUIT");
       skip_command();
       return;
     }
@@ -607,7 +634,7 @@ class Parser {
     if (takes_point) {
       const std::string syntax = who + " " + what + " point" + (c.verb == MissionCommand::start ? " [dx dy]" : "");
       if (at_command_end() || !is_name(peek()) || is_clause_keyword(peek().text)) {
-        missing(verb, !at_command_end(), what + " needs a point: " + syntax);
+        missing(kinds::missing_point, verb, !at_command_end(), what + " needs a point: " + syntax);
         skip_command();
         return;
       }
@@ -618,7 +645,8 @@ class Parser {
         const Token& dx = advance();
         c.dx = number(dx);
         if (at_command_end() || !is_number(peek())) {
-          missing(dx, !at_command_end(), "START's spacing needs both dx and dy, found only " + quoted(dx));
+          missing(kinds::start_needs_dy, dx, !at_command_end(),
+                  "START's spacing needs both dx and dy, found only " + quoted(dx));
           skip_command();
           return;
         }
@@ -636,8 +664,9 @@ class Parser {
       const Token& t = peek();
       if (!is_word(t) || !is_clause_keyword(t.text)) {
         if (!t.unterminated)
-          error_at(t, quoted(t) + " is not a clause of " + what +
-                          ": expected FORMATION, TECHNIQUE, SPEED, UNTIL TIMEOUT, PHASE-LINE, ON-COMPLETION or AND");
+          error_at(kinds::unknown_clause, t,
+                   quoted(t) + " is not a clause of " + what +
+                       ": expected FORMATION, TECHNIQUE, SPEED, UNTIL TIMEOUT, PHASE-LINE, ON-COMPLETION or AND");
         skip_command();
         return false;
       }
@@ -645,7 +674,8 @@ class Parser {
       const std::string k = upper_text(keyword.text);
       for (const auto& [name, column] : seen) {
         if (name == k) {
-          error_at(keyword, k + " is given twice in one command (first at column " + std::to_string(column) + ")");
+          error_at(kinds::repeated_clause, keyword,
+                   k + " is given twice in one command (first at column " + std::to_string(column) + ")");
           skip_command();
           return false;
         }
@@ -664,7 +694,8 @@ class Parser {
         ok = clause_number(*last, "SPEED needs a number: SPEED = 5", &c->speed);
       } else if (k == "UNTIL") {
         if (at_command_end() || !is(peek(), "TIMEOUT")) {
-          missing(keyword, !at_command_end(), "UNTIL needs TIMEOUT and a number of seconds: UNTIL TIMEOUT 10");
+          missing(kinds::bad_until, keyword, !at_command_end(),
+                  "UNTIL needs TIMEOUT and a number of seconds: UNTIL TIMEOUT 10");
           ok = false;
         } else {
           const Token& timeout = advance();
@@ -683,7 +714,7 @@ class Parser {
 
   bool clause_name(const Token& keyword, const std::string& message, std::optional<Word>* out) {
     if (at_command_end() || !is_name(peek()) || is_clause_keyword(peek().text)) {
-      missing(keyword, !at_command_end(), message);
+      missing(kinds::missing_name, keyword, !at_command_end(), message);
       return false;
     }
     const Token& name = advance();
@@ -694,7 +725,7 @@ class Parser {
 
   bool clause_number(const Token& last, const std::string& message, std::optional<Number>* out) {
     if (at_command_end() || !is_number(peek())) {
-      missing(last, !at_command_end(), message);
+      missing(kinds::missing_number, last, !at_command_end(), message);
       return false;
     }
     *out = number(advance());
@@ -712,7 +743,8 @@ class Parser {
       if (first == nullptr) first = last;
     }
     if (first == nullptr) {
-      missing(keyword, !at_command_end(), "ON-COMPLETION needs what to do after it: ON-COMPLETION text");
+      missing(kinds::missing_on_completion, keyword, !at_command_end(),
+              "ON-COMPLETION needs what to do after it: ON-COMPLETION text");
       return false;
     }
     const std::size_t end = last->offset + static_cast<std::size_t>(last->length);
@@ -747,7 +779,7 @@ bool load_script(const std::string& path, Script* out, support::Diagnostics& dia
   if (!read) {
     *out = Script{};
     out->file = path;
-    diags.error({path, 1, 1}, "cannot read '" + path + "': " + reason);
+    diags.report(kinds::cannot_read_script, {path, 1, 1}, "cannot read '" + path + "': " + reason);
     return false;
   }
   return parse_script(text, path, out, diags);

@@ -3,6 +3,7 @@
 // diagnostics, and what one part learns for the next (whether the overlay could be
 // read, which robots are placed).
 
+#include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
 #include "cohort/mlab/cmdl/script.hpp"
 #include "cohort/mlab/make_plan.hpp"
 #include "cohort/mlab/plan.hpp"
@@ -12,6 +13,9 @@
 #include <vector>
 
 namespace cohort::mlab::plan {
+
+// make_plan's parts report CMDL's kinds.
+namespace kinds = cmdl::kinds;
 
 class Builder {
  public:
@@ -27,14 +31,11 @@ class Builder {
 
   // The parts report in their own order; `flush` passes the reports on in the order
   // of the script's lines, each note after the report it belongs to.
-  void error(const SourcePlace& at, std::string message) { add(support::Severity::error, at, std::move(message)); }
-  void warning(const SourcePlace& at, std::string message) { add(support::Severity::warning, at, std::move(message)); }
-  void note(const SourcePlace& at, std::string message) { add(support::Severity::note, at, std::move(message)); }
+  void report(const support::DiagnosticKindId& kind, const SourcePlace& at, std::string message);
   void flush();
   bool has_errors() const { return errors_; }
 
  private:
-  void add(support::Severity severity, const SourcePlace& at, std::string message);
   std::vector<std::vector<support::Diagnostic>> reports_;  // Each with its notes.
   bool errors_ = false;
 };

@@ -9,13 +9,13 @@ namespace cohort::mlab {
 
 namespace plan {
 
-void Builder::add(support::Severity severity, const SourcePlace& at, std::string message) {
-  support::Diagnostic d{support::DiagnosticKindId{{}, -1, severity}, at.file, at.line, at.column, std::move(message)};
-  if (severity == support::Severity::note && !reports_.empty()) {
+void Builder::report(const support::DiagnosticKindId& kind, const SourcePlace& at, std::string message) {
+  support::Diagnostic d{kind, at.file, at.line, at.column, std::move(message)};
+  if (kind.severity == support::Severity::note && !reports_.empty()) {
     reports_.back().push_back(std::move(d));
     return;
   }
-  if (severity == support::Severity::error) errors_ = true;
+  if (kind.severity == support::Severity::error) errors_ = true;
   reports_.push_back({std::move(d)});
 }
 

@@ -22,7 +22,7 @@ void load(Builder& b, const cmdl::OverlayFile& o) {
   b.plan.overlay_path = overlay_path(b.script.file, o.path.text);
   std::string text, reason;
   if (!b.options.read_file(b.plan.overlay_path, &text, &reason)) {
-    b.error(o.path.where, "cannot read overlay '" + b.plan.overlay_path + "': " + reason);
+    b.report(kinds::cannot_read_overlay, o.path.where, "cannot read overlay '" + b.plan.overlay_path + "': " + reason);
     b.plan.overlay = sim::odl::Overlay{};
     b.plan.overlay.file = b.plan.overlay_path;
     return;
@@ -40,9 +40,9 @@ void add_measures(Builder& b, const cmdl::OverlayStatement& s, std::size_t from_
       const auto index = static_cast<std::size_t>(first - b.plan.overlay.measures.data());
       const std::string& file = index < from_file ? b.plan.overlay_path : b.script.file;
       const std::string kind(sim::odl::keyword(m.kind));
-      b.warning({b.script.file, m.line, m.column}, kind + " '" + m.name + "' has the name of " + kind + " '" +
-                                                       first->name + "' at " + file + ":" +
-                                                       std::to_string(first->line) + "; missions refer to the first");
+      b.report(kinds::script_measure_renamed, {b.script.file, m.line, m.column},
+               kind + " '" + m.name + "' has the name of " + kind + " '" + first->name + "' at " + file + ":" +
+                   std::to_string(first->line) + "; missions refer to the first");
     }
     b.plan.overlay.measures.push_back(m);
   }

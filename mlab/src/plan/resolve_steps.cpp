@@ -22,11 +22,12 @@ class StepBuilder {
     const std::string key = cmdl::upper_text(s.label);
     const auto [first, inserted] = labels_.try_emplace(key, s.where.line);
     if (!inserted)
-      b_.warning(s.where, "step label '" + s.label + "' is given again (first at line " +
-                              std::to_string(first->second) + ")");
+      b_.report(kinds::duplicate_label, s.where,
+                "step label '" + s.label + "' is given again (first at line " + std::to_string(first->second) + ")");
     if (quit_line_ != 0 && !reported_after_quit_) {
-      b_.warning(s.where, "step '" + s.label + "' comes after QUIT (line " + std::to_string(quit_line_) +
-                              ") and is never reached, nor are the steps after it");
+      b_.report(kinds::after_quit, s.where,
+                "step '" + s.label + "' comes after QUIT (line " + std::to_string(quit_line_) +
+                    ") and is never reached, nor are the steps after it");
       reported_after_quit_ = true;
     }
     PlanStep out;
@@ -70,8 +71,9 @@ class StepBuilder {
         names += (names.empty() ? "" : ", ") + plan_.robots[static_cast<std::size_t>(id)].name;
         reported[static_cast<std::size_t>(id)] = true;
       }
-      b_.error(u.where, "unit '" + u.name + "' has robots that are never placed (" + names +
-                            "): no START names it or a unit above it");
+      b_.report(kinds::never_placed, u.where,
+                "unit '" + u.name + "' has robots that are never placed (" + names +
+                    "): no START names it or a unit above it");
     }
   }
 
@@ -85,14 +87,16 @@ class StepBuilder {
     if (!unit) {
       std::string names;
       for (const auto& u : plan_.units) names += (names.empty() ? "" : ", ") + u.name;
-      b_.error(c.unit->where, "unknown unit '" + c.unit->text + "' (" +
-                                  (names.empty() ? std::string("no UNIT is declared") : "units: " + names) + ")");
+      b_.report(kinds::unknown_unit, c.unit->where,
+                "unknown unit '" + c.unit->text + "' (" +
+                    (names.empty() ? std::string("no UNIT is declared") : "units: " + names) + ")");
       return std::nullopt;
     }
     out.unit = *unit;
     const std::string verb = cmdl::upper_text(c.verb_word.text);
     if (c.verb == MissionCommand::telop) {
-      b_.warning(c.verb_word.where, "TELOP is skipped: it needs an operator, and mlab runs headless");
+      b_.report(kinds::telop_skipped, c.verb_word.where,
+                "TELOP is skipped: it needs an operator, and mlab runs headless");
       return std::nullopt;
     }
     const auto& members = plan_.units[*unit].members;
@@ -100,8 +104,9 @@ class StepBuilder {
     if (c.verb == MissionCommand::start) {
       for (const auto id : members) {
         if (const int line = placed_by_[static_cast<std::size_t>(id)]; line != 0) {
-          b_.warning(c.verb_word.where, "UNIT " + c.unit->text + " is already placed (by the START at line " +
-                                            std::to_string(line) + "): this START is not carried out");
+          b_.report(kinds::start_again, c.verb_word.where,
+                    "UNIT " + c.unit->text + " is already placed (by the START at line " + std::to_string(line) +
+                        "): this START is not carried out");
           return std::nullopt;
         }
       }
@@ -109,9 +114,9 @@ class StepBuilder {
     } else {
       for (const auto id : members) {
         if (placed_by_[static_cast<std::size_t>(id)] == 0) {
-          b_.error(c.unit->where, "UNIT " + c.unit->text + " is commanded before it is placed: robot '" +
-                                      plan_.robots[static_cast<std::size_t>(id)].name +
-                                      "' has no START in an earlier step");
+          b_.report(kinds::command_before_start, c.unit->where,
+                    "UNIT " + c.unit->text + " is commanded before it is placed: robot '" +
+                        plan_.robots[static_cast<std::size_t>(id)].name + "' has no START in an earlier step");
           break;
         }
       }
@@ -127,9 +132,9 @@ class StepBuilder {
     for (const auto id : members) {
       const auto [other, inserted] = commanded_.try_emplace(id, c.unit->text);
       if (!inserted) {
-        b_.error(c.unit->where, "robot '" + plan_.robots[static_cast<std::size_t>(id)].name +
-                                    "' gets two commands in step '" + label + "': from UNIT " + other->second +
-                                    " and UNIT " + c.unit->text);
+        b_.report(kinds::two_commands, c.unit->where,
+                  "robot '" + plan_.robots[static_cast<std::size_t>(id)].name + "' gets two commands in step '" +
+                      label + "': from UNIT " + other->second + " and UNIT " + c.unit->text);
         return false;
       }
     }
@@ -143,17 +148,20 @@ class StepBuilder {
     const auto* m = found.measure;
     if (m == nullptr) {
       if (!b_.has_overlay && overlay.measures.empty()) {
-        b_.error(p.where, "point '" + p.text + "' needs an overlay: the script has no OVERLAY statement");
+        b_.report(kinds::no_overlay, p.where,
+                  "point '" + p.text + "' needs an overlay: the script has no OVERLAY statement");
       } else if (b_.overlay_read || !b_.has_overlay) {
         const std::string where = b_.has_overlay ? "overlay '" + plan_.overlay_path + "'" : "the script";
-        b_.error(p.where, "unknown point '" + p.text + "': " + where + " has no measure of that name");
+        b_.report(kinds::unknown_point, p.where,
+                  "unknown point '" + p.text + "': " + where + " has no measure of that name");
       }
       return;
     }
     if (found.other_kind) {
       const auto dash = p.text.find('-');
-      b_.warning(p.where, "point '" + p.text + "' is " + std::string(sim::odl::keyword(m->kind)) + " '" + m->name +
-                              "': there is no " + p.text.substr(0, dash) + " named '" + p.text.substr(dash + 1) + "'");
+      b_.report(kinds::point_of_other_kind, p.where,
+                "point '" + p.text + "' is " + std::string(sim::odl::keyword(m->kind)) + " '" + m->name +
+                    "': there is no " + p.text.substr(0, dash) + " named '" + p.text.substr(dash + 1) + "'");
     }
     if (verb == MissionCommand::follow) {
       out->waypoints = m->points;
@@ -167,7 +175,8 @@ class StepBuilder {
     const bool moves = c.verb == MissionCommand::moveto || c.verb == MissionCommand::sweepto ||
                        c.verb == MissionCommand::follow || c.verb == MissionCommand::occupy;
     auto no_effect = [&](const SourcePlace& at, std::string_view clause, std::string_view why) {
-      b_.warning(at, std::string(clause) + " has no effect on " + verb + ": " + std::string(why));
+      b_.report(kinds::clause_no_effect, at,
+                std::string(clause) + " has no effect on " + verb + ": " + std::string(why));
     };
     if (c.formation) {
       if (!moves) {
@@ -175,15 +184,16 @@ class StepBuilder {
       } else if (const auto shape = runtime::parse_formation_shape(c.formation->text)) {
         out->formation = *shape;
       } else {
-        b_.error(c.formation->where, "unknown formation '" + c.formation->text +
-                                         "': expected Line, Line-Left, Line-Right, Column, Diamond, Wedge, "
-                                         "Wedge-Left, Wedge-Right, Sweep or No-Formation");
+        b_.report(kinds::unknown_formation, c.formation->where,
+                  "unknown formation '" + c.formation->text +
+                      "': expected Line, Line-Left, Line-Right, Column, Diamond, Wedge, "
+                      "Wedge-Left, Wedge-Right, Sweep or No-Formation");
       }
     }
     if (c.verb == MissionCommand::sweepto && !out->formation && !c.formation) out->formation = runtime::FormationShape::sweep;
     if (c.speed) {
       if (c.speed->value <= 0.0) {
-        b_.error(c.speed->where, "SPEED must be positive, found " + c.speed->text);
+        b_.report(kinds::bad_value, c.speed->where, "SPEED must be positive, found " + c.speed->text);
       } else if (!moves) {
         no_effect(c.speed->where, "SPEED", "only a command that moves the unit has a speed");
       } else {
@@ -192,7 +202,7 @@ class StepBuilder {
     }
     if (c.timeout) {
       if (c.timeout->value <= 0.0) {
-        b_.error(c.timeout->where, "UNTIL TIMEOUT must be positive, found " + c.timeout->text);
+        b_.report(kinds::bad_value, c.timeout->where, "UNTIL TIMEOUT must be positive, found " + c.timeout->text);
       } else if (c.verb != MissionCommand::occupy) {
         no_effect(c.timeout->where, "UNTIL TIMEOUT", "only OCCUPY waits for a timeout");
       } else {
@@ -201,18 +211,19 @@ class StepBuilder {
     }
     if (c.technique) {
       out->technique = c.technique->text;
-      b_.warning(c.technique->where,
-                 "TECHNIQUE '" + c.technique->text + "' is not carried out yet: the robots keep their own technique");
+      b_.report(kinds::technique_ignored, c.technique->where,
+                "TECHNIQUE '" + c.technique->text + "' is not carried out yet: the robots keep their own technique");
     }
     if (c.phase_line) {
       out->phase_line = c.phase_line->text;
-      b_.warning(c.phase_line->where, "PHASE-LINE '" + c.phase_line->text +
-                                          "' is not carried out yet: the unit does not stop at phase lines");
+      b_.report(
+          kinds::phase_line_ignored, c.phase_line->where,
+          "PHASE-LINE '" + c.phase_line->text + "' is not carried out yet: the unit does not stop at phase lines");
     }
     if (c.on_completion) {
       out->on_completion = c.on_completion->text;
-      b_.warning(c.on_completion->where,
-                 "ON-COMPLETION is not carried out yet: '" + c.on_completion->text + "' is passed through as text");
+      b_.report(kinds::on_completion_ignored, c.on_completion->where,
+                "ON-COMPLETION is not carried out yet: '" + c.on_completion->text + "' is passed through as text");
     }
   }
 
@@ -230,7 +241,7 @@ class StepBuilder {
 
 void resolve_steps(Builder& b) {
   if (!b.script.command_list) {
-    b.warning({b.script.file, 1, 1}, "the script has no COMMAND LIST: the mission has no steps");
+    b.report(kinds::no_command_list, {b.script.file, 1, 1}, "the script has no COMMAND LIST: the mission has no steps");
     return;
   }
   StepBuilder steps(b);

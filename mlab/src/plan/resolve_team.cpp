@@ -24,13 +24,14 @@ class TeamBuilder {
 
   void kind(const cmdl::NewRobot& r) {
     if (cmdl::same_text(r.name.text, "ROBOT")) {
-      b_.error(r.name.where, "NEW-ROBOT cannot be named '" + r.name.text + "': ROBOT is the built-in robot");
+      b_.report(kinds::robot_named_robot, r.name.where,
+                "NEW-ROBOT cannot be named '" + r.name.text + "': ROBOT is the built-in robot");
       return;
     }
     for (std::size_t i = 0; i < plan_.kinds.size(); ++i) {
       if (cmdl::same_text(plan_.kinds[i].name, r.name.text)) {
-        b_.error(r.name.where, "NEW-ROBOT '" + r.name.text + "' is declared again");
-        b_.note(plan_.kinds[i].where, "first declared here");
+        b_.report(kinds::duplicate_robot_kind, r.name.where, "NEW-ROBOT '" + r.name.text + "' is declared again");
+        b_.report(kinds::first_declared, plan_.kinds[i].where, "first declared here");
         return;
       }
     }
@@ -43,20 +44,21 @@ class TeamBuilder {
     if (r.host) k.host = r.host->text;
     k.where = r.name.where;
     if (!k.host.empty())
-      b_.warning(r.host->where,
-                 "NEW-ROBOT '" + k.name + "' names host '" + k.host + "': mlab runs every robot on this machine");
+      b_.report(kinds::host_ignored, r.host->where,
+                "NEW-ROBOT '" + k.name + "' names host '" + k.host + "': mlab runs every robot on this machine");
     std::vector<const cmdl::RobotParameter*> seen;
     for (const auto& p : r.parameters) {
       const auto first = std::find_if(seen.begin(), seen.end(),
                                       [&](const cmdl::RobotParameter* q) { return cmdl::same_text(q->key.text, p.key.text); });
       if (first != seen.end()) {
-        b_.error(p.key.where, "parameter '" + p.key.text + "' is given twice");
-        b_.note((*first)->key.where, "first declared here");
+        b_.report(kinds::duplicate_parameter, p.key.where, "parameter '" + p.key.text + "' is given twice");
+        b_.report(kinds::first_declared, (*first)->key.where, "first declared here");
         continue;
       }
       seen.push_back(&p);
       if (const auto why = not_carried_out(p.key.text)) {
-        b_.warning(p.key.where, "parameter '" + p.key.text + "' is not carried out: " + std::string(*why));
+        b_.report(kinds::robot_setting_ignored, p.key.where,
+                  "parameter '" + p.key.text + "' is not carried out: " + std::string(*why));
         k.settings.emplace_back(p.key.text, p.value.word.text);
       } else if (p.value.number && !p.value.word.quoted) {
         k.parameters.emplace_back(p.key.text, *p.value.number);
@@ -76,8 +78,8 @@ class TeamBuilder {
   std::size_t unit(const cmdl::UnitGroup& u, std::optional<std::size_t> parent) {
     for (const auto& existing : plan_.units) {
       if (cmdl::same_text(existing.name, u.name.text)) {
-        b_.error(u.name.where, "unit '" + u.name.text + "' is declared again");
-        b_.note(existing.where, "first declared here");
+        b_.report(kinds::duplicate_unit, u.name.where, "unit '" + u.name.text + "' is declared again");
+        b_.report(kinds::first_declared, existing.where, "first declared here");
         break;
       }
     }
@@ -107,15 +109,17 @@ class TeamBuilder {
     }
     const auto& members = plan_.units[index].members;
     if (members.size() > runtime::kMaxUnitMembers)
-      b_.error(u.name.where, "unit '" + u.name.text + "' has " + std::to_string(members.size()) +
-                                 " robots; a unit holds at most " + std::to_string(runtime::kMaxUnitMembers));
+      b_.report(kinds::unit_too_large, u.name.where,
+                "unit '" + u.name.text + "' has " + std::to_string(members.size()) + " robots; a unit holds at most " +
+                    std::to_string(runtime::kMaxUnitMembers));
     return index;
   }
 
   void finish() {
     for (std::size_t i = 0; i < used_.size(); ++i)
       if (!used_[i])
-        b_.warning(plan_.kinds[i].where, "NEW-ROBOT '" + plan_.kinds[i].name + "' is not a member of any unit");
+        b_.report(kinds::unused_robot_kind, plan_.kinds[i].where,
+                  "NEW-ROBOT '" + plan_.kinds[i].name + "' is not a member of any unit");
   }
 
  private:
@@ -140,11 +144,12 @@ class TeamBuilder {
     const bool is_unit = std::any_of(unit_names_.begin(), unit_names_.end(),
                                      [&](const cmdl::Word* w) { return cmdl::same_text(w->text, member.text); });
     if (is_unit) {
-      b_.error(member.where, "'" + member.text + "' is a unit, not a robot: a robot belongs to one unit; nest units " +
-                                 "with parentheses, (<" + member.text + "> ...)");
+      b_.report(kinds::unit_as_member, member.where,
+                "'" + member.text + "' is a unit, not a robot: a robot belongs to one unit; nest units " +
+                    "with parentheses, (<" + member.text + "> ...)");
     } else {
-      b_.error(member.where,
-               "unknown robot '" + member.text + "' in unit '" + unit + "': a member is a NEW-ROBOT name or ROBOT");
+      b_.report(kinds::unknown_robot, member.where,
+                "unknown robot '" + member.text + "' in unit '" + unit + "': a member is a NEW-ROBOT name or ROBOT");
     }
     return std::nullopt;
   }
@@ -174,7 +179,7 @@ void resolve_team(Builder& b) {
   team.finish();
   if (!any) {
     const SourcePlace at = b.script.command_list ? *b.script.command_list : SourcePlace{b.script.file, 1, 1};
-    b.error(at, "the script declares no UNIT: a mission needs robots (UNIT <name> ROBOT ...)");
+    b.report(kinds::no_units, at, "the script declares no UNIT: a mission needs robots (UNIT <name> ROBOT ...)");
   }
 }
 

@@ -26,8 +26,9 @@ class WorldReader {
     const std::string name = cmdl::upper_text(s.name.text);
     const auto [first, inserted] = lines_.try_emplace(name, s.where.line);
     if (!inserted)
-      b_.warning(s.where, "SET " + name + " is given again (first at line " + std::to_string(first->second) +
-                              "); the last one counts");
+      b_.report(
+          kinds::setting_repeated, s.where,
+          "SET " + name + " is given again (first at line " + std::to_string(first->second) + "); the last one counts");
     if (name == "OBSTACLE-COVERAGE") {
       if (auto v = number(s, name)) {
         if (*v < 0.0 || *v > 100.0) return bad(s, name, "between 0 and 100 (percent)");
@@ -50,9 +51,9 @@ class WorldReader {
         (name == "CYCLE-DURATION" ? world_.cycle_duration_s : world_.robot_length_m) = *v;
       }
     } else if (const auto why = not_carried_out(name)) {
-      b_.warning(s.where, "SET " + name + " is not carried out yet: " + std::string(*why));
+      b_.report(kinds::setting_ignored, s.where, "SET " + name + " is not carried out yet: " + std::string(*why));
     } else {
-      b_.warning(s.where, "SET " + name + " is not a setting mlab knows; it has no effect");
+      b_.report(kinds::unknown_setting, s.where, "SET " + name + " is not a setting mlab knows; it has no effect");
     }
   }
 
@@ -64,30 +65,35 @@ class WorldReader {
   // What the settings say together.
   void finish() {
     if (radius_ != nullptr && world_.min_obstacle_radius_m > world_.max_obstacle_radius_m)
-      b_.error(radius_->where, "MIN-OBSTACLE-RADIUS " + format_number(world_.min_obstacle_radius_m) +
-                                   " is larger than MAX-OBSTACLE-RADIUS " + format_number(world_.max_obstacle_radius_m));
+      b_.report(kinds::min_above_max, radius_->where,
+                "MIN-OBSTACLE-RADIUS " + format_number(world_.min_obstacle_radius_m) +
+                    " is larger than MAX-OBSTACLE-RADIUS " + format_number(world_.max_obstacle_radius_m));
     if (coverage_ != nullptr && world_.obstacle_coverage_percent > 0.0 && !world_.create_obstacles)
-      b_.warning(coverage_->where, "SET OBSTACLE-COVERAGE without CREATE-OBSTACLES: no random obstacles are created");
+      b_.report(kinds::coverage_without_create, coverage_->where,
+                "SET OBSTACLE-COVERAGE without CREATE-OBSTACLES: no random obstacles are created");
     if (create_ != nullptr && world_.obstacle_coverage_percent == 0.0)
-      b_.warning(create_->where, "CREATE-OBSTACLES with no OBSTACLE-COVERAGE above 0 percent creates no obstacles");
+      b_.report(kinds::create_without_coverage, create_->where,
+                "CREATE-OBSTACLES with no OBSTACLE-COVERAGE above 0 percent creates no obstacles");
   }
 
  private:
   // The setting's value as a number; reported and none when missing or not a number.
   std::optional<double> number(const cmdl::Set& s, const std::string& name) {
     if (!s.value) {
-      b_.error(s.where, "SET " + name + " needs a value: SET " + name + " number");
+      b_.report(kinds::setting_needs_value, s.where, "SET " + name + " needs a value: SET " + name + " number");
       return std::nullopt;
     }
     if (!s.value->number) {
-      b_.error(s.value->word.where, "SET " + name + " takes a number, found '" + s.value->word.text + "'");
+      b_.report(kinds::setting_needs_number, s.value->word.where,
+                "SET " + name + " takes a number, found '" + s.value->word.text + "'");
       return std::nullopt;
     }
     return s.value->number;
   }
 
   void bad(const cmdl::Set& s, const std::string& name, std::string_view range) {
-    b_.error(s.value->word.where, name + " must be " + std::string(range) + ", found " + s.value->word.text);
+    b_.report(kinds::bad_value, s.value->word.where,
+              name + " must be " + std::string(range) + ", found " + s.value->word.text);
   }
 
   // SEED: a whole number, read from its text so that a 64-bit seed keeps every digit.
@@ -110,7 +116,8 @@ class WorldReader {
     }
     const std::string v = cmdl::upper_text(s.value->word.text);
     if (v != "ON" && v != "OFF") {
-      b_.error(s.value->word.where, "SET " + name + " takes ON or OFF, found '" + s.value->word.text + "'");
+      b_.report(kinds::bad_switch, s.value->word.where,
+                "SET " + name + " takes ON or OFF, found '" + s.value->word.text + "'");
       return;
     }
     *target = v == "ON";

@@ -1,3 +1,4 @@
+#include "cohort/sim/odl/diagnostic_kinds.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/read_file.hpp"
@@ -11,7 +12,7 @@ bool load_overlay(const std::string& path, Overlay* out, support::Diagnostics& d
   if (!read) {
     *out = Overlay{};
     out->file = path;
-    diags.error({path, 1, 1}, "cannot read '" + path + "': " + reason);
+    diags.report(kinds::cannot_read, {path, 1, 1}, "cannot read '" + path + "': " + reason);
     return false;
   }
   return parse_overlay(text, path, out, diags);

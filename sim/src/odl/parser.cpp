@@ -1,5 +1,6 @@
 #include "cohort/sim/odl/parser.hpp"
 
+#include "cohort/sim/odl/diagnostic_kinds.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "lexer.hpp"
 #include "number.hpp"
@@ -156,7 +157,8 @@ class Parser {
   const Token& advance() {
     const Token& t = tokens_[pos_];
     if (t.type != TokenType::end) ++pos_;
-    if (t.unterminated) error_at(t, "unterminated quoted name: the closing '\"' is missing on this line");
+    if (t.unterminated)
+      error_at(kinds::unterminated_quote, t, "unterminated quoted name: the closing '\"' is missing on this line");
     return t;
   }
 
@@ -174,36 +176,36 @@ class Parser {
   }
 
   // --- diagnostics ----------------------------------------------------------------
-  void report(support::Severity severity, int line, int column, std::string message) {
+  void report(const support::DiagnosticKindId& kind, int line, int column, std::string message) {
     if (stopped_) return;
-    if (severity == support::Severity::error) {
+    if (kind.severity == support::Severity::error) {
       if (errors_ >= max_errors_) {
-        diags_.note({file_, line, column}, "too many errors, stopping here");
+        diags_.report(kinds::too_many_errors, {file_, line, column}, "too many errors, stopping here");
         stopped_ = true;
         return;
       }
       ++errors_;
     }
-    diags_.report(severity, {file_, line, column}, std::move(message));
+    diags_.report(kind, {file_, line, column}, std::move(message));
   }
-  void error_at(const Token& t, std::string message) {
-    report(support::Severity::error, t.line, t.column, std::move(message));
+  void error_at(const support::DiagnosticKindId& kind, const Token& t, std::string message) {
+    report(kind, t.line, t.column, std::move(message));
   }
   // Just after `t`: where something missing should have been.
-  void error_after(const Token& t, std::string message) {
-    report(support::Severity::error, t.line, t.column + t.length, std::move(message));
+  void error_after(const support::DiagnosticKindId& kind, const Token& t, std::string message) {
+    report(kind, t.line, t.column + t.length, std::move(message));
   }
   // About a token not yet moved past: an unterminated one is reported when it is
   // moved past, which says more than a complaint about its place.
-  void complain_about(const Token& t, std::string message) {
-    if (!t.unterminated) error_at(t, std::move(message));
+  void complain_about(const support::DiagnosticKindId& kind, const Token& t, std::string message) {
+    if (!t.unterminated) error_at(kind, t, std::move(message));
   }
 
   // --- statements -----------------------------------------------------------------
   void statement() {
     const Token& t = peek();
     if (t.type != TokenType::word || is_number(t)) {
-      complain_about(t, "expected a statement keyword, found " + quoted(t));
+      complain_about(kinds::expected_statement, t, "expected a statement keyword, found " + quoted(t));
       advance();
       resync();
       return;
@@ -224,7 +226,7 @@ class Parser {
     } else if (const Spec* spec = find_spec(t.text)) {
       measure(*spec);
     } else {
-      error_at(t, "unknown statement '" + shown(t.text) + "'");
+      error_at(kinds::unknown_statement, t, "unknown statement '" + shown(t.text) + "'");
       advance();
       resync();
     }
@@ -238,13 +240,15 @@ class Parser {
 
   void header_placement(const Token& keyword) {
     if (control_line_ != 0)
-      error_at(keyword, "'" + keyword_of(keyword) + "' must come before 'CONTROL MEASURES:' (line " +
-                            std::to_string(control_line_) + ")");
+      error_at(kinds::header_after_control_measures, keyword,
+               "'" + keyword_of(keyword) + "' must come before 'CONTROL MEASURES:' (line " +
+                   std::to_string(control_line_) + ")");
   }
 
   bool repeated(const Token& keyword, int* first_line) {
     if (*first_line != 0) {
-      error_at(keyword, "'" + keyword_of(keyword) + "' is given twice (first at line " + std::to_string(*first_line) + ")");
+      error_at(kinds::repeated_header, keyword,
+               "'" + keyword_of(keyword) + "' is given twice (first at line " + std::to_string(*first_line) + ")");
       return true;
     }
     *first_line = keyword.line;
@@ -257,14 +261,16 @@ class Parser {
     if (!in_statement()) return true;
     const Token& t = peek();
     if (t.type == TokenType::word && is_keyword(t.text)) {
-      complain_about(t, "'" + keyword_of(t) + "' must start a new line");
+      complain_about(kinds::keyword_mid_line, t, "'" + keyword_of(t) + "' must start a new line");
     } else if (name != nullptr && name->type == TokenType::word &&
                (t.type == TokenType::word || t.type == TokenType::quoted)) {
       // A bare name and then a word: most likely a name with a blank in it.
-      complain_about(t, "unexpected " + quoted(t) + " after the name " + quoted(*name) +
-                            ": a name with spaces must be quoted");
+      complain_about(
+          kinds::unexpected_token, t,
+          "unexpected " + quoted(t) + " after the name " + quoted(*name) + ": a name with spaces must be quoted");
     } else {
-      complain_about(t, "unexpected " + quoted(t) + " in the " + std::string(keyword) + " statement");
+      complain_about(kinds::unexpected_token, t,
+                     "unexpected " + quoted(t) + " in the " + std::string(keyword) + " statement");
     }
     resync();
     return false;
@@ -279,9 +285,9 @@ class Parser {
     if (!in_statement() || peek().type == TokenType::colon || is_number(peek())) {
       const std::string message = k + " needs a name (quoted when it has spaces): " + k + " \"...\"";
       if (in_statement()) {
-        complain_about(peek(), message);
+        complain_about(kinds::missing_name, peek(), message);
       } else {
-        error_after(keyword, message);
+        error_after(kinds::missing_name, keyword, message);
       }
       resync();
       return false;
@@ -305,7 +311,7 @@ class Parser {
       const Token& t = advance();
       double v = 0.0;
       if (!parse_number(t.text, &v)) {
-        error_at(t, "bad number '" + shown(t.text) + "'");
+        error_at(kinds::bad_number, t, "bad number '" + shown(t.text) + "'");
         ok = false;
         continue;
       }
@@ -327,22 +333,23 @@ class Parser {
     }
     if (!finish(k, nullptr)) return;
     if (n.empty()) {
-      error_after(keyword, k + " needs coordinates: " + syntax);
+      error_after(kinds::missing_coordinates, keyword, k + " needs coordinates: " + syntax);
       return;
     }
     if (n.size() == 1) {
-      error_at(*n[0].token, k + " has a point with only one number: " + syntax);
+      error_at(kinds::odd_point, *n[0].token, k + " has a point with only one number: " + syntax);
       return;
     }
     if (n.size() > 2) {
-      error_at(*n[2].token, "too many numbers for " + k + " (" + std::to_string(n.size()) + " given): " + syntax);
+      error_at(kinds::too_many_numbers, *n[2].token,
+               "too many numbers for " + k + " (" + std::to_string(n.size()) + " given): " + syntax);
       return;
     }
     if (positive) {
       for (std::size_t i = 0; i < 2; ++i) {
         if (n[i].value <= 0.0) {
-          error_at(*n[i].token, k + (i == 0 ? " width" : " height") + " must be positive, found " +
-                                    shown(n[i].token->text));
+          error_at(kinds::bad_size, *n[i].token,
+                   k + (i == 0 ? " width" : " height") + " must be positive, found " + shown(n[i].token->text));
           return;
         }
       }
@@ -360,11 +367,11 @@ class Parser {
       if (in_statement() && peek().type == TokenType::colon) {
         advance();
       } else {
-        error_after(measures, "expected 'CONTROL MEASURES:'; the ':' is missing");
+        error_after(kinds::bad_control_measures, measures, "expected 'CONTROL MEASURES:'; the ':' is missing");
         ok = false;
       }
     } else {
-      error_after(keyword, "expected 'CONTROL MEASURES:'; 'MEASURES' is missing");
+      error_after(kinds::bad_control_measures, keyword, "expected 'CONTROL MEASURES:'; 'MEASURES' is missing");
       ok = false;
     }
     if (!ok) {
@@ -373,7 +380,9 @@ class Parser {
       ok = false;
     }
     if (control_line_ != 0) {
-      if (ok) error_at(keyword, "'CONTROL MEASURES:' is given twice (first at line " + std::to_string(control_line_) + ")");
+      if (ok)
+        error_at(kinds::repeated_header, keyword,
+                 "'CONTROL MEASURES:' is given twice (first at line " + std::to_string(control_line_) + ")");
       return;
     }
     // Even a malformed one opens the measures, so that what follows is not also
@@ -387,32 +396,36 @@ class Parser {
     const std::size_t count = n.size();
     const std::size_t fixed_count = 2 * static_cast<std::size_t>(spec.points);
     if (count == 0) {
-      error_after(before, what + " needs coordinates: " + std::string(spec.syntax));
+      error_after(kinds::missing_coordinates, before, what + " needs coordinates: " + std::string(spec.syntax));
       return false;
     }
     const Token& last = *n.back().token;
     auto odd_point = [&] {
-      error_at(last, what + " has a point with only one number (" + std::to_string(count) +
-                         (count == 1 ? " number" : " numbers") + " in all): " + std::string(spec.syntax));
+      error_at(kinds::odd_point, last,
+               what + " has a point with only one number (" + std::to_string(count) +
+                   (count == 1 ? " number" : " numbers") + " in all): " + std::string(spec.syntax));
       return false;
     };
     auto missing_size = [&] {
-      error_after(last, what + " needs its " + std::string(spec.size_name) + " after the " +
-                            (spec.shape == Shape::fixed ? "coordinates" : "points") + ": " + std::string(spec.syntax));
+      error_after(kinds::missing_size, last,
+                  what + " needs its " + std::string(spec.size_name) + " after the " +
+                      (spec.shape == Shape::fixed ? "coordinates" : "points") + ": " + std::string(spec.syntax));
       return false;
     };
     bool has_size = false;
     if (spec.shape == Shape::fixed) {
       const std::size_t most = fixed_count + (spec.size == Size::none ? 0 : 1);
       if (count > most) {
-        error_at(*n[most].token, "too many numbers for " + what + " (" + std::to_string(count) +
-                                     " given): " + std::string(spec.syntax));
+        error_at(
+            kinds::too_many_numbers, *n[most].token,
+            "too many numbers for " + what + " (" + std::to_string(count) + " given): " + std::string(spec.syntax));
         return false;
       }
       if (count < fixed_count) {
         if (count % 2 == 1) return odd_point();
-        error_after(last, what + " needs " + std::to_string(spec.points) + " points, found " +
-                              std::to_string(count / 2) + ": " + std::string(spec.syntax));
+        error_after(kinds::too_few_points, last,
+                    what + " needs " + std::to_string(spec.points) + " points, found " + std::to_string(count / 2) +
+                        ": " + std::string(spec.syntax));
         return false;
       }
       if (count == fixed_count && spec.size == Size::required) return missing_size();
@@ -424,14 +437,16 @@ class Parser {
       has_size = spec.size != Size::none && count % 2 == 1;
       const std::size_t points = (count - (has_size ? 1 : 0)) / 2;
       if (points < static_cast<std::size_t>(spec.points)) {
-        error_after(last, what + " needs at least " + std::to_string(spec.points) + " points, found " +
-                              std::to_string(points) + ": " + std::string(spec.syntax));
+        error_after(kinds::too_few_points, last,
+                    what + " needs at least " + std::to_string(spec.points) + " points, found " +
+                        std::to_string(points) + ": " + std::string(spec.syntax));
         return false;
       }
     }
     if (has_size) {
       if (n.back().value <= 0.0) {
-        error_at(last, what + " " + std::string(spec.size_name) + " must be positive, found " + shown(last.text));
+        error_at(kinds::bad_size, last,
+                 what + " " + std::string(spec.size_name) + " must be positive, found " + shown(last.text));
         return false;
       }
       m->size = n.back().value;
@@ -450,7 +465,8 @@ class Parser {
     const Token* last = &tokens_[pos_ - 1];
     if (spec.words == Words::mobility_colour) {
       if (!is_word()) {
-        error_after(*last, what + " needs a mobility after its radius: FIXED, MOVABLE or CONTAINER");
+        error_after(kinds::missing_mobility, *last,
+                    what + " needs a mobility after its radius: FIXED, MOVABLE or CONTAINER");
         resync();
         return false;
       }
@@ -462,13 +478,15 @@ class Parser {
       } else if (same_text(mobility.text, "CONTAINER")) {
         m->mobility = Mobility::container;
       } else {
-        complain_about(mobility, what + " mobility must be FIXED, MOVABLE or CONTAINER, found " + quoted(mobility));
+        complain_about(kinds::bad_mobility, mobility,
+                       what + " mobility must be FIXED, MOVABLE or CONTAINER, found " + quoted(mobility));
         resync();
         return false;
       }
       last = &advance();
       if (!is_word()) {
-        error_after(*last, what + " needs a colour after its mobility: " + std::string(spec.syntax));
+        error_after(kinds::missing_colour, *last,
+                    what + " needs a colour after its mobility: " + std::string(spec.syntax));
         resync();
         return false;
       }
@@ -480,7 +498,8 @@ class Parser {
   void measure(const Spec& spec) {
     const Token& keyword = advance();
     if (control_line_ == 0)
-      error_at(keyword, "'" + std::string(spec.keyword) + "' must come after 'CONTROL MEASURES:'");
+      error_at(kinds::measure_before_control_measures, keyword,
+               "'" + std::string(spec.keyword) + "' must come after 'CONTROL MEASURES:'");
     Measure m;
     m.kind = spec.kind;
     m.line = keyword.line;
@@ -493,9 +512,9 @@ class Parser {
             what + " needs a name" + (in_statement() && is_number(peek()) ? " before its coordinates" : "") + ": " +
             std::string(spec.syntax);
         if (in_statement()) {
-          complain_about(peek(), message);
+          complain_about(kinds::missing_name, peek(), message);
         } else {
-          error_after(keyword, message);
+          error_after(kinds::missing_name, keyword, message);
         }
         resync();
         return;
@@ -534,8 +553,8 @@ class Parser {
       const auto key = std::make_pair(static_cast<int>(m.kind), to_lower(m.name));
       const auto [first, inserted] = names_.try_emplace(key, std::make_pair(m.line, m.column));
       if (!inserted) {
-        report(support::Severity::warning, m.line, m.column, what + " is defined again; missions refer to the first");
-        report(support::Severity::note, first->second.first, first->second.second, "first defined here");
+        report(kinds::duplicate_name, m.line, m.column, what + " is defined again; missions refer to the first");
+        report(kinds::first_definition, first->second.first, first->second.second, "first defined here");
       }
     }
     out_.measures.push_back(std::move(m));

@@ -64,14 +64,6 @@ class Diagnostics {
 
   /// Reports a diagnostic of `kind` (which gives its severity) at `where`.
   void report(const DiagnosticKindId& kind, const SourceLocation& where, std::string message);
-  void report(Severity severity, const SourceLocation& where, std::string message) {
-    report(DiagnosticKindId{{}, -1, severity}, where, std::move(message));
-  }
-  void error(const SourceLocation& where, std::string message) { report(Severity::error, where, std::move(message)); }
-  void warning(const SourceLocation& where, std::string message) {
-    report(Severity::warning, where, std::move(message));
-  }
-  void note(const SourceLocation& where, std::string message) { report(Severity::note, where, std::move(message)); }
 
   const std::vector<Diagnostic>& all() const { return diagnostics_; }
   std::size_t error_count() const { return errors_; }
@@ -89,18 +81,5 @@ class Diagnostics {
   std::size_t errors_ = 0;
   std::size_t warnings_ = 0;
 };
-
-bool matches_pattern(std::string_view pattern, std::string_view text);
-
-template <class Kind, class Kinds>
-const Kind* unique_kind_of(const Kinds& kinds, const Diagnostic& diagnostic) {
-  const Kind* found = nullptr;
-  for (const Kind& k : kinds) {
-    if (k.severity != diagnostic.severity() || !matches_pattern(k.pattern, diagnostic.message)) continue;
-    if (found != nullptr) return nullptr;
-    found = &k;
-  }
-  return found;
-}
 
 }  // namespace cohort::support

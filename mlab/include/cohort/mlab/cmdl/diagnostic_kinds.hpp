@@ -1,11 +1,11 @@
 #pragma once
-/// The catalogue of every diagnostic mlab reports about a CMDL script: one entry per
-/// kind of message, with the message's pattern. The golden tests check that every
-/// kind has a failing example (tests/mlab/testdata/cmdl/fail_<id>.cmdl; a script that
-/// cannot be read has no text, and is shown by the check_mission test instead) and
-/// that every message the examples produce belongs to exactly one kind listed here
-/// or, for control measures (in the overlay or in the script), to ODL's catalogue
-/// (cohort/sim/odl/diagnostic_kinds.hpp).
+/// The catalogue of every diagnostic mlab reports about a CMDL script (diagnostic_kinds.def
+/// lists them), and one constant per kind to report it with: `diags.report(kinds::unknown_unit,
+/// where, message)`. The golden tests check that every kind has a failing example
+/// (tests/mlab/testdata/cmdl/fail_<name>.cmdl; a script that cannot be read has no text, and
+/// is shown by the check_mission test instead) and that every diagnostic the examples
+/// produce carries a kind of this catalogue or, for control measures (in the overlay or in
+/// the script), of ODL's (cohort/sim/odl/diagnostic_kinds.hpp).
 
 #include "cohort/support/diagnostic.hpp"
 
@@ -14,30 +14,47 @@
 
 namespace cohort::mlab::cmdl {
 
+/// The catalogue's name in a support::DiagnosticKindId.
+inline constexpr std::string_view kDiagnosticCatalogue = "cmdl";
+
 /// Which part reports a kind: the parser (syntax) or make_plan (names, numbers, what
 /// is not carried out).
 enum class DiagnosticStage { parser, plan };
 
-/// One kind of CMDL diagnostic.
-struct DiagnosticKind {
-  std::string_view id;  ///< snake_case; names the golden file fail_<id>.cmdl.
-  support::Severity severity;
-  DiagnosticStage stage;
-  /// The whole message, with `*` standing for any text: "unknown unit '*' (*)".
-  std::string_view pattern;
-  std::string_view summary;  ///< What the kind means, for docs/cmdl.md.
-  /// True for a script that cannot be read, which no golden file can show.
-  bool needs_special_files = false;
+/// How a kind's failing example is shown.
+enum class DiagnosticExample {
+  golden,   ///< tests/mlab/testdata/cmdl/fail_<name>.cmdl.
+  special,  ///< A script that cannot be read; a unit test shows it.
 };
 
-/// Every kind, in a fixed order (the parser's, then make_plan's).
+/// The kinds, each a constant named as the kind (kinds::unterminated_quote, ...).
+namespace kinds {
+/// Each kind's place in the catalogue.
+enum class Index {
+#define COHORT_CMDL_KIND(name, severity, stage, example, summary) name,
+#include "cohort/mlab/cmdl/diagnostic_kinds.def"
+#undef COHORT_CMDL_KIND
+};
+#define COHORT_CMDL_KIND(name, severity, stage, example, summary)                                      \
+  inline constexpr support::DiagnosticKindId name{kDiagnosticCatalogue, static_cast<int>(Index::name), \
+                                                  support::Severity::severity};
+#include "cohort/mlab/cmdl/diagnostic_kinds.def"
+#undef COHORT_CMDL_KIND
+}  // namespace kinds
+
+/// One kind of CMDL diagnostic: its entry in the catalogue.
+struct DiagnosticKind {
+  support::DiagnosticKindId id;  ///< What a diagnostic of the kind carries.
+  std::string_view name;         ///< snake_case; names the golden file fail_<name>.cmdl.
+  DiagnosticStage stage;
+  DiagnosticExample example;
+  std::string_view summary;  ///< What the kind means, for docs/cmdl.md.
+};
+
+/// Every kind, in the catalogue's order (the parser's, then make_plan's).
 std::span<const DiagnosticKind> diagnostic_kinds();
 
-/// Whether `message` is a message of `kind`: its pattern matches the whole message.
-bool matches(const DiagnosticKind& kind, std::string_view message);
-
-/// The one kind of `diagnostic` (its severity and a matching pattern); null when no
-/// kind or several kinds match.
+/// The entry of the kind `diagnostic` carries; null when it carries no kind of CMDL's.
 const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic);
 
 }  // namespace cohort::mlab::cmdl
