@@ -6,7 +6,6 @@ add_library(cohort::mlab ALIAS cohort_mlab)
 # CMDL: the language and the plan it resolves to.
 set(COHORT_MLAB_CMDL_SOURCES
   src/cmdl/lexer.cpp
-  src/cmdl/number.cpp
   src/cmdl/keywords.cpp
   src/cmdl/parser.cpp
   src/cmdl/diagnostic_kinds.cpp

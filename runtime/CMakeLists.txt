@@ -38,7 +38,6 @@ set(COHORT_RUNTIME_FSA_SOURCES
   src/fsa/fsa.cpp
 )
 set(COHORT_RUNTIME_PARAMS_SOURCES
-  src/common/parse_number.cpp
   src/params/parameter_store.cpp
   src/params/personality.cpp
 )

@@ -1,10 +1,11 @@
-# cohort::support: what every Cohort tool and library shares: diagnostics, reading
-# files and sources.
+# cohort::support: what every Cohort tool and library shares: diagnostics and their
+# kinds, reading files and sources, reading numbers.
 add_library(cohort_support STATIC
   src/diagnostic.cpp
   src/read_file.cpp
   src/source_loader.cpp
   src/path.cpp
+  src/parse_number.cpp
 )
 add_library(cohort::support ALIAS cohort_support)
 target_include_directories(cohort_support PUBLIC

@@ -6,6 +6,7 @@
 
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cdl/diagnostic_kinds.hpp"
+#include "cohort/support/parse_number.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -644,12 +645,7 @@ class Elaborator {
 
   // Gains ------------------------------------------------------------------------------
   Src product(const Src& a, const Src& b) {
-    auto is_number = [](const Src& s, double* v) {
-      if (s.cnl.empty() || s.cnl[0] == '{') return false;
-      char* end = nullptr;
-      *v = std::strtod(s.cnl.c_str(), &end);
-      return end != nullptr && *end == '\0';
-    };
+    auto is_number = [](const Src& s, double* v) { return support::parse_finite_number(s.cnl, v); };
     double x = 0, y = 0;
     const bool ka = is_number(a, &x), kb = is_number(b, &y);
     if (ka && x == 1) return b;

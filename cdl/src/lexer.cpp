@@ -1,8 +1,8 @@
 #include "lexer.hpp"
 
 #include "cohort/cdl/diagnostic_kinds.hpp"
+#include "cohort/support/parse_number.hpp"
 
-#include <charconv>
 #include <cstdio>
 #include <string>
 
@@ -98,8 +98,7 @@ Token Lexer::next() {
     }
     while (is_name_char(peek())) advance();  // 5m is not a number
     t.text = std::string(text_.substr(begin, pos_ - begin));
-    const auto r = std::from_chars(t.text.data(), t.text.data() + t.text.size(), t.number);
-    if (r.ec != std::errc() || r.ptr != t.text.data() + t.text.size()) {
+    if (!support::parse_finite_number(t.text, &t.number)) {
       diagnostics_.report(kinds::bad_number, location(t.line, t.column), "'" + t.text + "' is not a number");
       t.kind = TokenKind::invalid;
     } else {

@@ -1,8 +1,8 @@
 #include "lexer.hpp"
 
 #include "cohort/cnl/diagnostic_kinds.hpp"
+#include "cohort/support/parse_number.hpp"
 
-#include <charconv>
 #include <cstdio>
 #include <string>
 
@@ -136,10 +136,7 @@ Token Lexer::lex_number(int line, int column) {
   // A name glued to the number (5m, 1.2.3) is not a number.
   while (is_name_char(peek()) || peek() == '.') advance();
   token.text = std::string(text_.substr(begin, pos_ - begin));
-  std::string_view digits = token.text;
-  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
-  const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), token.number);
-  if (result.ec != std::errc() || result.ptr != digits.data() + digits.size()) {
+  if (!support::parse_finite_number(token.text, &token.number)) {
     diagnostics_.report(kinds::bad_number, location(line, column), "'" + token.text + "' is not a number");
     token.kind = TokenKind::invalid;
   }

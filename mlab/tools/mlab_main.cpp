@@ -13,8 +13,8 @@
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
-#include "cohort/runtime/parse_number.hpp"
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/parse_number.hpp"
 #include "scouts.hpp"
 
 #include <atomic>
@@ -100,7 +100,7 @@ int run_command(int argc, char** argv) {
     auto next = [&]() -> std::string_view { return i + 1 < argc ? std::string_view(argv[++i]) : std::string_view(); };
     auto number = [&](double* out) {
       const auto v = next();
-      if (!cohort::runtime::parse_finite_number(v, out)) {
+      if (!cohort::support::parse_finite_number(v, out)) {
         usage(std::string(a) + " needs a number, got '" + std::string(v) + "'");
         std::exit(2);
       }
@@ -116,7 +116,7 @@ int run_command(int argc, char** argv) {
       const std::string v(next());
       const auto eq = v.find('=');
       double value = 0;
-      if (eq == std::string::npos || eq == 0 || !cohort::runtime::parse_finite_number(std::string_view(v).substr(eq + 1), &value))
+      if (eq == std::string::npos || eq == 0 || !cohort::support::parse_finite_number(std::string_view(v).substr(eq + 1), &value))
         return usage("--param needs KEY=NUMBER, got '" + v + "'");
       overrides.emplace_back(v.substr(0, eq), value);
     } else if (a == "--default-robot") executables.default_robot = std::string(next());

@@ -7,7 +7,6 @@
 // overlay is valid; 1 the run did not finish or the overlay has errors; 2 usage or
 // I/O errors.
 
-#include "cohort/runtime/parse_number.hpp"
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/render/render.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
@@ -16,6 +15,7 @@
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/tools/check_overlay.hpp"
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/parse_number.hpp"
 #include "formation_robot.hpp"
 
 #include <algorithm>
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     auto next = [&]() -> std::string_view { return i + 1 < argc ? std::string_view(argv[++i]) : std::string_view(); };
     auto number = [&](double* out) {
       const auto v = next();
-      if (!cohort::runtime::parse_finite_number(v, out)) {
+      if (!cohort::support::parse_finite_number(v, out)) {
         usage(std::string(a) + " needs a number, got '" + std::string(v) + "'");
         std::exit(2);
       }
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
       const std::string v(next());
       const auto comma = v.find(',');
       double dx = 0, dy = 0;
-      if (comma == std::string::npos || !cohort::runtime::parse_finite_number(v.substr(0, comma), &dx) || !cohort::runtime::parse_finite_number(v.substr(comma + 1), &dy))
+      if (comma == std::string::npos || !cohort::support::parse_finite_number(v.substr(0, comma), &dx) || !cohort::support::parse_finite_number(v.substr(comma + 1), &dy))
         return usage("--start-offset needs DX,DY");
       options.start_offset_m = Vec2(dx, dy);
     } else if (a == "--formation") {

@@ -4,7 +4,6 @@ namespace cohort::mlab::cmdl {
 namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 TokenType punctuation(char c) {
   switch (c) {
@@ -125,13 +124,6 @@ class Scanner {
 };
 
 }  // namespace
-
-bool starts_number(std::string_view text, std::size_t at) {
-  std::size_t i = at;
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-  if (i < text.size() && text[i] == '.') ++i;
-  return i < text.size() && is_digit(text[i]);
-}
 
 std::vector<Token> tokenize(std::string_view text) { return Scanner(text).run(); }
 

@@ -14,9 +14,4 @@ namespace cohort::mlab::cmdl {
 // Every token of `text`, the last one of type `end`. Views point into `text`.
 std::vector<Token> tokenize(std::string_view text);
 
-// Whether an ODL statement's continuation line starts at `text[at]`: the first word
-// there looks like a number (a digit, or a sign and/or a point before one), as ODL
-// decides where a control measure written in a script ends.
-bool starts_number(std::string_view text, std::size_t at);
-
 }  // namespace cohort::mlab::cmdl

@@ -4,10 +4,10 @@
 
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/parse_number.hpp"
 #include "cohort/support/read_file.hpp"
 #include "keywords.hpp"
 #include "lexer.hpp"
-#include "number.hpp"
 
 #include <string>
 #include <utility>
@@ -71,7 +71,7 @@ class Parser {
   }
 
   static bool is_word(const Token& t) { return t.type == TokenType::word; }
-  static bool is_number(const Token& t) { return is_word(t) && looks_numeric(t.text); }
+  static bool is_number(const Token& t) { return is_word(t) && support::looks_numeric(t.text); }
   static bool is(const Token& t, std::string_view keyword) { return is_word(t) && same_text(t.text, keyword); }
   // A name operand: a bare word that is not a number, or a quoted string.
   static bool is_name(const Token& t) { return t.type == TokenType::quoted || (is_word(t) && !is_number(t)); }
@@ -139,12 +139,12 @@ class Parser {
 
   // Reads a number token; reported and none when malformed.
   std::optional<Number> number(const Token& t) {
-    const auto value = read_number(t.text);
-    if (!value) {
+    double value = 0.0;
+    if (!support::parse_finite_number(t.text, &value)) {
       error_at(kinds::bad_number, t, "bad number '" + shown(t.text) + "'");
       return std::nullopt;
     }
-    return Number{*value, std::string(t.text), place(t)};
+    return Number{value, std::string(t.text), place(t)};
   }
 
   // A value: a number, a bare word or a quoted string. Precondition: one is next.
@@ -488,7 +488,9 @@ class Parser {
   // the statement runs on over the lines that start with a number, as in an overlay.
   void overlay_statement() {
     const Token& keyword = advance();
-    while (peek().type != TokenType::end && !(peek().first_on_line && !starts_number(text_, peek().offset))) ++pos_;
+    while (peek().type != TokenType::end &&
+           !(peek().first_on_line && !support::looks_numeric(text_.substr(peek().offset))))
+      ++pos_;
     const std::size_t end = peek().offset;
     OverlayStatement s;
     s.where = place(keyword);

@@ -2,8 +2,8 @@
 
 #include "builder.hpp"
 #include "cmdl/keywords.hpp"
+#include "cohort/support/parse_number.hpp"
 
-#include <charconv>
 #include <map>
 #include <optional>
 #include <variant>
@@ -101,8 +101,7 @@ class WorldReader {
     if (!number(s, "SEED")) return;
     const std::string& text = s.value->word.text;
     std::uint64_t v = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || end != text.data() + text.size())
+    if (!support::parse_whole_number(text, &v, support::PlusSign::refused))
       return bad(s, "SEED", "a whole number from 0 to 18446744073709551615");
     world_.seed = v;
     world_.seed_set = true;

@@ -1,5 +1,5 @@
 #include "cohort/runtime/lcm/robot_host.hpp"
-#include "cohort/runtime/parse_number.hpp"
+#include "cohort/support/parse_number.hpp"
 
 #include <csignal>
 #include <cstdio>
@@ -12,6 +12,9 @@
 
 namespace cohort::runtime::lcm {
 namespace {
+
+using support::parse_finite_number;
+using support::parse_whole_number;
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }

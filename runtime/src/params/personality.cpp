@@ -1,9 +1,9 @@
 #include "cohort/runtime/params/personality.hpp"
 
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/parse_number.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <optional>
 
@@ -107,9 +107,9 @@ std::optional<Field> expect(Reader& r, std::string_view name, std::string_view c
 }
 
 std::optional<double> number(Reader& r, const Field& f) {
+  // A personality file's numbers take no '+', as MissionLab wrote them.
   double v = 0.0;
-  const auto [end, ec] = std::from_chars(f.value.data(), f.value.data() + f.value.size(), v);
-  if (ec != std::errc() || end != f.value.data() + f.value.size() || !std::isfinite(v)) {
+  if (!support::parse_finite_number(f.value, &v, support::PlusSign::refused)) {
     r.fail(f.line, f.value_column, "'" + std::string(f.value) + "' is not a number");
     return std::nullopt;
   }

@@ -2,8 +2,8 @@
 
 #include "cohort/sim/odl/diagnostic_kinds.hpp"
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/parse_number.hpp"
 #include "lexer.hpp"
-#include "number.hpp"
 
 #include <algorithm>
 #include <array>
@@ -162,7 +162,7 @@ class Parser {
     return t;
   }
 
-  static bool is_number(const Token& t) { return t.type == TokenType::word && looks_numeric(t.text); }
+  static bool is_number(const Token& t) { return t.type == TokenType::word && support::looks_numeric(t.text); }
 
   // A statement runs on over following lines until a line starts with something
   // other than a number: numbers continue a point list, anything else starts anew.
@@ -310,7 +310,7 @@ class Parser {
     while (in_statement() && is_number(peek())) {
       const Token& t = advance();
       double v = 0.0;
-      if (!parse_number(t.text, &v)) {
+      if (!support::parse_finite_number(t.text, &v)) {
         error_at(kinds::bad_number, t, "bad number '" + shown(t.text) + "'");
         ok = false;
         continue;
