@@ -7,7 +7,6 @@ add_library(cohort::sim ALIAS cohort_sim)
 set(COHORT_SIM_ODL_SOURCES
   src/odl/overlay.cpp
   src/odl/lexer.cpp
-  src/odl/number.cpp
   src/odl/parser.cpp
   src/odl/load_overlay.cpp
   src/odl/describe.cpp

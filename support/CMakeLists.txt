@@ -1,11 +1,13 @@
 # cohort::support: what every Cohort tool and library shares: diagnostics and their
-# kinds, reading files and sources, reading numbers.
+# kinds, reading files and sources, numbers read and written, text quoted for messages.
 add_library(cohort_support STATIC
   src/diagnostic.cpp
   src/read_file.cpp
   src/source_loader.cpp
   src/path.cpp
   src/parse_number.cpp
+  src/format_number.cpp
+  src/quote.cpp
 )
 add_library(cohort::support ALIAS cohort_support)
 target_include_directories(cohort_support PUBLIC

@@ -3,6 +3,7 @@
 // transitions labelled with their conditions), as one Graphviz digraph.
 
 #include "cohort/cdl/compiler.hpp"
+#include "cohort/support/quote.hpp"
 
 #include "source_text.hpp"
 
@@ -12,15 +13,6 @@
 
 namespace cohort::cdl {
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  return out;
-}
 
 class Dot {
  public:
@@ -48,14 +40,15 @@ class Dot {
  private:
   std::string node(const std::string& label, const char* shape, const char* style) {
     const std::string id = "n" + std::to_string(++count_);
-    out_ += "  " + id + " [label=\"" + escape(label) + "\", shape=" + shape + (style[0] ? std::string(", style=") + style : "") + "];\n";
+    out_ += "  " + id + " [label=" + support::double_quoted(label) + ", shape=" + shape +
+            (style[0] ? std::string(", style=") + style : "") + "];\n";
     if (label.rfind("agent ", 0) == 0) agent_ids_.emplace_back(label.substr(6), id);
     return id;
   }
   void edge(const std::string& from, const std::string& to, const std::string& label = "", const char* style = "") {
     out_ += "  " + from + " -> " + to;
     std::string attributes;
-    if (!label.empty()) attributes += "label=\"" + escape(label) + "\"";
+    if (!label.empty()) attributes += "label=" + support::double_quoted(label);
     if (style[0]) attributes += std::string(attributes.empty() ? "" : ", ") + "style=" + style;
     out_ += attributes.empty() ? ";\n" : " [" + attributes + "];\n";
   }

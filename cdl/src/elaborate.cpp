@@ -6,11 +6,12 @@
 
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cdl/diagnostic_kinds.hpp"
+#include "cohort/support/format_number.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/quote.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <map>
 #include <optional>
@@ -76,21 +77,6 @@ struct Alias {
 const char* const kTurnSteerPending = "<turn_steer>";
 
 const char* kMissionCommands[] = {"none", "start", "moveto", "sweepto", "follow", "occupy", "telop", "stop", "quit"};
-
-std::string number_text(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
-std::string cpp_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  return out + "\"";
-}
 
 std::string snake(const std::string& name) {
   std::string out;
@@ -475,16 +461,16 @@ class Elaborator {
     switch (v.kind) {
       case Value::Kind::number:
         if (type != Type::number) return mismatch("a number");
-        return {number_text(v.number), Type::number};
+        return {support::exact_number(v.number), Type::number};
       case Value::Kind::boolean:
         if (type != Type::boolean) return mismatch("true or false");
         return {v.number != 0 ? "{true}" : "{false}", Type::boolean};
       case Value::Kind::label:
         if (type != Type::label) return mismatch("a label");
-        return {"{" + cpp_string(v.text) + "}", Type::label};
+        return {"{" + support::double_quoted(v.text) + "}", Type::label};
       case Value::Kind::point:
         if (type != Type::point) return mismatch("a point");
-        return {"{" + number_text(v.number) + ", " + number_text(v.y) + "}", Type::point};
+        return {"{" + support::exact_number(v.number) + ", " + support::exact_number(v.y) + "}", Type::point};
       case Value::Kind::word: {
         const auto it = scope.params.find(v.text);
         if (it != scope.params.end()) {
@@ -550,8 +536,9 @@ class Elaborator {
       if (type != Type::number)
         report(kinds::mission_radius_type, v.where,
                "'" + param + "' takes " + std::string(article(type)) + " but mission.success_radius is a number");
-      const std::string fallback =
-          param_default != nullptr && param_default->kind == Value::Kind::number ? number_text(param_default->number) : "0";
+      const std::string fallback = param_default != nullptr && param_default->kind == Value::Kind::number
+                                       ? support::exact_number(param_default->number)
+                                       : "0";
       return {shared_node("mission_radius_" + std::to_string(shared_.size()), "mission_success_radius",
                           {{"step", step}, {"default_m", fallback}}),
               Type::number};
@@ -651,7 +638,7 @@ class Elaborator {
     if (ka && x == 1) return b;
     if (kb && y == 1) return a;
     // Folded only while finite: "inf" would be read as a node's name.
-    if (ka && kb && std::isfinite(x * y)) return {number_text(x * y), Type::number};
+    if (ka && kb && std::isfinite(x * y)) return {support::exact_number(x * y), Type::number};
     const std::string name = fresh("gain");
     nodes_.push_back({name, "product", {{"a", a.cnl}, {"b", b.cnl}}, false});
     return {name, Type::number};
@@ -1136,8 +1123,8 @@ class Elaborator {
     // Transitions in the order written, then each `any` for every other state.
     std::vector<std::string> from, to, transitions;
     auto add = [&](const std::string& f, const TransitionDecl& t, const std::string& trigger) {
-      from.push_back("{" + cpp_string(f) + "}");
-      to.push_back("{" + cpp_string(t.to) + "}");
+      from.push_back("{" + support::double_quoted(f) + "}");
+      to.push_back("{" + support::double_quoted(t.to) + "}");
       transitions.push_back(trigger);
     };
     std::vector<std::vector<std::string>> any_triggers(e.transitions.size());
@@ -1157,15 +1144,18 @@ class Elaborator {
     }
     if (d_.error_count() > errors_before) return {};
     std::vector<std::string> names;
-    for (const auto& s : e.states) names.push_back("{" + cpp_string(s.name) + "}");
+    for (const auto& s : e.states) names.push_back("{" + support::double_quoted(s.name) + "}");
     // The agent's own fsa is the robot's public state; nested ones are numbered.
     const std::string machine = outermost ? std::string("state") : fresh("fsa");
     if (transitions.empty()) {
-      nodes_.push_back({machine, "fixed_state", {{"index", std::to_string(index[start->name])}, {"name", "{" + cpp_string(start->name) + "}"}}, false});
+      nodes_.push_back({machine, "fixed_state",
+                        {{"index", std::to_string(index[start->name])},
+                         {"name", "{" + support::double_quoted(start->name) + "}"}},
+                        false});
     } else {
       nodes_.push_back({machine, "fsa",
                         {{"states", join(names)}, {"from", join(from)}, {"to", join(to)}, {"triggers", join(transitions)},
-                         {"start", "{" + cpp_string(start->name) + "}"}},
+                         {"start", "{" + support::double_quoted(start->name) + "}"}},
                         false});
     }
     if (outermost) state_node_ = machine;
@@ -1181,7 +1171,7 @@ class Elaborator {
                       ". Do not edit: edit the .cdl file.\n";
     for (const auto& f : arch_->cnl_files) out += "use \"" + f + "\";\n";
     out += "\nnetwork " + r.network + ";\n\n";
-    for (const auto& [key, k] : keys_) out += "param number " + key + " = " + number_text(k.value) + ";\n";
+    for (const auto& [key, k] : keys_) out += "param number " + key + " = " + support::exact_number(k.value) + ";\n";
     for (const auto& [alias, a] : aliases_) out += "param number " + alias + " = " + a.key + ";\n";
     out += "\n";
     for (const auto& n : nodes_) {

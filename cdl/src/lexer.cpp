@@ -2,8 +2,8 @@
 
 #include "cohort/cdl/diagnostic_kinds.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/quote.hpp"
 
-#include <cstdio>
 #include <string>
 
 namespace cohort::cdl {
@@ -38,14 +38,6 @@ namespace {
 bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
-
-std::string show_byte(char c) {
-  const auto u = static_cast<unsigned char>(c);
-  if (u >= 0x20 && u < 0x7f) return std::string("'") + c + "'";
-  char buffer[8];
-  std::snprintf(buffer, sizeof buffer, "0x%02x", u);
-  return buffer;
-}
 
 }  // namespace
 
@@ -152,7 +144,8 @@ Token Lexer::next() {
   }
   t.kind = TokenKind::invalid;
   t.text = std::string(1, c);
-  diagnostics_.report(kinds::unexpected_character, location(t.line, t.column), "unexpected character " + show_byte(c));
+  diagnostics_.report(kinds::unexpected_character, location(t.line, t.column),
+                      "unexpected character " + support::shown_byte(c));
   return t;
 }
 

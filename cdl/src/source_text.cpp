@@ -1,21 +1,15 @@
 #include "source_text.hpp"
 
-#include <cstdio>
+#include "cohort/support/format_number.hpp"
 
 namespace cohort::cdl {
 
-std::string number_text(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
 std::string value_text(const Value& v) {
   switch (v.kind) {
-    case Value::Kind::number: return number_text(v.number);
+    case Value::Kind::number: return support::rounded_number(v.number);
     case Value::Kind::boolean: return v.number != 0 ? "true" : "false";
     case Value::Kind::label: return "\"" + v.text + "\"";
-    case Value::Kind::point: return "(" + number_text(v.number) + ", " + number_text(v.y) + ")";
+    case Value::Kind::point: return "(" + support::rounded_number(v.number) + ", " + support::rounded_number(v.y) + ")";
     case Value::Kind::word: return v.text;
     case Value::Kind::push_up: return "^" + v.text + (v.push_default ? " = " + value_text(*v.push_default) : "");
     case Value::Kind::mission: return "mission." + v.text;

@@ -8,7 +8,6 @@
 
 namespace cohort::cdl {
 
-std::string number_text(double v);  // %g
 std::string value_text(const Value& v);
 std::string call_text(const Call& c);
 std::string condition_text(const Condition& c);

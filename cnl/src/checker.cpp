@@ -2,10 +2,10 @@
 
 #include "cohort/cnl/diagnostic_kinds.hpp"
 #include "cohort/cnl/emitter.hpp"
+#include "cohort/support/format_number.hpp"
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <map>
 #include <string>
 #include <string_view>
@@ -238,20 +238,14 @@ class Checker {
       }
       if (p.has_range && !(p.min <= p.max)) {
         report(kinds::param_empty_range, p.range_where,
-               "parameter '" + p.name + "' has an empty range [" + number(p.min) + ", " + number(p.max) + "]");
+               "parameter '" + p.name + "' has an empty range [" + support::shortest_number(p.min) + ", " +
+                   support::shortest_number(p.max) + "]");
       } else if (p.has_range && (p.value < p.min || p.value > p.max)) {
         report(kinds::param_out_of_range, p.value_where,
-               "parameter '" + p.name + "' = " + number(p.value) + " is outside its range [" + number(p.min) + ", " +
-                   number(p.max) + "]");
+               "parameter '" + p.name + "' = " + support::shortest_number(p.value) + " is outside its range [" +
+                   support::shortest_number(p.min) + ", " + support::shortest_number(p.max) + "]");
       }
     }
-  }
-
-  // The shortest text that reads back as `v` (1e-07, 0.5, 1e+300).
-  static std::string number(double v) {
-    char buffer[32];
-    const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, r.ptr);
   }
 
   // The type a source produces ("" for a constant, which takes the input's type).

@@ -1,6 +1,6 @@
 #include "cohort/cnl/compiler.hpp"
+#include "cohort/support/format_number.hpp"
 
-#include <cstdio>
 #include <string>
 
 namespace cohort::cnl {
@@ -8,12 +8,6 @@ namespace {
 
 std::string at(const Program& p, const Where& w) {
   return p.files[static_cast<std::size_t>(w.file)] + ":" + std::to_string(w.line) + ":" + std::to_string(w.column);
-}
-
-std::string number(double v) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
 }
 
 std::string source_text(const Source& s) { return s.kind == Source::Kind::constant ? "{" + s.text + "}" : s.text; }
@@ -42,8 +36,8 @@ std::string dump_ast(const Program& p) {
     }
   }
   for (const auto& pa : p.params) {
-    out += at(p, pa.where) + " param " + pa.type + " " + pa.name + " = " + number(pa.value);
-    if (pa.has_range) out += " in [" + number(pa.min) + ", " + number(pa.max) + "]";
+    out += at(p, pa.where) + " param " + pa.type + " " + pa.name + " = " + support::rounded_number(pa.value);
+    if (pa.has_range) out += " in [" + support::rounded_number(pa.min) + ", " + support::rounded_number(pa.max) + "]";
     if (!pa.units.empty()) out += " \"" + pa.units + "\"";
     out += "\n";
   }

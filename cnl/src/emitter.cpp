@@ -1,7 +1,9 @@
 #include "cohort/cnl/emitter.hpp"
 
+#include "cohort/support/format_number.hpp"
+#include "cohort/support/quote.hpp"
+
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <string>
 #include <string_view>
@@ -26,15 +28,6 @@ std::string class_name(const std::string& network_name) {
 
 namespace {
 
-std::string quoted(std::string_view path) {
-  std::string out = "\"";
-  for (char c : path) {
-    if (c == '"' || c == '\\') out.push_back('\\');
-    out.push_back(c);
-  }
-  return out + "\"";
-}
-
 // A text being written, counting its lines so `#line` can point back at it.
 class Writer {
  public:
@@ -49,7 +42,7 @@ class Writer {
   // C++ from a .cnl file, between `#line` directives to it and back here.
   void cpp(const CppText& cpp, const std::string& file, int indent) {
     if (cpp.text.empty()) return;
-    *this << "#line " << std::to_string(cpp.where.line) << " " << quoted(file) << "\n";
+    *this << "#line " << std::to_string(cpp.where.line) << " " << support::double_quoted(file) << "\n";
     std::string_view rest = cpp.text;
     const std::string pad(static_cast<std::size_t>(indent), ' ');
     while (!rest.empty()) {
@@ -63,7 +56,7 @@ class Writer {
   }
 
   // A constant's C++, pointing at the .cnl line it was written on.
-  void back() { *this << "#line " << std::to_string(line_ + 1) << " " << quoted(path_) << "\n"; }
+  void back() { *this << "#line " << std::to_string(line_ + 1) << " " << support::double_quoted(path_) << "\n"; }
 
   std::string take() { return std::move(text_); }
 
@@ -203,7 +196,7 @@ class Emitter {
         for (std::size_t k = 0; k < in.sources.size(); ++k) {
           if (in.sources[k].kind != ResolvedSource::Kind::constant) continue;
           const Source& s = wiring_source(r, in, k);
-          w << "#line " << std::to_string(s.where.line) << " " << quoted(file(s.where)) << "\n";
+          w << "#line " << std::to_string(s.where.line) << " " << support::double_quoted(file(s.where)) << "\n";
           w << "  " << cpp(in.decl->type) << " const " << constant_member(r, in, k) << " = " << make(in.decl->type)
             << "(" << in.sources[k].cpp << ");\n";
           w.back();
@@ -227,10 +220,9 @@ class Emitter {
     return "c_" + r.decl->name + "_" + in.decl->name + "_" + std::to_string(k) + "_";
   }
 
+  // A C++ double literal: every digit, and ".0" where the number would read as an int.
   static std::string number(double v) {
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    std::string s = buffer;
+    std::string s = support::exact_number(v);
     if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
     return s;
   }
@@ -267,7 +259,8 @@ class Emitter {
         const auto& s = in.sources[0];
         if (s.kind == ResolvedSource::Kind::constant) {
           const Source& src = wiring_source(r, in, 0);
-          prelude << "#line " << std::to_string(src.where.line) << " " << quoted(file(src.where)) << "\n";
+          prelude << "#line " << std::to_string(src.where.line) << " " << support::double_quoted(file(src.where))
+                  << "\n";
           const std::string local = "k_" + r.decl->name + "_" + in.decl->name;
           prelude << indent << cpp(in.decl->type) << " const " << local << " = " << make(in.decl->type) << "(" << s.cpp
                   << ");\n";
@@ -297,7 +290,7 @@ class Emitter {
   std::string source() const {
     Writer w(options_.source_path);
     w << banner("Controller definitions");
-    w << "#include " << quoted(options_.header_name) << "\n\n";
+    w << "#include " << support::double_quoted(options_.header_name) << "\n\n";
     w << "namespace " << namespace_ << " {\n\n";
 
     // step(): every node in the schedule's order.
@@ -335,9 +328,10 @@ class Emitter {
     for (const auto& p : program_.params) {
       // An alias is a second key for its target's value, with the target's range.
       const ParamDecl& target = p.alias_of.empty() ? p : program_.params[static_cast<std::size_t>(alias_target(p))];
-      w << "  if (!store_.bind({" << quoted(p.name) << ", &p_" << target.name << "_, " << number(target.min) << ", "
-        << number(target.max) << ", " << quoted(target.units) << ", "
-        << quoted(p.alias_of.empty() ? p.description : "alias of " + target.name) << "}, error)) return false;\n";
+      w << "  if (!store_.bind({" << support::double_quoted(p.name) << ", &p_" << target.name << "_, "
+        << number(target.min) << ", " << number(target.max) << ", " << support::double_quoted(target.units) << ", "
+        << support::double_quoted(p.alias_of.empty() ? p.description : "alias of " + target.name)
+        << "}, error)) return false;\n";
     }
     w << "  store_.add_validator([this](std::string* message) { return validate(message); });\n";
     w << "  return true;\n}\n\n";
@@ -363,7 +357,7 @@ class Emitter {
 
   std::string main_file() const {
     std::string out = banner("Robot executable");
-    out += "#include " + quoted(options_.header_name) + "\n";
+    out += "#include " + support::double_quoted(options_.header_name) + "\n";
     out += "#include \"cohort/runtime/lcm/robot_host.hpp\"\n\n";
     out += "int main(int argc, char** argv) {\n  return cohort::runtime::lcm::robot_main(argc, argv, &" + namespace_ +
            "::make_controller);\n}\n";

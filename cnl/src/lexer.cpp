@@ -2,8 +2,8 @@
 
 #include "cohort/cnl/diagnostic_kinds.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/quote.hpp"
 
-#include <cstdio>
 #include <string>
 
 namespace cohort::cnl {
@@ -31,14 +31,6 @@ bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
-std::string show_byte(char c) {
-  const auto u = static_cast<unsigned char>(c);
-  if (u >= 0x20 && u < 0x7f) return std::string("'") + c + "'";
-  char buffer[8];
-  std::snprintf(buffer, sizeof buffer, "0x%02x", u);
-  return buffer;
-}
 
 // The line [begin, end) holds only `keyword`, maybe with blanks and a `--` comment.
 bool line_is_keyword(std::string_view line, std::string_view keyword) {
@@ -115,7 +107,7 @@ Token Lexer::next() {
   token.kind = TokenKind::invalid;
   token.text = std::string(1, c);
   diagnostics_.report(kinds::unexpected_character, location(token.line, token.column),
-                      "unexpected character " + show_byte(c));
+                      "unexpected character " + support::shown_byte(c));
   return token;
 }
 

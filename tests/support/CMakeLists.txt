@@ -1,5 +1,5 @@
 # cohort::support: diagnostics, files and sources, numbers, quoting.
-cohort_add_test(support_tests SOURCES diagnostic_test.cpp source_loader_test.cpp parse_number_test.cpp LIBS cohort::support)
+cohort_add_test(support_tests SOURCES diagnostic_test.cpp source_loader_test.cpp parse_number_test.cpp format_test.cpp LIBS cohort::support)
 
 # The compilers stand on cohort::support alone: no cnl/ or cdl/ file includes a runtime
 # header (the CNL library's .cnl files aside), and neither library links the runtime.

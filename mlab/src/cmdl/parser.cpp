@@ -5,6 +5,7 @@
 #include "cohort/sim/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/quote.hpp"
 #include "cohort/support/read_file.hpp"
 #include "keywords.hpp"
 #include "lexer.hpp"
@@ -21,20 +22,13 @@ using runtime::MissionCommand;
 // How deep units may nest: far beyond any team, and a bound on the parser's recursion.
 constexpr int kMaxUnitDepth = 32;
 
-// A token's text for a message, shortened when long.
-std::string shown(std::string_view text) {
-  constexpr std::size_t kMax = 40;
-  if (text.size() <= kMax) return std::string(text);
-  return std::string(text.substr(0, kMax)) + "...";
-}
-
 // A token as written, quoted for a message: 'FOO', '"Robot Lab"', '<scouts>', '(', the end.
 std::string quoted(const Token& t) {
   switch (t.type) {
     case TokenType::end: return "the end of the file";
-    case TokenType::quoted: return "'\"" + shown(t.text) + (t.unterminated ? "'" : "\"'");
-    case TokenType::angle: return "'<" + shown(t.text) + (t.unterminated ? "'" : ">'");
-    default: return "'" + shown(t.text) + "'";
+    case TokenType::quoted: return "'\"" + support::shortened(t.text) + (t.unterminated ? "'" : "\"'");
+    case TokenType::angle: return "'<" + support::shortened(t.text) + (t.unterminated ? "'" : ">'");
+    default: return "'" + support::shortened(t.text) + "'";
   }
 }
 
@@ -66,7 +60,7 @@ class Parser {
       error_at(kinds::unterminated_quote, t, "unterminated string: the closing '\"' is missing on this line");
     if (t.unterminated && t.type == TokenType::angle)
       error_at(kinds::unterminated_angle, t,
-               "unterminated unit name '<" + shown(t.text) + "': the closing '>' is missing");
+               "unterminated unit name '<" + support::shortened(t.text) + "': the closing '>' is missing");
     return t;
   }
 
@@ -141,7 +135,7 @@ class Parser {
   std::optional<Number> number(const Token& t) {
     double value = 0.0;
     if (!support::parse_finite_number(t.text, &value)) {
-      error_at(kinds::bad_number, t, "bad number '" + shown(t.text) + "'");
+      error_at(kinds::bad_number, t, "bad number '" + support::shortened(t.text) + "'");
       return std::nullopt;
     }
     return Number{value, std::string(t.text), place(t)};
@@ -200,7 +194,7 @@ class Parser {
     } else if (is_overlay_keyword(t.text)) {
       overlay_statement();
     } else {
-      error_at(kinds::unknown_statement, t, "unknown statement '" + shown(t.text) + "'");
+      error_at(kinds::unknown_statement, t, "unknown statement '" + support::shortened(t.text) + "'");
       advance();
       skip_line();
     }
@@ -304,7 +298,7 @@ class Parser {
         missing(kinds::missing_name, *last, in_statement(), "NEW-ROBOT needs a name: " + syntax);
       } else {
         missing(kinds::missing_executable, *last, in_statement(),
-                "NEW-ROBOT '" + shown(words[0].text) + "' needs an executable: " + syntax);
+                "NEW-ROBOT '" + support::shortened(words[0].text) + "' needs an executable: " + syntax);
       }
       skip_statement();
       return;
@@ -356,14 +350,14 @@ class Parser {
       const Token& key = advance();
       if (!in_statement() || peek().type != TokenType::equals) {
         missing(kinds::missing_equals, key, in_statement(),
-                "expected '=' after parameter '" + shown(key.text) + "', found " +
+                "expected '=' after parameter '" + support::shortened(key.text) + "', found " +
                     (in_statement() ? quoted(peek()) : std::string("the end of the statement")));
         return false;
       }
       const Token& equals = advance();
       if (!in_statement() || !is_value(peek())) {
         missing(kinds::missing_value, equals, in_statement(),
-                "parameter '" + shown(key.text) + "' needs a value after '='");
+                "parameter '" + support::shortened(key.text) + "' needs a value after '='");
         return false;
       }
       const Token& v = peek();
@@ -379,7 +373,7 @@ class Parser {
         missing_close(open, "parameter list");
       } else if (!peek().unterminated) {
         error_at(kinds::expected_comma, peek(),
-                 "expected ',' or ')' after parameter '" + shown(key.text) + "', found " + quoted(peek()));
+                 "expected ',' or ')' after parameter '" + support::shortened(key.text) + "', found " + quoted(peek()));
       }
       return false;
     }
@@ -420,7 +414,7 @@ class Parser {
     if (name.unterminated) return false;
     if (name.type != TokenType::angle)
       error_at(kinds::unit_name_brackets, name,
-               "a unit's name is written in angle brackets: <" + shown(name.text) + ">");
+               "a unit's name is written in angle brackets: <" + support::shortened(name.text) + ">");
     u->name = word_of(name);
     while (in_unit(depth)) {
       const Token& t = peek();
@@ -436,7 +430,7 @@ class Parser {
         sub.where = place(open);
         if (!unit_body(open, depth + 1, &sub)) return false;
         if (!in_unit(depth + 1) || peek().type != TokenType::close_paren) {
-          missing_close(open, "unit '" + shown(sub.name.text) + "'");
+          missing_close(open, "unit '" + support::shortened(sub.name.text) + "'");
           return false;
         }
         advance();
@@ -454,7 +448,8 @@ class Parser {
     }
     if (u->members.empty()) {
       error_at(kinds::empty_unit, name,
-               "unit '" + shown(name.text) + "' has no members: UNIT <name> ROBOT ROBOT, or (<sub> ...) groups");
+               "unit '" + support::shortened(name.text) +
+                   "' has no members: UNIT <name> ROBOT ROBOT, or (<sub> ...) groups");
       return false;
     }
     return true;
@@ -541,7 +536,8 @@ class Parser {
       advance();
     } else if (label_without_dot(t)) {
       error_at(kinds::label_without_dot, t,
-               "step label '" + shown(t.text) + "' needs a '.' after it: '" + shown(t.text) + ".'");
+               "step label '" + support::shortened(t.text) + "' needs a '.' after it: '" + support::shortened(t.text) +
+                   ".'");
       s.label = std::string(t.text);
       advance();
     } else {
@@ -609,7 +605,7 @@ class Parser {
     const Token& unit_name = advance();
     if (unit_name.unterminated) return skip_command();
     c.unit = word_of(unit_name);
-    const std::string who = "UNIT " + shown(unit_name.text);
+    const std::string who = "UNIT " + support::shortened(unit_name.text);
     if (at_command_end() || !is_word(peek())) {
       missing(kinds::missing_verb, unit_name, !at_command_end(),
               who + " needs a command: START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP or STOP");
@@ -626,7 +622,7 @@ class Parser {
     }
     if (c.verb == MissionCommand::none) {
       error_at(kinds::unknown_verb, verb,
-               "unknown command '" + shown(verb.text) +
+               "unknown command '" + support::shortened(verb.text) +
                    "': expected START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP, STOP or QUIT");
       skip_command();
       return;

@@ -49,7 +49,4 @@ void resolve_team(Builder& b);
 // The steps and their commands, with their points found in the overlay.
 void resolve_steps(Builder& b);
 
-// A number in its shortest exact form ("20", "0.3", "-10").
-std::string format_number(double value);
-
 }  // namespace cohort::mlab::plan

@@ -1,15 +1,15 @@
 #include "cohort/mlab/describe_plan.hpp"
 
-#include "builder.hpp"
+#include "cohort/support/format_number.hpp"
 
 #include <sstream>
 
 namespace cohort::mlab {
 namespace {
 
-using plan::format_number;
+using support::shortest_number;
 
-std::string point(const Vec2& p) { return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")"; }
+std::string point(const Vec2& p) { return "(" + shortest_number(p.x()) + ", " + shortest_number(p.y()) + ")"; }
 
 std::string or_dash(const std::string& text) { return text.empty() ? "-" : "\"" + text + "\""; }
 
@@ -32,14 +32,15 @@ void overlay(std::ostringstream& out, const Plan& plan) {
 void world(std::ostringstream& out, const WorldSettings& w) {
   out << "world:\n  obstacles: ";
   if (w.create_obstacles) {
-    out << format_number(w.obstacle_coverage_percent) << "% coverage, radius " << format_number(w.min_obstacle_radius_m)
-        << " to " << format_number(w.max_obstacle_radius_m) << ", seed " << w.seed << (w.seed_set ? "" : " (default)");
+    out << shortest_number(w.obstacle_coverage_percent) << "% coverage, radius "
+        << shortest_number(w.min_obstacle_radius_m) << " to " << shortest_number(w.max_obstacle_radius_m) << ", seed "
+        << w.seed << (w.seed_set ? "" : " (default)");
   } else {
     out << "none created";
   }
-  out << "\n  trails: " << (w.show_trails ? "on" : "off") << "\n  cycle duration: "
-      << (w.cycle_duration_s ? format_number(*w.cycle_duration_s) + " s" : "-")
-      << "\n  robot length: " << (w.robot_length_m ? format_number(*w.robot_length_m) : "-") << "\n";
+  out << "\n  trails: " << (w.show_trails ? "on" : "off")
+      << "\n  cycle duration: " << (w.cycle_duration_s ? shortest_number(*w.cycle_duration_s) + " s" : "-")
+      << "\n  robot length: " << (w.robot_length_m ? shortest_number(*w.robot_length_m) : "-") << "\n";
 }
 
 void kinds(std::ostringstream& out, const Plan& plan) {
@@ -51,7 +52,7 @@ void kinds(std::ostringstream& out, const Plan& plan) {
       out << "    parameters:";
       std::string sep = " ";
       for (const auto& [key, value] : k.parameters) {
-        out << sep << key << " = " << format_number(value);
+        out << sep << key << " = " << shortest_number(value);
         sep = ", ";
       }
       out << "\n";
@@ -86,11 +87,11 @@ void command(std::ostringstream& out, const Plan& plan, const PlanCommand& c) {
   } else if (!c.waypoints.empty()) {
     out << " at " << point(c.waypoints.front());
   }
-  if (c.point_radius_m > 0.0) out << " radius " << format_number(c.point_radius_m);
+  if (c.point_radius_m > 0.0) out << " radius " << shortest_number(c.point_radius_m);
   if (c.command == runtime::MissionCommand::start) out << ", spacing " << point(c.start_spacing);
   if (c.formation) out << ", formation " << runtime::to_string(*c.formation);
-  if (c.speed_mps > 0.0) out << ", speed " << format_number(c.speed_mps);
-  if (c.timeout_s > 0.0) out << ", until timeout " << format_number(c.timeout_s) << " s";
+  if (c.speed_mps > 0.0) out << ", speed " << shortest_number(c.speed_mps);
+  if (c.timeout_s > 0.0) out << ", until timeout " << shortest_number(c.timeout_s) << " s";
   if (!c.technique.empty()) out << ", technique " << c.technique << " (not carried out)";
   if (!c.phase_line.empty()) out << ", phase line " << c.phase_line << " (not carried out)";
   if (!c.on_completion.empty()) out << ", on completion " << c.on_completion << " (not carried out)";

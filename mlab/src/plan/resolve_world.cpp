@@ -2,6 +2,7 @@
 
 #include "builder.hpp"
 #include "cmdl/keywords.hpp"
+#include "cohort/support/format_number.hpp"
 #include "cohort/support/parse_number.hpp"
 
 #include <map>
@@ -66,8 +67,8 @@ class WorldReader {
   void finish() {
     if (radius_ != nullptr && world_.min_obstacle_radius_m > world_.max_obstacle_radius_m)
       b_.report(kinds::min_above_max, radius_->where,
-                "MIN-OBSTACLE-RADIUS " + format_number(world_.min_obstacle_radius_m) +
-                    " is larger than MAX-OBSTACLE-RADIUS " + format_number(world_.max_obstacle_radius_m));
+                "MIN-OBSTACLE-RADIUS " + support::shortest_number(world_.min_obstacle_radius_m) +
+                    " is larger than MAX-OBSTACLE-RADIUS " + support::shortest_number(world_.max_obstacle_radius_m));
     if (coverage_ != nullptr && world_.obstacle_coverage_percent > 0.0 && !world_.create_obstacles)
       b_.report(kinds::coverage_without_create, coverage_->where,
                 "SET OBSTACLE-COVERAGE without CREATE-OBSTACLES: no random obstacles are created");

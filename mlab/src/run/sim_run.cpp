@@ -11,6 +11,7 @@
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
 #include "cohort/sim/server/sim_state_message.hpp"
+#include "cohort/support/format_number.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -35,11 +36,8 @@ std::vector<std::string> robot_args(const Plan& plan, const PlanRobot& robot, co
                              "--rate", std::to_string(o.world.control_rate_hz), "--name", robot.name};
   if (!o.lcm_url.empty()) a.insert(a.end(), {"--lcm-url", o.lcm_url});
   const auto& kind = plan.kinds[robot.kind];
-  for (const auto& [key, value] : kind.parameters) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", value);
-    a.insert(a.end(), {"--param", key + "=" + buf});
-  }
+  for (const auto& [key, value] : kind.parameters)
+    a.insert(a.end(), {"--param", key + "=" + support::exact_number(value)});
   for (const auto& [key, value] : kind.settings)
     if (key == "robot_type") a.insert(a.end(), {"--robot-type", value});
   return a;

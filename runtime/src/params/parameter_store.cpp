@@ -1,17 +1,12 @@
 #include "cohort/runtime/params/parameter_store.hpp"
 
+#include "cohort/support/format_number.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace cohort::runtime {
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 bool refuse(std::string* error, std::string message) {
   if (error) *error = std::move(message);
@@ -23,10 +18,12 @@ bool refuse(std::string* error, std::string message) {
 bool ParameterStore::bind(Parameter p, std::string* error) {
   if (p.key.empty()) return refuse(error, "parameter: empty key");
   if (p.value == nullptr) return refuse(error, "parameter " + p.key + ": no value to bind");
-  if (!(p.min <= p.max)) return refuse(error, "parameter " + p.key + ": min " + number(p.min) + " > max " + number(p.max));
+  if (!(p.min <= p.max))
+    return refuse(error, "parameter " + p.key + ": min " + support::rounded_number(p.min) + " > max " +
+                             support::rounded_number(p.max));
   if (!(*p.value >= p.min && *p.value <= p.max))
-    return refuse(error, "parameter " + p.key + " = " + number(*p.value) + ": outside [" + number(p.min) + ", " +
-                             number(p.max) + "]");
+    return refuse(error, "parameter " + p.key + " = " + support::rounded_number(*p.value) + ": outside [" +
+                             support::rounded_number(p.min) + ", " + support::rounded_number(p.max) + "]");
   auto at = std::lower_bound(parameters_.begin(), parameters_.end(), p.key,
                              [](const Parameter& a, const std::string& k) { return a.key < k; });
   if (at != parameters_.end() && at->key == p.key) return refuse(error, "parameter " + p.key + ": bound twice");
@@ -48,8 +45,8 @@ bool ParameterStore::set(std::string_view key, double value, std::string* error)
   const Parameter* p = find(key);
   if (p == nullptr) return refuse(error, "unknown parameter " + std::string(key));
   if (!std::isfinite(value) || value < p->min || value > p->max)
-    return refuse(error, "parameter " + p->key + " = " + number(value) + ": outside [" + number(p->min) + ", " +
-                             number(p->max) + "]");
+    return refuse(error, "parameter " + p->key + " = " + support::rounded_number(value) + ": outside [" +
+                             support::rounded_number(p->min) + ", " + support::rounded_number(p->max) + "]");
   const double old = *p->value;
   *p->value = value;
   for (const auto& validator : validators_) {

@@ -1,6 +1,6 @@
 #include "cohort/sim/odl/describe.hpp"
 
-#include "number.hpp"
+#include "cohort/support/format_number.hpp"
 
 #include <array>
 
@@ -47,7 +47,7 @@ std::string_view mobility_word(Mobility mobility) {
 std::string text_or_dash(const std::string& s) { return s.empty() ? "-" : s; }
 
 void append_point(std::string& out, const Vec2& p) {
-  out += "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
+  out += "(" + support::shortest_number(p.x()) + ", " + support::shortest_number(p.y()) + ")";
 }
 
 }  // namespace
@@ -58,11 +58,13 @@ std::string describe(const Overlay& overlay) {
   out += "scenario: " + text_or_dash(overlay.scenario) + "\n";
   out += "site: " + text_or_dash(overlay.site) + "\n";
   out += "origin: ";
-  out += overlay.origin ? format_number(overlay.origin->x()) + " " + format_number(overlay.origin->y()) : "-";
-  out += "\nmission area: ";
-  out += overlay.mission_area
-             ? format_number(overlay.mission_area->x()) + " x " + format_number(overlay.mission_area->y())
+  out += overlay.origin
+             ? support::shortest_number(overlay.origin->x()) + " " + support::shortest_number(overlay.origin->y())
              : "-";
+  out += "\nmission area: ";
+  out += overlay.mission_area ? support::shortest_number(overlay.mission_area->x()) + " x " +
+                                    support::shortest_number(overlay.mission_area->y())
+                              : "-";
   out += "\nmaps: ";
   if (overlay.maps.empty()) out += "-";
   for (std::size_t i = 0; i < overlay.maps.size(); ++i) out += (i == 0 ? "" : ", ") + overlay.maps[i];
@@ -85,7 +87,7 @@ std::string describe(const Overlay& overlay) {
       out += " ";
       append_point(out, p);
     }
-    if (m.size) out += " " + std::string(size_word(m.kind)) + " " + format_number(*m.size);
+    if (m.size) out += " " + std::string(size_word(m.kind)) + " " + support::shortest_number(*m.size);
     if (m.kind == MeasureKind::object) out += " " + std::string(mobility_word(m.mobility));
     if (!m.colour.empty()) out += " colour \"" + m.colour + "\"";
     out += "\n";

@@ -3,6 +3,7 @@
 #include "cohort/sim/odl/diagnostic_kinds.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/quote.hpp"
 #include "lexer.hpp"
 
 #include <algorithm>
@@ -99,17 +100,10 @@ std::string to_lower(std::string_view s) {
   return out;
 }
 
-// A token's text for a message, shortened when long.
-std::string shown(std::string_view text) {
-  constexpr std::size_t kMax = 40;
-  if (text.size() <= kMax) return std::string(text);
-  return std::string(text.substr(0, kMax)) + "...";
-}
-
 // A token as written, quoted for a message: 'FOO', '"Robot Lab"', ':'.
 std::string quoted(const Token& t) {
-  if (t.type == TokenType::quoted) return "'\"" + shown(t.text) + (t.unterminated ? "'" : "\"'");
-  return "'" + shown(t.text) + "'";
+  if (t.type == TokenType::quoted) return "'\"" + support::shortened(t.text) + (t.unterminated ? "'" : "\"'");
+  return "'" + support::shortened(t.text) + "'";
 }
 
 struct Number {
@@ -226,7 +220,7 @@ class Parser {
     } else if (const Spec* spec = find_spec(t.text)) {
       measure(*spec);
     } else {
-      error_at(kinds::unknown_statement, t, "unknown statement '" + shown(t.text) + "'");
+      error_at(kinds::unknown_statement, t, "unknown statement '" + support::shortened(t.text) + "'");
       advance();
       resync();
     }
@@ -311,7 +305,7 @@ class Parser {
       const Token& t = advance();
       double v = 0.0;
       if (!support::parse_finite_number(t.text, &v)) {
-        error_at(kinds::bad_number, t, "bad number '" + shown(t.text) + "'");
+        error_at(kinds::bad_number, t, "bad number '" + support::shortened(t.text) + "'");
         ok = false;
         continue;
       }
@@ -348,8 +342,9 @@ class Parser {
     if (positive) {
       for (std::size_t i = 0; i < 2; ++i) {
         if (n[i].value <= 0.0) {
-          error_at(kinds::bad_size, *n[i].token,
-                   k + (i == 0 ? " width" : " height") + " must be positive, found " + shown(n[i].token->text));
+          error_at(
+              kinds::bad_size, *n[i].token,
+              k + (i == 0 ? " width" : " height") + " must be positive, found " + support::shortened(n[i].token->text));
           return;
         }
       }
@@ -445,8 +440,9 @@ class Parser {
     }
     if (has_size) {
       if (n.back().value <= 0.0) {
-        error_at(kinds::bad_size, last,
-                 what + " " + std::string(spec.size_name) + " must be positive, found " + shown(last.text));
+        error_at(
+            kinds::bad_size, last,
+            what + " " + std::string(spec.size_name) + " must be positive, found " + support::shortened(last.text));
         return false;
       }
       m->size = n.back().value;
@@ -530,7 +526,7 @@ class Parser {
         text.remove_suffix(1);
       }
       m.name = std::string(text);
-      if (!name->text.empty()) what += " '" + shown(name->text) + "'";
+      if (!name->text.empty()) what += " '" + support::shortened(name->text) + "'";
     }
     std::vector<Number> n;
     if (!read_numbers(&n)) {

@@ -1,6 +1,7 @@
 // The title band above the map and the scale-bar-and-legend band below it.
 
 #include "cohort/sim/render/scale_bar.hpp"
+#include "cohort/support/format_number.hpp"
 #include "draw.hpp"
 #include "font_size.hpp"
 #include "legend.hpp"
@@ -15,17 +16,11 @@ constexpr Rgb kText{20, 20, 20};
 constexpr Rgb kQuiet{90, 90, 90};
 constexpr Rgb kRule{215, 215, 215};
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
-}
-
 std::string length_text(double length_m) {
-  if (length_m >= 1000.0) return number(length_m / 1000.0) + " km";
-  if (length_m >= 1.0) return number(length_m) + " m";
-  if (length_m >= 0.01) return number(length_m * 100.0) + " cm";
-  return number(length_m * 1000.0) + " mm";
+  if (length_m >= 1000.0) return support::rounded_number(length_m / 1000.0) + " km";
+  if (length_m >= 1.0) return support::rounded_number(length_m) + " m";
+  if (length_m >= 0.01) return support::rounded_number(length_m * 100.0) + " cm";
+  return support::rounded_number(length_m * 1000.0) + " mm";
 }
 
 std::string title_of(const RunRecord& record, const RenderOptions& options) {

@@ -4,8 +4,9 @@
 /// "<owner>.<name> = <value>: must be ...". Used by the validate() functions; set-up
 /// code only, never the control loop.
 
+#include "cohort/support/format_number.hpp"
+
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -59,11 +60,7 @@ class ConfigCheck {
   }
 
   /// Formats a number as the messages do (shortest of %g style, 6 significant digits).
-  static std::string number(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
+  static std::string number(double v) { return support::rounded_number(v); }
 
  private:
   std::string_view owner_;
