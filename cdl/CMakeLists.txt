@@ -5,6 +5,11 @@ add_library(cohort_cdl STATIC
   src/parser.cpp
   src/load.cpp
   src/elaborate.cpp
+  src/elaborate_parameters.cpp
+  src/elaborate_behaviors.cpp
+  src/elaborate_coordination.cpp
+  src/elaborate_fsa.cpp
+  src/elaborate_cnl.cpp
   src/dump.cpp
   src/diagnostic_kinds.cpp
   src/dot.cpp
