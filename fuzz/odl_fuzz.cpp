@@ -2,8 +2,8 @@
 // broken promise of parse_overlay's contract.
 
 #include "cohort/runtime/diagnostic.hpp"
-#include "cohort/sim/odl/describe.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/describe.hpp"
+#include "cohort/odl/parser.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -20,7 +20,7 @@ void require(bool condition) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace cohort::sim::odl;
+  using namespace cohort::odl;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   cohort::runtime::Diagnostics diags;
   Overlay overlay;

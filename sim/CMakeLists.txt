@@ -1,26 +1,14 @@
-# cohort::sim: the simulation server's library (ODL overlays, the Box2D world,
-# vehicles, sensors, pictures of runs) and the simserver tool.
+# cohort::sim: the simulation server's library (the Box2D world built from an ODL
+# overlay's scene, vehicles, sensors, the LCM server) and the simserver tool.
 add_library(cohort_sim STATIC)
 add_library(cohort::sim ALIAS cohort_sim)
 
 # One list per area; each file holds one thing.
-set(COHORT_SIM_ODL_SOURCES
-  src/odl/overlay.cpp
-  src/odl/lexer.cpp
-  src/odl/number.cpp
-  src/odl/parser.cpp
-  src/odl/load_overlay.cpp
-  src/odl/describe.cpp
-  src/odl/diagnostic_kinds.cpp
-  src/tools/check_overlay.cpp
-)
 set(COHORT_SIM_WORLD_SOURCES
   src/world/holonomic_model.cpp
   src/world/synchro_model.cpp
   src/world/ackermann_model.cpp
   src/world/obstacle_field.cpp
-  src/world/walls.cpp
-  src/world/overlay_scene.cpp
   src/world/contact_counter.cpp
   src/world/world.cpp
 )
@@ -30,27 +18,6 @@ set(COHORT_SIM_SENSOR_SOURCES
   src/sensors/sensor_config.cpp
   src/sensors/sensors.cpp
   src/sensors/spatial_grid.cpp
-)
-set(COHORT_SIM_RENDER_SOURCES
-  src/render/run_record.cpp
-  src/render/render_options.cpp
-  src/render/x11_colour.cpp
-  src/render/robot_palette.cpp
-  src/render/scale_bar.cpp
-  src/render/text.cpp
-  src/render/legend.cpp
-  src/render/extent.cpp
-  src/render/picture_frame.cpp
-  src/render/canvas.cpp
-  src/render/draw_overlay.cpp
-  src/render/draw_world.cpp
-  src/render/draw_trails.cpp
-  src/render/draw_bands.cpp
-  src/render/picture.cpp
-  src/render/file_output.cpp
-  src/render/svg_text.cpp
-  src/render/render_png.cpp
-  src/render/render_svg.cpp
 )
 set(COHORT_SIM_SERVER_SOURCES
   src/server/roster.cpp
@@ -63,17 +30,15 @@ set(COHORT_SIM_SERVER_SOURCES
 )
 
 target_sources(cohort_sim PRIVATE
-  ${COHORT_SIM_ODL_SOURCES}
   ${COHORT_SIM_WORLD_SOURCES}
   ${COHORT_SIM_SENSOR_SOURCES}
-  ${COHORT_SIM_RENDER_SOURCES}
   ${COHORT_SIM_SERVER_SOURCES}
 )
 target_include_directories(cohort_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(cohort_sim PRIVATE src)
-target_link_libraries(cohort_sim PUBLIC cohort::runtime cohort::runtime_lcm PRIVATE box2d::box2d PkgConfig::CAIRO)
+target_link_libraries(cohort_sim PUBLIC cohort::odl cohort::render cohort::runtime cohort::runtime_lcm PRIVATE box2d::box2d)
 cohort_set_warnings(cohort_sim)
 
 add_executable(simserver tools/simserver_main.cpp)

@@ -17,6 +17,8 @@ add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
 add_subdirectory(cnl)
 add_subdirectory(cdl)
+add_subdirectory(odl)
+add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(mlab)
 

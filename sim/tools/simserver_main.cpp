@@ -9,13 +9,13 @@
 
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/parse_number.hpp"
-#include "cohort/sim/odl/parser.hpp"
-#include "cohort/sim/render/render.hpp"
+#include "cohort/odl/parser.hpp"
+#include "cohort/render/render.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
 #include "cohort/sim/server/reset.hpp"
 #include "cohort/sim/server/scenario.hpp"
-#include "cohort/sim/tools/check_overlay.hpp"
+#include "cohort/odl/check_overlay.hpp"
 #include "formation_robot.hpp"
 
 #include <algorithm>
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     if (a == "--check") {
       const auto path = next();
       if (path.empty()) return usage("--check needs an overlay file");
-      return tools::check_overlay(std::string(path), std::cout, std::cerr);
+      return odl::check_overlay(std::string(path), std::cout, std::cerr);
     } else if (a == "--robots") {
       number(&x);
       options.robots = static_cast<int>(x);

@@ -4,7 +4,7 @@
 
 #include "cohort/runtime/controllers/formation_robot.hpp"
 #include "cohort/runtime/diagnostic.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -51,9 +51,9 @@ struct Run {
 // runs it through simserver.
 template <class Make>
 Run run(Make make, double obstacle_coverage_percent) {
-  cohort::sim::odl::Overlay overlay;
+  cohort::odl::Overlay overlay;
   cohort::runtime::Diagnostics diagnostics;
-  REQUIRE(cohort::sim::odl::load_overlay(kOverlay, &overlay, diagnostics));
+  REQUIRE(cohort::odl::load_overlay(kOverlay, &overlay, diagnostics));
   cohort::sim::ScenarioOptions options;
   options.start = "PP-Charlie";
   options.start_offset_m = cohort::sim::Vec2(0, 20);

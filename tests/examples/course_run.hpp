@@ -7,7 +7,8 @@
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/formation/stations.hpp"
 #include "cohort/runtime/geometry.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/find_point.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -44,7 +45,7 @@ class Team {
                                       std::vector<Agent*>* agents) {
     auto t = std::unique_ptr<Team>(new Team);
     cohort::runtime::Diagnostics diagnostics;
-    REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/hummer_course.ovl", &t->overlay_,
+    REQUIRE(cohort::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/hummer_course.ovl", &t->overlay_,
                                            diagnostics));
     cohort::sim::ScenarioOptions options;
     options.robots = robots;
@@ -77,7 +78,7 @@ class Team {
   }
 
   cohort::sim::Simulation& simulation() { return *simulation_; }
-  Vec2 point(const char* name) const { return *cohort::sim::find_point(overlay_, name); }
+  Vec2 point(const char* name) const { return *cohort::odl::find_point(overlay_, name); }
 
   Vec2 position(std::int32_t id) const {
     for (const auto& r : simulation_->state().robots)
@@ -169,7 +170,7 @@ class Team {
 
  private:
   Team() = default;
-  cohort::sim::odl::Overlay overlay_;
+  cohort::odl::Overlay overlay_;
   std::unique_ptr<cohort::sim::Simulation> simulation_;
   std::unique_ptr<cohort::sim::InProcessTeam> team_;
   double spacing_m_ = 25.0;

@@ -3,7 +3,8 @@
 // attractors they detect and return them home, where they drop them.
 
 #include "cohort/runtime/diagnostic.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/find_point.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -22,7 +23,7 @@ using cohort::sim::Vec2;
 using Forager = cohort::generated::forager::Forager;
 
 struct Field {
-  cohort::sim::odl::Overlay overlay;
+  cohort::odl::Overlay overlay;
   std::unique_ptr<cohort::sim::Simulation> simulation;
   std::unique_ptr<cohort::sim::InProcessTeam> team;
   std::vector<Forager*> robots;
@@ -32,7 +33,7 @@ struct Field {
 
   Field() {
     cohort::runtime::Diagnostics diagnostics;
-    REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/forage_field.ovl", &overlay,
+    REQUIRE(cohort::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/forage_field.ovl", &overlay,
                                            diagnostics));
     cohort::sim::ScenarioOptions options;
     options.robots = 3;
@@ -75,7 +76,7 @@ struct Field {
   // Attractors dropped at home: inside the home container, within its radius of
   // forager.cdl's home point.
   int attractors_home() const {
-    const Vec2 home = *cohort::sim::find_point(overlay, "PP-Home");
+    const Vec2 home = *cohort::odl::find_point(overlay, "PP-Home");
     int n = 0;
     for (const auto& o : simulation->state().objects) {
       if (o.kind != "attractor" || o.inside < 0 || o.carried_by >= 0) continue;

@@ -7,7 +7,8 @@
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/find_point.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -31,7 +32,7 @@ using cohort::sim::Vec2;
 using Scout = cohort::generated::scout::Scout;
 
 struct Team {
-  cohort::sim::odl::Overlay overlay;
+  cohort::odl::Overlay overlay;
   std::unique_ptr<cohort::sim::Simulation> simulation;
   std::unique_ptr<cohort::sim::InProcessTeam> team;
   std::vector<Scout*> scouts;
@@ -39,7 +40,7 @@ struct Team {
 
   Team() {
     cohort::runtime::Diagnostics diagnostics;
-    REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/scouts_course.ovl", &overlay,
+    REQUIRE(cohort::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/scouts_course.ovl", &overlay,
                                            diagnostics));
     cohort::sim::ScenarioOptions options;
     options.start = "PP-Start";
@@ -61,7 +62,7 @@ struct Team {
     team = std::make_unique<cohort::sim::InProcessTeam>(*simulation, std::move(controllers));
   }
 
-  Vec2 point(const char* name) const { return *cohort::sim::find_point(overlay, name); }
+  Vec2 point(const char* name) const { return *cohort::odl::find_point(overlay, name); }
 
   void command(MissionCommand c, const char* goal = nullptr, FormationShape shape = FormationShape::wedge,
                double speed_mps = 0) {
@@ -174,14 +175,14 @@ namespace {
 // and the robot's speed is the drive's speed itself. Returns the mean speed over 20 s,
 // after 5 s to get going.
 double open_space_speed_mps(double step_speed_mps, bool unit_sum) {
-  cohort::sim::odl::Overlay overlay;
+  cohort::odl::Overlay overlay;
   overlay.file = "open.ovl";
   overlay.mission_area = Vec2(1000, 1000);
-  cohort::sim::odl::Measure a;
-  a.kind = cohort::sim::odl::MeasureKind::pp;
+  cohort::odl::Measure a;
+  a.kind = cohort::odl::MeasureKind::pp;
   a.name = "West";
   a.points = {Vec2(100, 500)};
-  cohort::sim::odl::Measure b = a;
+  cohort::odl::Measure b = a;
   b.name = "East";
   b.points = {Vec2(900, 500)};
   overlay.measures = {a, b};

@@ -5,7 +5,7 @@
 // (a teammate takes it first).
 
 #include "cohort/runtime/diagnostic.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -24,7 +24,7 @@ using cohort::sim::Vec2;
 using Collector = cohort::generated::trash_collector::TrashCollector;
 
 struct Yard {
-  cohort::sim::odl::Overlay overlay;
+  cohort::odl::Overlay overlay;
   std::unique_ptr<cohort::sim::Simulation> simulation;
   std::unique_ptr<cohort::sim::InProcessTeam> team;
   std::vector<Collector*> robots;
@@ -35,7 +35,7 @@ struct Yard {
 
   Yard(const char* file, int robots_n, double spacing_m) {
     cohort::runtime::Diagnostics diagnostics;
-    REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/" + file, &overlay, diagnostics));
+    REQUIRE(cohort::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/" + file, &overlay, diagnostics));
     cohort::sim::ScenarioOptions options;
     options.robots = robots_n;
     options.start = "PP-Start";

@@ -10,7 +10,7 @@
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
 #include "cohort/runtime/diagnostic.hpp"
-#include "cohort/sim/odl/diagnostic_kinds.hpp"
+#include "cohort/odl/diagnostic_kinds.hpp"
 
 #include "golden_files.hpp"
 
@@ -59,7 +59,7 @@ std::vector<Diagnostic> diagnostics_of(const std::string& name) {
 // ODL's kind of a diagnostic from a control measure (the overlay's, or one written in
 // the script), by its catalogue's fragments.
 bool is_odl_kind(const Diagnostic& d) {
-  return std::any_of(cohort::sim::odl::diagnostic_kinds().begin(), cohort::sim::odl::diagnostic_kinds().end(),
+  return std::any_of(cohort::odl::diagnostic_kinds().begin(), cohort::odl::diagnostic_kinds().end(),
                      [&](const auto& k) { return k.severity == d.severity && d.message.find(k.fragment) != std::string::npos; });
 }
 

@@ -5,17 +5,6 @@ cohort_add_test(sim_world_tests SOURCES world_vehicle_test.cpp world_field_test.
 target_compile_definitions(sim_world_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}")
 cohort_add_test(sim_sensors_tests SOURCES sensors_grid_test.cpp sensors_view_test.cpp sensors_reports_test.cpp
                 sensors_noise_test.cpp sensors_alloc_test.cpp LIBS cohort::sim)
-cohort_add_test(sim_odl_tests SOURCES odl_parser_test.cpp odl_corpus_test.cpp odl_golden_test.cpp odl_check_test.cpp
-                LIBS cohort::sim)
-target_compile_definitions(sim_odl_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}"
-                           COHORT_ODL_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/odl")
-# The overlay checker on its own, for testdata/odl/regenerate.sh.
-add_executable(odl_check odl_check_main.cpp)
-target_link_libraries(odl_check PRIVATE cohort::sim)
-cohort_set_warnings(odl_check)
-cohort_add_test(sim_render_tests SOURCES render_record_test.cpp render_scale_bar_test.cpp render_colour_test.cpp
-                render_picture_test.cpp LIBS cohort::sim PkgConfig::CAIRO)
-target_compile_definitions(sim_render_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}")
 # End-to-end: simserver and formation_robot processes over LCM on loopback.
 cohort_add_test(sim_integration_tests SOURCES integration_test.cpp LIBS cohort::lcmtypes PkgConfig::LCM)
 target_compile_definitions(sim_integration_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}"

@@ -1,6 +1,6 @@
 // Worlds built from the original MissionLab overlays (the corpus), read by the ODL parser.
 #include "cohort/runtime/diagnostic.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/sim/world/world.hpp"
 
 #include <catch2/catch.hpp>
@@ -10,6 +10,7 @@
 
 using cohort::runtime::Vec2;
 using namespace cohort::sim;
+namespace odl = cohort::odl;
 
 namespace {
 

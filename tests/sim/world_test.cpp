@@ -14,7 +14,7 @@ using cohort::runtime::CommandMode;
 using cohort::runtime::kPi;
 using cohort::runtime::Vec2;
 using namespace cohort::sim;
-namespace odl = cohort::sim::odl;
+namespace odl = cohort::odl;
 
 namespace {
 

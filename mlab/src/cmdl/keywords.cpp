@@ -1,6 +1,6 @@
 #include "keywords.hpp"
 
-#include "cohort/sim/odl/overlay.hpp"
+#include "cohort/odl/overlay.hpp"
 
 #include <algorithm>
 #include <array>
@@ -43,9 +43,9 @@ std::string upper_text(std::string_view text) {
 bool is_declaration_keyword(std::string_view word) { return any_of(word, kDeclarations) || is_overlay_keyword(word); }
 
 bool is_overlay_keyword(std::string_view word) {
-  using sim::odl::MeasureKind;
+  using odl::MeasureKind;
   for (int k = 0; k <= static_cast<int>(MeasureKind::hallway); ++k)
-    if (same_text(sim::odl::keyword(static_cast<MeasureKind>(k)), word)) return true;
+    if (same_text(odl::keyword(static_cast<MeasureKind>(k)), word)) return true;
   return false;
 }
 

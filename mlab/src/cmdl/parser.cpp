@@ -2,7 +2,7 @@
 
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/read_file.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/parser.hpp"
 #include "keywords.hpp"
 #include "lexer.hpp"
 #include "number.hpp"
@@ -477,7 +477,7 @@ class Parser {
     s.where = place(keyword);
     const std::size_t before = diags_.error_count();
     bool stopped = false;
-    sim::odl::parse_measures(text_.substr(keyword.offset, end - keyword.offset),
+    odl::parse_measures(text_.substr(keyword.offset, end - keyword.offset),
                              {out_.file, keyword.line, keyword.column}, kMaxErrors - errors_, &s.measures, diags_,
                              &stopped);
     errors_ += static_cast<int>(diags_.error_count() - before);

@@ -18,11 +18,11 @@ void overlay(std::ostringstream& out, const Plan& plan) {
   const auto& o = plan.overlay;
   out << " (" << o.measures.size() << (o.measures.size() == 1 ? " measure" : " measures");
   std::string sep = ": ";
-  using sim::odl::MeasureKind;
+  using odl::MeasureKind;
   for (int k = 0; k <= static_cast<int>(MeasureKind::hallway); ++k) {
     const auto kind = static_cast<MeasureKind>(k);
     if (const auto n = o.count(kind); n > 0) {
-      out << sep << n << " " << sim::odl::keyword(kind);
+      out << sep << n << " " << odl::keyword(kind);
       sep = ", ";
     }
   }

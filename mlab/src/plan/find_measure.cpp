@@ -1,18 +1,18 @@
 #include "find_measure.hpp"
 
 #include "cmdl/keywords.hpp"
-#include "cohort/sim/server/scenario.hpp"
+#include "cohort/odl/find_point.hpp"
 
 #include <algorithm>
 
 namespace cohort::mlab::plan {
 namespace {
 
-using sim::odl::MeasureKind;
+using odl::MeasureKind;
 
 std::optional<MeasureKind> kind_named(std::string_view text) {
   for (int k = 0; k <= static_cast<int>(MeasureKind::hallway); ++k)
-    if (cmdl::same_text(sim::odl::keyword(static_cast<MeasureKind>(k)), text)) return static_cast<MeasureKind>(k);
+    if (cmdl::same_text(odl::keyword(static_cast<MeasureKind>(k)), text)) return static_cast<MeasureKind>(k);
   return std::nullopt;
 }
 
@@ -27,7 +27,7 @@ std::optional<std::pair<MeasureKind, std::string_view>> split(std::string_view r
 
 }  // namespace
 
-FoundMeasure find_measure(const sim::odl::Overlay& overlay, std::string_view reference) {
+FoundMeasure find_measure(const odl::Overlay& overlay, std::string_view reference) {
   const auto parts = split(reference);
   if (parts) {
     if (const auto* m = overlay.find(parts->first, parts->second)) return {m, false};
@@ -41,14 +41,14 @@ FoundMeasure find_measure(const sim::odl::Overlay& overlay, std::string_view ref
   return {};
 }
 
-runtime::Vec2 goal_of(const sim::odl::Overlay& overlay, std::string_view reference, const sim::odl::Measure& m) {
-  if (const auto p = sim::find_point(overlay, reference); p && overlay.find(m.kind, m.name) == &m) return *p;
+runtime::Vec2 goal_of(const odl::Overlay& overlay, std::string_view reference, const odl::Measure& m) {
+  if (const auto p = odl::find_point(overlay, reference); p && overlay.find(m.kind, m.name) == &m) return *p;
   runtime::Vec2 sum = runtime::Vec2::Zero();
   for (const auto& p : m.points) sum += p;
   return m.points.empty() ? sum : runtime::Vec2(sum / static_cast<double>(m.points.size()));
 }
 
-double radius_of(const sim::odl::Measure& m) {
+double radius_of(const odl::Measure& m) {
   switch (m.kind) {
     case MeasureKind::pp:
     case MeasureKind::obstacle:

@@ -5,7 +5,7 @@
 // matches a measure of any kind with that name. KIND-name is tried first.
 
 
-#include "cohort/sim/odl/overlay.hpp"
+#include "cohort/odl/overlay.hpp"
 
 #include <optional>
 #include <string>
@@ -15,7 +15,7 @@ namespace cohort::mlab::plan {
 
 // What a reference finds.
 struct FoundMeasure {
-  const sim::odl::Measure* measure = nullptr;  // Null: nothing has that name.
+  const odl::Measure* measure = nullptr;  // Null: nothing has that name.
   // KIND-name found a measure of another kind with the name: the corpus writes
   // "AXIS-Gamma1" for example3.ovl's "PP Gamma1", and the original accepted it.
   bool other_kind = false;
@@ -24,13 +24,13 @@ struct FoundMeasure {
 // The measure `reference` names (case-insensitive; the first one in overlay order):
 // KIND-name, else a measure of any kind named `reference` as a whole, else, for
 // KIND-name, a measure of another kind with that name.
-FoundMeasure find_measure(const sim::odl::Overlay& overlay, std::string_view reference);
+FoundMeasure find_measure(const odl::Overlay& overlay, std::string_view reference);
 
 // The point a command goes to: the measure's point, or the centre of its points, as
-// sim::find_point gives it for a KIND-name.
-runtime::Vec2 goal_of(const sim::odl::Overlay& overlay, std::string_view reference, const sim::odl::Measure& m);
+// odl::find_point gives it for a KIND-name.
+runtime::Vec2 goal_of(const odl::Overlay& overlay, std::string_view reference, const odl::Measure& m);
 
 // The measure's radius when its size is one (PP, BP, OBJ, ATK, ...); 0 for a width or none.
-double radius_of(const sim::odl::Measure& m);
+double radius_of(const odl::Measure& m);
 
 }  // namespace cohort::mlab::plan

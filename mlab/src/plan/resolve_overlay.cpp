@@ -1,7 +1,7 @@
 // MISSION NAME, SCENARIO, OVERLAY and the control measures written in the script.
 
 #include "builder.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/parser.hpp"
 
 #include <filesystem>
 #include <variant>
@@ -23,12 +23,12 @@ void load(Builder& b, const cmdl::OverlayFile& o) {
   std::string text, reason;
   if (!b.options.read_file(b.plan.overlay_path, &text, &reason)) {
     b.error(o.path.where, "cannot read overlay '" + b.plan.overlay_path + "': " + reason);
-    b.plan.overlay = sim::odl::Overlay{};
+    b.plan.overlay = odl::Overlay{};
     b.plan.overlay.file = b.plan.overlay_path;
     return;
   }
   b.overlay_read = true;
-  sim::odl::parse_overlay(text, b.plan.overlay_path, &b.plan.overlay, b.diags);
+  odl::parse_overlay(text, b.plan.overlay_path, &b.plan.overlay, b.diags);
 }
 
 // Adds the script's own measures after the file's (the first `from_file` measures); a
@@ -39,7 +39,7 @@ void add_measures(Builder& b, const cmdl::OverlayStatement& s, std::size_t from_
     if (const auto* first = m.name.empty() ? nullptr : b.plan.overlay.find(m.kind, m.name)) {
       const auto index = static_cast<std::size_t>(first - b.plan.overlay.measures.data());
       const std::string& file = index < from_file ? b.plan.overlay_path : b.script.file;
-      const std::string kind(sim::odl::keyword(m.kind));
+      const std::string kind(odl::keyword(m.kind));
       b.warning({b.script.file, m.line, m.column}, kind + " '" + m.name + "' has the name of " + kind + " '" +
                                                        first->name + "' at " + file + ":" +
                                                        std::to_string(first->line) + "; missions refer to the first");

@@ -152,7 +152,7 @@ class StepBuilder {
     }
     if (found.other_kind) {
       const auto dash = p.text.find('-');
-      b_.warning(p.where, "point '" + p.text + "' is " + std::string(sim::odl::keyword(m->kind)) + " '" + m->name +
+      b_.warning(p.where, "point '" + p.text + "' is " + std::string(odl::keyword(m->kind)) + " '" + m->name +
                               "': there is no " + p.text.substr(0, dash) + " named '" + p.text.substr(dash + 1) + "'");
     }
     if (verb == MissionCommand::follow) {

@@ -7,13 +7,15 @@
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
-#include "cohort/sim/odl/parser.hpp"
-#include "cohort/sim/render/render.hpp"
-#include "cohort/sim/render/run_record.hpp"
-#include "cohort/sim/world/world.hpp"
+#include "cohort/odl/parser.hpp"
+#include "cohort/render/render.hpp"
+#include "cohort/render/run_record.hpp"
+#include "cohort/render/world_state.hpp"
+#include "cohort/odl/scene.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -31,14 +33,13 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
   if (!log.good()) return fail("cannot read it as an LCM log");
 
   ReplayResult r;
-  sim::render::RunRecord record;
-  std::unique_ptr<sim::World> statics;
-  sim::WorldState world;
+  render::RunRecord record;
+  render::WorldState world;
   bool have_info = false, started = false;
   std::map<std::int32_t, std::size_t> slot;  // robot id -> index in world.robots (status runs)
   std::uint64_t status_ticks = 0;
 
-  auto take = [&](const sim::WorldState& w) {
+  auto take = [&](const render::WorldState& w) {
     if (!started) {
       record.start(w);
       started = true;
@@ -57,10 +58,10 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       have_info = true;
       record.set_mission_name(info.mission_name);
       const std::string overlay_path = options.overlay_path.empty() ? info.overlay_path : options.overlay_path;
-      sim::odl::Overlay overlay;
+      odl::Overlay overlay;
       if (!overlay_path.empty()) {
         runtime::Diagnostics diags;
-        if (sim::odl::load_overlay(overlay_path, &overlay, diags)) {
+        if (odl::load_overlay(overlay_path, &overlay, diags)) {
           record.set_overlay(overlay);
         } else {
           out << "mlab: replay: the overlay " << overlay_path << " is not readable; drawing without it\n";
@@ -68,17 +69,15 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
         }
       }
       std::string why;
-      sim::WorldConfig drawn;
+      odl::SceneOptions drawn;
       drawn.solid_boundaries = info.solid_boundaries;
-      statics = sim::World::create(overlay, drawn, &why);
-      if (!statics) statics = sim::World::create(sim::odl::Overlay{}, drawn, &why);
-      std::vector<sim::CircleObstacle> obstacles;
-      for (std::size_t i = 0; i < info.obstacle_radii_m.size() && i < info.obstacle_centres_m.size(); ++i)
-        if (info.obstacle_radii_m[i] > 0)
-          obstacles.push_back({{info.obstacle_centres_m[i].x, info.obstacle_centres_m[i].y}, info.obstacle_radii_m[i]});
-      statics->add_obstacles(obstacles, &why);
-      world = statics->state();
-      world.robots.clear();
+      odl::OverlayScene scene;
+      if (!odl::build_overlay_scene(overlay, drawn, &scene, &why)) scene = {};
+      world = render::world_of(std::move(scene));
+      for (std::size_t i = 0; i < info.obstacle_radii_m.size() && i < info.obstacle_centres_m.size(); ++i) {
+        const render::CircleObstacle o{{info.obstacle_centres_m[i].x, info.obstacle_centres_m[i].y}, info.obstacle_radii_m[i]};
+        if (o.radius_m > 0 && std::isfinite(o.radius_m) && runtime::is_finite(o.centre_m)) world.obstacles.push_back(o);
+      }
       for (std::size_t i = 0; i < info.robot_ids.size() && i < info.robot_names.size(); ++i)
         record.set_robot_name(info.robot_ids[i], info.robot_names[i]);
       r.robots = info.robot_ids.size();
@@ -89,7 +88,7 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       world.tick = static_cast<std::uint64_t>(s.tick);
       world.robots.clear();
       for (const auto& m : s.robots) {
-        sim::RobotBody b;
+        render::RobotBody b;
         b.id = m.robot_id;
         b.pose = runtime::lcm::from_message(m.pose);
         b.speed_mps = m.speed_mps;
@@ -105,7 +104,7 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       if (s.decode(e->data, 0, size) < 0 || s.loop.cycles <= 0) continue;  // damaged, or no position yet
       auto [it, fresh] = slot.emplace(s.robot_id, world.robots.size());
       if (fresh) world.robots.push_back({});
-      sim::RobotBody& b = world.robots[it->second];
+      render::RobotBody& b = world.robots[it->second];
       b.id = s.robot_id;
       b.pose = runtime::lcm::from_message(s.pose);
       world.time_s = std::max(world.time_s, s.perception_time_s);
@@ -121,11 +120,11 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
   if (!have_info) return fail("holds no run (no COHORT/MLAB/RUN message): was it written by mlab run --log?");
   if (started) record.finish(world);
   std::string why;
-  sim::render::RenderOptions render_options;
+  render::RenderOptions render_options;
   render_options.title = record.mission_name();
-  if (!options.picture_png.empty() && !sim::render::render_png(record, render_options, options.picture_png, &why))
+  if (!options.picture_png.empty() && !render::render_png(record, render_options, options.picture_png, &why))
     return fail(why);
-  if (!options.picture_svg.empty() && !sim::render::render_svg(record, render_options, options.picture_svg, &why))
+  if (!options.picture_svg.empty() && !render::render_svg(record, render_options, options.picture_svg, &why))
     return fail(why);
   *result = r;
   return true;

@@ -10,9 +10,10 @@
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
-#include "cohort/sim/render/render.hpp"
-#include "cohort/sim/render/run_record.hpp"
-#include "cohort/sim/world/world.hpp"
+#include "cohort/render/render.hpp"
+#include "cohort/render/run_record.hpp"
+#include "cohort/render/world_state.hpp"
+#include "cohort/odl/scene.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -166,11 +167,12 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
 
   // The picture: a record of the robots' reported positions over the overlay.
   std::string world_error;
-  sim::WorldConfig drawn;
+  odl::SceneOptions drawn;
   drawn.solid_boundaries = false;
-  auto statics = sim::World::create(plan.overlay, drawn, &world_error);
-  sim::WorldState snapshot = statics ? statics->state() : sim::WorldState{};
-  sim::render::RunRecord record;
+  odl::OverlayScene scene;
+  if (!odl::build_overlay_scene(plan.overlay, drawn, &scene, &world_error)) scene = {};
+  render::WorldState snapshot = render::world_of(std::move(scene));
+  render::RunRecord record;
   record.set_mission_name(plan.mission_name);
   record.set_overlay(plan.overlay);
   for (const auto& pr : plan.robots) record.set_robot_name(pr.id, pr.name);
@@ -214,7 +216,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
             << "; last at (" << r.pose.position_m.x() << ", " << r.pose.position_m.y() << ")\n";
       }
       view.robots.push_back({pr.id, r.pose.position_m, !lost[k]});
-      sim::RobotBody body;
+      render::RobotBody body;
       body.id = pr.id;
       body.pose = r.pose;
       body.alive = !lost[k];
@@ -280,11 +282,11 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   r.simulated = false;
   r.robots_lost = static_cast<std::size_t>(std::count(lost.begin(), lost.end(), true));
   r.log_events = log ? log->events() : 0;
-  sim::render::RenderOptions render_options;
+  render::RenderOptions render_options;
   render_options.title = plan.mission_name.empty() ? plan.overlay.scenario : plan.mission_name;
-  if (!o.picture_png.empty() && !sim::render::render_png(record, render_options, o.picture_png, &why))
+  if (!o.picture_png.empty() && !render::render_png(record, render_options, o.picture_png, &why))
     err << "mlab: " << why << "\n";
-  if (!o.picture_svg.empty() && !sim::render::render_svg(record, render_options, o.picture_svg, &why))
+  if (!o.picture_svg.empty() && !render::render_svg(record, render_options, o.picture_svg, &why))
     err << "mlab: " << why << "\n";
   return true;
 }

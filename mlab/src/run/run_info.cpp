@@ -4,7 +4,7 @@
 
 namespace cohort::mlab {
 
-lcmt_run_info make_run_info(const Plan& plan, const sim::WorldState& world, bool solid_boundaries, std::int64_t utime) {
+lcmt_run_info make_run_info(const Plan& plan, const render::WorldState& world, bool solid_boundaries, std::int64_t utime) {
   auto absolute = [](const std::string& path) {
     std::error_code ec;
     const auto p = std::filesystem::absolute(path, ec);

@@ -7,7 +7,7 @@
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
-#include "cohort/sim/render/render.hpp"
+#include "cohort/render/render.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
 #include "cohort/sim/server/sim_state_message.hpp"
@@ -223,11 +223,11 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   r.trajectory_hash = m.trajectory_hash;
   r.log_events = log ? log->events() : 0;
 
-  sim::render::RenderOptions render_options;
+  render::RenderOptions render_options;
   render_options.title = plan.mission_name.empty() ? plan.overlay.scenario : plan.mission_name;
-  if (!o.picture_png.empty() && !sim::render::render_png(simulation->record(), render_options, o.picture_png, &why))
+  if (!o.picture_png.empty() && !render::render_png(simulation->record(), render_options, o.picture_png, &why))
     err << "mlab: " << why << "\n";
-  if (!o.picture_svg.empty() && !sim::render::render_svg(simulation->record(), render_options, o.picture_svg, &why))
+  if (!o.picture_svg.empty() && !render::render_svg(simulation->record(), render_options, o.picture_svg, &why))
     err << "mlab: " << why << "\n";
   return true;
 }

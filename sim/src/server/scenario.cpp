@@ -1,42 +1,11 @@
 #include "cohort/sim/server/scenario.hpp"
 
+#include "cohort/odl/find_point.hpp"
 #include "cohort/runtime/formation/stations.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 
 namespace cohort::sim {
-namespace {
-
-bool same(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
-std::optional<odl::MeasureKind> kind_named(std::string_view text) {
-  using K = odl::MeasureKind;
-  for (K k : {K::pp, K::obstacle, K::boundary, K::aa, K::bp, K::obj, K::atk, K::axis, K::gap, K::pl, K::ldlc, K::sp,
-              K::attractor, K::basket, K::object, K::wall, K::room, K::door, K::hallway})
-    if (same(odl::keyword(k), text)) return k;
-  return std::nullopt;
-}
-
-}  // namespace
-
-std::optional<Vec2> find_point(const odl::Overlay& overlay, std::string_view reference) {
-  const auto dash = reference.find('-');
-  if (dash == std::string_view::npos) return std::nullopt;
-  const auto kind = kind_named(reference.substr(0, dash));
-  if (!kind) return std::nullopt;
-  const odl::Measure* m = overlay.find(*kind, reference.substr(dash + 1));
-  if (m == nullptr || m->points.empty()) return std::nullopt;
-  Vec2 sum = Vec2::Zero();
-  for (const auto& p : m->points) sum += p;
-  return Vec2(sum / static_cast<double>(m->points.size()));
-}
-
 std::optional<SimulationConfig> make_scenario(const odl::Overlay& overlay, const ScenarioOptions& o,
                                               std::string* error) {
   auto fail = [&](std::string message) -> std::optional<SimulationConfig> {
@@ -44,9 +13,9 @@ std::optional<SimulationConfig> make_scenario(const odl::Overlay& overlay, const
     return std::nullopt;
   };
   if (o.robots < 1 || o.robots > 100000) return fail("--robots = " + std::to_string(o.robots) + ": must be 1..100000");
-  const auto start = find_point(overlay, o.start);
+  const auto start = odl::find_point(overlay, o.start);
   if (!start) return fail("no point '" + o.start + "' in " + overlay.file + " (write it as KIND-name, e.g. PP-Charlie)");
-  const auto goal = find_point(overlay, o.goal);
+  const auto goal = odl::find_point(overlay, o.goal);
   if (!goal) return fail("no point '" + o.goal + "' in " + overlay.file + " (write it as KIND-name, e.g. PP-Delta)");
 
   SimulationConfig c;

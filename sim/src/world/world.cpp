@@ -1,9 +1,10 @@
 #include "cohort/sim/world/world.hpp"
 
+#include "cohort/odl/scene.hpp"
+
 #include "cohort/runtime/config_check.hpp"
 #include "cohort/sim/sensors/spatial_grid.hpp"
 #include "contact_counter.hpp"
-#include "overlay_scene.hpp"
 
 #include <box2d/box2d.h>
 
@@ -298,8 +299,8 @@ World::~World() = default;
 
 std::unique_ptr<World> World::create(const odl::Overlay& overlay, const WorldConfig& config, std::string* error) {
   if (!validate(config, error)) return nullptr;
-  OverlayScene scene;
-  if (!build_overlay_scene(overlay, config.opening_snap_m, config.solid_boundaries, &scene, error)) return nullptr;
+  odl::OverlayScene scene;
+  if (!odl::build_overlay_scene(overlay, {config.opening_snap_m, config.solid_boundaries}, &scene, error)) return nullptr;
   auto impl = std::make_unique<Impl>(config);
   WorldState& s = impl->state;
   s.area_min_m = scene.area_min_m;

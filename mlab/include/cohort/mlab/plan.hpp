@@ -9,7 +9,7 @@
 #include "cohort/runtime/formation/shape.hpp"
 #include "cohort/runtime/geometry.hpp"
 #include "cohort/runtime/mission_step.hpp"
-#include "cohort/sim/odl/overlay.hpp"
+#include "cohort/odl/overlay.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -101,7 +101,7 @@ struct Plan {
   std::string overlay_path;              ///< Resolved against the script's folder; "" when none.
   /// The overlay, with the script's own overlay statements (drv's SP line) added after
   /// the file's, in script order.
-  sim::odl::Overlay overlay;
+  odl::Overlay overlay;
   WorldSettings world;
   std::vector<RobotKind> kinds;          ///< NEW-ROBOT declarations, then ROBOT if used.
   std::vector<PlanRobot> robots;         ///< By id.

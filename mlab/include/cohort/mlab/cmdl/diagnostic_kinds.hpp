@@ -5,7 +5,7 @@
 /// cannot be read has no text, and is shown by the check_mission test instead) and
 /// that every message the examples produce belongs to exactly one kind listed here
 /// or, for control measures (in the overlay or in the script), to ODL's catalogue
-/// (cohort/sim/odl/diagnostic_kinds.hpp).
+/// (cohort/odl/diagnostic_kinds.hpp).
 
 #include "cohort/runtime/diagnostic.hpp"
 

@@ -18,7 +18,7 @@ namespace cohort::mlab::cmdl {
 /// with its line and caret, and reports every problem of syntax it finds (it keeps
 /// going after an error, resuming at the next statement, command or step, and stops
 /// after `kMaxErrors` errors with a note). Control measures written in the script
-/// (`SP StartPlace* 3.4 1.84`) are parsed with ODL's grammar (sim::odl::parse_measures).
+/// (`SP StartPlace* 3.4 1.84`) are parsed with ODL's grammar (odl::parse_measures).
 /// `*out` is reset first and then holds everything that could be read, even when the
 /// result is false. Names are not checked here (make_plan does). Never throws on bad
 /// input. Returns true when the text has no errors (warnings allowed).

@@ -6,7 +6,7 @@
 
 #include "cohort/mlab/source_place.hpp"
 #include "cohort/runtime/mission_step.hpp"
-#include "cohort/sim/odl/overlay.hpp"
+#include "cohort/odl/overlay.hpp"
 
 #include <optional>
 #include <string>
@@ -84,7 +84,7 @@ struct NewRobot {
 /// Control measures written in the script itself (drv's `SP StartPlace* 3.4 1.84`),
 /// parsed with ODL's grammar; their line and column are the script's.
 struct OverlayStatement {
-  std::vector<sim::odl::Measure> measures;
+  std::vector<odl::Measure> measures;
   SourcePlace where;
 };
 

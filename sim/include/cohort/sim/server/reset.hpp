@@ -2,7 +2,7 @@
 /// What the simulation server does on a RESET control message: the same run again from
 /// its start, under the same server and robot processes.
 
-#include "cohort/sim/odl/overlay.hpp"
+#include "cohort/odl/overlay.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
 #include "cohort/sim/server/simulation.hpp"
 

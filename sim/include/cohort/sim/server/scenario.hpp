@@ -3,7 +3,7 @@
 /// sends mission steps: a team placed at a point of the overlay, moving to another in
 /// a formation, over an optional random obstacle field.
 
-#include "cohort/sim/odl/overlay.hpp"
+#include "cohort/odl/overlay.hpp"
 #include "cohort/sim/server/simulation.hpp"
 
 #include <optional>
@@ -40,11 +40,6 @@ struct ScenarioOptions {
   double formation_spacing_m = 50.0;   ///< For the formation error (the robots' own spacing).
   double arrival_radius_m = 0.0;       ///< 0: derived from the formation's size.
 };
-
-/// A point the missions refer to as KIND-name ("PP-Charlie", "BP-End", "AA-AA1"):
-/// the measure's point, or the centre of its points. Names compare case-insensitively;
-/// the kind is what stands before the first '-'. nullopt when there is no such measure.
-std::optional<Vec2> find_point(const odl::Overlay& overlay, std::string_view reference);
 
 /// The simulation configuration for `options` over `overlay`; refuses (nullopt with a
 /// message) unknown points and invalid numbers.

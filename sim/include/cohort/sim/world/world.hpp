@@ -6,7 +6,7 @@
 /// behind this interface (no Box2D header is included here).
 
 #include "cohort/runtime/command.hpp"
-#include "cohort/sim/odl/overlay.hpp"
+#include "cohort/odl/overlay.hpp"
 #include "cohort/sim/world/robot_spec.hpp"
 #include "cohort/sim/world/vehicle_state.hpp"
 #include "cohort/sim/world_state.hpp"

@@ -1,0 +1,28 @@
+#include "cohort/odl/check_overlay.hpp"
+
+#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/odl/describe.hpp"
+#include "cohort/odl/parser.hpp"
+#include "cohort/runtime/read_file.hpp"
+
+#include <ostream>
+
+namespace cohort::odl {
+
+int check_overlay(const std::string& path, std::ostream& out, std::ostream& err) {
+  std::string text, reason;
+  if (!runtime::read_file(path, &text, &reason)) {
+    // A file-level error has no line to show, so it is written GCC's way for files.
+    err << path << ": error: cannot read '" << path << "': " << reason << "\n";
+    return kCheckUnreadable;
+  }
+  runtime::Diagnostics diags;
+  odl::Overlay overlay;
+  const bool ok = odl::parse_overlay(text, path, &overlay, diags);
+  err << diags.render();
+  if (!ok) return kCheckErrors;
+  out << odl::describe(overlay);
+  return kCheckOk;
+}
+
+}  // namespace cohort::odl

@@ -1,0 +1,96 @@
+#include "cohort/odl/describe.hpp"
+
+#include "number.hpp"
+
+#include <array>
+
+namespace cohort::odl {
+namespace {
+
+// Every kind in keyword order (the order of MeasureKind).
+constexpr std::array<MeasureKind, 19> kKinds{
+    MeasureKind::pp,        MeasureKind::obstacle, MeasureKind::boundary, MeasureKind::aa,   MeasureKind::bp,
+    MeasureKind::obj,       MeasureKind::atk,      MeasureKind::axis,     MeasureKind::gap,  MeasureKind::pl,
+    MeasureKind::ldlc,      MeasureKind::sp,       MeasureKind::attractor, MeasureKind::basket,
+    MeasureKind::object,    MeasureKind::wall,     MeasureKind::room,     MeasureKind::door, MeasureKind::hallway,
+};
+
+bool is_named(MeasureKind kind) {
+  switch (kind) {
+    case MeasureKind::obstacle:
+    case MeasureKind::attractor:
+    case MeasureKind::basket:
+    case MeasureKind::object:
+    case MeasureKind::wall: return false;
+    default: return true;
+  }
+}
+
+std::string_view size_word(MeasureKind kind) {
+  switch (kind) {
+    case MeasureKind::axis:
+    case MeasureKind::gap:
+    case MeasureKind::hallway: return "width";
+    default: return "radius";
+  }
+}
+
+std::string_view mobility_word(Mobility mobility) {
+  switch (mobility) {
+    case Mobility::fixed: return "FIXED";
+    case Mobility::movable: return "MOVABLE";
+    case Mobility::container: return "CONTAINER";
+  }
+  return "FIXED";
+}
+
+std::string text_or_dash(const std::string& s) { return s.empty() ? "-" : s; }
+
+void append_point(std::string& out, const Vec2& p) {
+  out += "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
+}
+
+}  // namespace
+
+std::string describe(const Overlay& overlay) {
+  std::string out;
+  out += "file: " + text_or_dash(overlay.file) + "\n";
+  out += "scenario: " + text_or_dash(overlay.scenario) + "\n";
+  out += "site: " + text_or_dash(overlay.site) + "\n";
+  out += "origin: ";
+  out += overlay.origin ? format_number(overlay.origin->x()) + " " + format_number(overlay.origin->y()) : "-";
+  out += "\nmission area: ";
+  out += overlay.mission_area
+             ? format_number(overlay.mission_area->x()) + " x " + format_number(overlay.mission_area->y())
+             : "-";
+  out += "\nmaps: ";
+  if (overlay.maps.empty()) out += "-";
+  for (std::size_t i = 0; i < overlay.maps.size(); ++i) out += (i == 0 ? "" : ", ") + overlay.maps[i];
+  out += "\nmeasures: " + std::to_string(overlay.measures.size());
+  std::string counts;
+  for (const MeasureKind kind : kKinds) {
+    const std::size_t n = overlay.count(kind);
+    if (n == 0) continue;
+    counts += (counts.empty() ? "" : ", ") + std::string(keyword(kind)) + " " + std::to_string(n);
+  }
+  if (!counts.empty()) out += " (" + counts + ")";
+  out += "\n";
+  for (const Measure& m : overlay.measures) {
+    out += keyword(m.kind);
+    if (is_named(m.kind)) {
+      out += " \"" + m.name + "\"";
+      if (m.hidden) out += " (hidden)";
+    }
+    for (const Vec2& p : m.points) {
+      out += " ";
+      append_point(out, p);
+    }
+    if (m.size) out += " " + std::string(size_word(m.kind)) + " " + format_number(*m.size);
+    if (m.kind == MeasureKind::object) out += " " + std::string(mobility_word(m.mobility));
+    if (!m.colour.empty()) out += " colour \"" + m.colour + "\"";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace cohort::odl

@@ -1,0 +1,578 @@
+#include "cohort/odl/parser.hpp"
+
+#include "cohort/runtime/diagnostic.hpp"
+#include "lexer.hpp"
+#include "number.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cohort::odl {
+namespace {
+
+// How a control measure's numbers are laid out after its keyword (and name).
+enum class Shape : std::uint8_t { fixed, list };   // Exactly `points` points, or at least `points`.
+enum class Size : std::uint8_t { none, optional, required };  // A trailing radius or width.
+enum class Words : std::uint8_t { none, colour, mobility_colour };  // Words after the numbers.
+
+struct Spec {
+  std::string_view keyword;
+  MeasureKind kind;
+  bool named;
+  Shape shape;
+  int points;
+  Size size;
+  std::string_view size_name;
+  Words words;
+  std::string_view syntax;
+};
+
+// Every control measure. An odd count of numbers ends in the size where the kind
+// takes one, so "PP Charlie 50 400" has no radius and "PP Charlie 50 400 4" has 4.
+constexpr std::array<Spec, 19> kSpecs{{
+    {"PP", MeasureKind::pp, true, Shape::fixed, 1, Size::optional, "radius", Words::none, "PP name x y [radius]"},
+    {"OBSTACLE", MeasureKind::obstacle, false, Shape::fixed, 1, Size::required, "radius", Words::none,
+     "OBSTACLE x y radius"},
+    {"BOUNDARY", MeasureKind::boundary, true, Shape::list, 2, Size::none, "", Words::none,
+     "BOUNDARY name x1 y1 x2 y2 ..."},
+    {"AA", MeasureKind::aa, true, Shape::list, 1, Size::none, "", Words::none, "AA name x1 y1 ..."},
+    {"BP", MeasureKind::bp, true, Shape::list, 1, Size::optional, "radius", Words::none,
+     "BP name x1 y1 ... [radius]"},
+    {"OBJ", MeasureKind::obj, true, Shape::list, 1, Size::optional, "radius", Words::none,
+     "OBJ name x1 y1 ... [radius]"},
+    {"ATK", MeasureKind::atk, true, Shape::list, 1, Size::optional, "radius", Words::none,
+     "ATK name x1 y1 ... [radius]"},
+    {"AXIS", MeasureKind::axis, true, Shape::list, 2, Size::optional, "width", Words::none,
+     "AXIS name x1 y1 x2 y2 ... [width]"},
+    {"GAP", MeasureKind::gap, true, Shape::fixed, 2, Size::optional, "width", Words::none,
+     "GAP name x1 y1 x2 y2 [width]"},
+    {"PL", MeasureKind::pl, true, Shape::list, 2, Size::none, "", Words::none, "PL name x1 y1 x2 y2 ..."},
+    {"LDLC", MeasureKind::ldlc, true, Shape::list, 2, Size::none, "", Words::none, "LDLC name x1 y1 x2 y2 ..."},
+    {"SP", MeasureKind::sp, true, Shape::list, 1, Size::none, "", Words::none, "SP name x1 y1 ..."},
+    {"ATTRACTOR", MeasureKind::attractor, false, Shape::fixed, 1, Size::required, "radius", Words::colour,
+     "ATTRACTOR x y radius [colour]"},
+    {"BASKET", MeasureKind::basket, false, Shape::fixed, 1, Size::required, "radius", Words::colour,
+     "BASKET x y radius [colour]"},
+    {"OBJECT", MeasureKind::object, false, Shape::fixed, 1, Size::required, "radius", Words::mobility_colour,
+     "OBJECT x y radius FIXED|MOVABLE|CONTAINER colour"},
+    {"WALL", MeasureKind::wall, false, Shape::list, 2, Size::none, "", Words::none, "WALL x1 y1 x2 y2 ..."},
+    {"ROOM", MeasureKind::room, true, Shape::list, 3, Size::none, "", Words::none,
+     "ROOM name x1 y1 x2 y2 x3 y3 ..."},
+    {"DOOR", MeasureKind::door, true, Shape::fixed, 2, Size::none, "", Words::none, "DOOR name x1 y1 x2 y2"},
+    {"HALLWAY", MeasureKind::hallway, true, Shape::list, 2, Size::required, "width", Words::none,
+     "HALLWAY name x1 y1 x2 y2 ... width"},
+}};
+
+constexpr std::array<std::string_view, 6> kHeaderKeywords{"SCENARIO", "SITE",     "ORIGIN",
+                                                          "MISSION-AREA", "LOAD-MAP", "CONTROL"};
+
+char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c; }
+char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool same_text(std::string_view a, std::string_view b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return upper(x) == upper(y); });
+}
+
+const Spec* find_spec(std::string_view word) {
+  for (const auto& s : kSpecs)
+    if (same_text(s.keyword, word)) return &s;
+  return nullptr;
+}
+
+bool is_keyword(std::string_view word) {
+  if (find_spec(word) != nullptr) return true;
+  return std::any_of(kHeaderKeywords.begin(), kHeaderKeywords.end(),
+                     [&](std::string_view k) { return same_text(k, word); });
+}
+
+std::string to_lower(std::string_view s) {
+  std::string out(s);
+  for (auto& c : out) c = lower(c);
+  return out;
+}
+
+// A token's text for a message, shortened when long.
+std::string shown(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  if (text.size() <= kMax) return std::string(text);
+  return std::string(text.substr(0, kMax)) + "...";
+}
+
+// A token as written, quoted for a message: 'FOO', '"Robot Lab"', ':'.
+std::string quoted(const Token& t) {
+  if (t.type == TokenType::quoted) return "'\"" + shown(t.text) + (t.unterminated ? "'" : "\"'");
+  return "'" + shown(t.text) + "'";
+}
+
+struct Number {
+  double value = 0.0;
+  const Token* token = nullptr;
+};
+
+// Where the text stands in its file and how many errors it may report: a whole
+// overlay starts at 1:1 with kMaxErrors; statements inside another file (CMDL) start
+// where they stand there, with the measures already open.
+struct Placement {
+  int line = 1;
+  int column = 1;
+  int max_errors = kMaxErrors;
+  bool embedded = false;
+};
+
+class Parser {
+ public:
+  Parser(std::string_view text, std::string_view file, Overlay& out, runtime::Diagnostics& diags,
+         const Placement& at = {})
+      : tokens_(tokenize(text)), file_(file), out_(out), diags_(diags), max_errors_(at.max_errors) {
+    if (at.line != 1 || at.column != 1) {
+      for (Token& t : tokens_) {
+        if (t.line == 1) t.column += at.column - 1;
+        t.line += at.line - 1;
+      }
+    }
+    if (at.embedded) control_line_ = at.line;
+  }
+
+  bool run() {
+    while (peek().type != TokenType::end && !stopped_) statement();
+    return errors_ == 0;
+  }
+
+  int errors() const { return errors_; }
+  bool stopped() const { return stopped_; }
+
+ private:
+  // --- tokens ---------------------------------------------------------------------
+  const Token& peek() const { return tokens_[pos_]; }
+
+  // Moves past the next token; an unterminated quoted name is reported here, once.
+  const Token& advance() {
+    const Token& t = tokens_[pos_];
+    if (t.type != TokenType::end) ++pos_;
+    if (t.unterminated) error_at(t, "unterminated quoted name: the closing '\"' is missing on this line");
+    return t;
+  }
+
+  static bool is_number(const Token& t) { return t.type == TokenType::word && looks_numeric(t.text); }
+
+  // A statement runs on over following lines until a line starts with something
+  // other than a number: numbers continue a point list, anything else starts anew.
+  bool in_statement() const {
+    const Token& t = peek();
+    return t.type != TokenType::end && !(t.first_on_line && !is_number(t));
+  }
+
+  void resync() {
+    while (in_statement()) advance();
+  }
+
+  // --- diagnostics ----------------------------------------------------------------
+  void report(runtime::Severity severity, int line, int column, std::string message) {
+    if (stopped_) return;
+    if (severity == runtime::Severity::error) {
+      if (errors_ >= max_errors_) {
+        diags_.note({file_, line, column}, "too many errors, stopping here");
+        stopped_ = true;
+        return;
+      }
+      ++errors_;
+    }
+    diags_.report(severity, {file_, line, column}, std::move(message));
+  }
+  void error_at(const Token& t, std::string message) {
+    report(runtime::Severity::error, t.line, t.column, std::move(message));
+  }
+  // Just after `t`: where something missing should have been.
+  void error_after(const Token& t, std::string message) {
+    report(runtime::Severity::error, t.line, t.column + t.length, std::move(message));
+  }
+  // About a token not yet moved past: an unterminated one is reported when it is
+  // moved past, which says more than a complaint about its place.
+  void complain_about(const Token& t, std::string message) {
+    if (!t.unterminated) error_at(t, std::move(message));
+  }
+
+  // --- statements -----------------------------------------------------------------
+  void statement() {
+    const Token& t = peek();
+    if (t.type != TokenType::word || is_number(t)) {
+      complain_about(t, "expected a statement keyword, found " + quoted(t));
+      advance();
+      resync();
+      return;
+    }
+    if (same_text(t.text, "SCENARIO")) {
+      header_name(&out_.scenario, &scenario_line_);
+    } else if (same_text(t.text, "SITE")) {
+      header_name(&out_.site, &site_line_);
+    } else if (same_text(t.text, "LOAD-MAP")) {
+      std::string map;
+      if (header_name(&map, nullptr)) out_.maps.push_back(std::move(map));
+    } else if (same_text(t.text, "ORIGIN")) {
+      header_pair(&out_.origin, &origin_line_, false);
+    } else if (same_text(t.text, "MISSION-AREA")) {
+      header_pair(&out_.mission_area, &area_line_, true);
+    } else if (same_text(t.text, "CONTROL")) {
+      control_measures();
+    } else if (const Spec* spec = find_spec(t.text)) {
+      measure(*spec);
+    } else {
+      error_at(t, "unknown statement '" + shown(t.text) + "'");
+      advance();
+      resync();
+    }
+  }
+
+  std::string keyword_of(const Token& t) const {
+    std::string k(t.text);
+    for (auto& c : k) c = upper(c);
+    return k;
+  }
+
+  void header_placement(const Token& keyword) {
+    if (control_line_ != 0)
+      error_at(keyword, "'" + keyword_of(keyword) + "' must come before 'CONTROL MEASURES:' (line " +
+                            std::to_string(control_line_) + ")");
+  }
+
+  bool repeated(const Token& keyword, int* first_line) {
+    if (*first_line != 0) {
+      error_at(keyword, "'" + keyword_of(keyword) + "' is given twice (first at line " + std::to_string(*first_line) + ")");
+      return true;
+    }
+    *first_line = keyword.line;
+    return false;
+  }
+
+  // The end of a statement: anything left on its lines is an error.
+  // `name` is the statement's name token when it was the last thing read.
+  bool finish(std::string_view keyword, const Token* name) {
+    if (!in_statement()) return true;
+    const Token& t = peek();
+    if (t.type == TokenType::word && is_keyword(t.text)) {
+      complain_about(t, "'" + keyword_of(t) + "' must start a new line");
+    } else if (name != nullptr && name->type == TokenType::word &&
+               (t.type == TokenType::word || t.type == TokenType::quoted)) {
+      // A bare name and then a word: most likely a name with a blank in it.
+      complain_about(t, "unexpected " + quoted(t) + " after the name " + quoted(*name) +
+                            ": a name with spaces must be quoted");
+    } else {
+      complain_about(t, "unexpected " + quoted(t) + " in the " + std::string(keyword) + " statement");
+    }
+    resync();
+    return false;
+  }
+
+  // SCENARIO "name", SITE "name", LOAD-MAP "file". `first_line` is null for a
+  // statement that may repeat.
+  bool header_name(std::string* target, int* first_line) {
+    const Token& keyword = advance();
+    const std::string k = keyword_of(keyword);
+    header_placement(keyword);
+    if (!in_statement() || peek().type == TokenType::colon || is_number(peek())) {
+      const std::string message = k + " needs a name (quoted when it has spaces): " + k + " \"...\"";
+      if (in_statement()) {
+        complain_about(peek(), message);
+      } else {
+        error_after(keyword, message);
+      }
+      resync();
+      return false;
+    }
+    const Token& name = advance();
+    if (name.unterminated) {
+      resync();
+      return false;
+    }
+    if (!finish(k, &name)) return false;
+    if (first_line != nullptr && repeated(keyword, first_line)) return false;
+    *target = std::string(name.text);
+    return true;
+  }
+
+  // Reads the numbers that follow, over continuation lines. False (each reported)
+  // when one is malformed.
+  bool read_numbers(std::vector<Number>* numbers) {
+    bool ok = true;
+    while (in_statement() && is_number(peek())) {
+      const Token& t = advance();
+      double v = 0.0;
+      if (!parse_number(t.text, &v)) {
+        error_at(t, "bad number '" + shown(t.text) + "'");
+        ok = false;
+        continue;
+      }
+      numbers->push_back({v, &t});
+    }
+    return ok;
+  }
+
+  // ORIGIN x y, MISSION-AREA width height.
+  void header_pair(std::optional<Vec2>* target, int* first_line, bool positive) {
+    const Token& keyword = advance();
+    const std::string k = keyword_of(keyword);
+    const std::string syntax = positive ? k + " width height" : k + " x y";
+    header_placement(keyword);
+    std::vector<Number> n;
+    if (!read_numbers(&n)) {
+      resync();
+      return;
+    }
+    if (!finish(k, nullptr)) return;
+    if (n.empty()) {
+      error_after(keyword, k + " needs coordinates: " + syntax);
+      return;
+    }
+    if (n.size() == 1) {
+      error_at(*n[0].token, k + " has a point with only one number: " + syntax);
+      return;
+    }
+    if (n.size() > 2) {
+      error_at(*n[2].token, "too many numbers for " + k + " (" + std::to_string(n.size()) + " given): " + syntax);
+      return;
+    }
+    if (positive) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        if (n[i].value <= 0.0) {
+          error_at(*n[i].token, k + (i == 0 ? " width" : " height") + " must be positive, found " +
+                                    shown(n[i].token->text));
+          return;
+        }
+      }
+    }
+    if (repeated(keyword, first_line)) return;
+    *target = Vec2(n[0].value, n[1].value);
+  }
+
+  // CONTROL MEASURES: (a space before the colon or not).
+  void control_measures() {
+    const Token& keyword = advance();
+    bool ok = true;
+    if (in_statement() && peek().type == TokenType::word && same_text(peek().text, "MEASURES")) {
+      const Token& measures = advance();
+      if (in_statement() && peek().type == TokenType::colon) {
+        advance();
+      } else {
+        error_after(measures, "expected 'CONTROL MEASURES:'; the ':' is missing");
+        ok = false;
+      }
+    } else {
+      error_after(keyword, "expected 'CONTROL MEASURES:'; 'MEASURES' is missing");
+      ok = false;
+    }
+    if (!ok) {
+      resync();
+    } else if (!finish("CONTROL MEASURES:", nullptr)) {
+      ok = false;
+    }
+    if (control_line_ != 0) {
+      if (ok) error_at(keyword, "'CONTROL MEASURES:' is given twice (first at line " + std::to_string(control_line_) + ")");
+      return;
+    }
+    // Even a malformed one opens the measures, so that what follows is not also
+    // reported as out of place.
+    control_line_ = keyword.line;
+  }
+
+  // Lays the numbers out as points and a size; false (reported) when they do not fit.
+  bool shape(const Spec& spec, const std::string& what, const Token& before, const std::vector<Number>& n,
+             Measure* m) {
+    const std::size_t count = n.size();
+    const std::size_t fixed_count = 2 * static_cast<std::size_t>(spec.points);
+    if (count == 0) {
+      error_after(before, what + " needs coordinates: " + std::string(spec.syntax));
+      return false;
+    }
+    const Token& last = *n.back().token;
+    auto odd_point = [&] {
+      error_at(last, what + " has a point with only one number (" + std::to_string(count) +
+                         (count == 1 ? " number" : " numbers") + " in all): " + std::string(spec.syntax));
+      return false;
+    };
+    auto missing_size = [&] {
+      error_after(last, what + " needs its " + std::string(spec.size_name) + " after the " +
+                            (spec.shape == Shape::fixed ? "coordinates" : "points") + ": " + std::string(spec.syntax));
+      return false;
+    };
+    bool has_size = false;
+    if (spec.shape == Shape::fixed) {
+      const std::size_t most = fixed_count + (spec.size == Size::none ? 0 : 1);
+      if (count > most) {
+        error_at(*n[most].token, "too many numbers for " + what + " (" + std::to_string(count) +
+                                     " given): " + std::string(spec.syntax));
+        return false;
+      }
+      if (count < fixed_count) {
+        if (count % 2 == 1) return odd_point();
+        error_after(last, what + " needs " + std::to_string(spec.points) + " points, found " +
+                              std::to_string(count / 2) + ": " + std::string(spec.syntax));
+        return false;
+      }
+      if (count == fixed_count && spec.size == Size::required) return missing_size();
+      has_size = count == fixed_count + 1;
+    } else {
+      if (count == 1) return odd_point();
+      if (spec.size == Size::none && count % 2 == 1) return odd_point();
+      if (spec.size == Size::required && count % 2 == 0) return missing_size();
+      has_size = spec.size != Size::none && count % 2 == 1;
+      const std::size_t points = (count - (has_size ? 1 : 0)) / 2;
+      if (points < static_cast<std::size_t>(spec.points)) {
+        error_after(last, what + " needs at least " + std::to_string(spec.points) + " points, found " +
+                              std::to_string(points) + ": " + std::string(spec.syntax));
+        return false;
+      }
+    }
+    if (has_size) {
+      if (n.back().value <= 0.0) {
+        error_at(last, what + " " + std::string(spec.size_name) + " must be positive, found " + shown(last.text));
+        return false;
+      }
+      m->size = n.back().value;
+    }
+    const std::size_t coordinates = count - (has_size ? 1 : 0);
+    m->points.reserve(coordinates / 2);
+    for (std::size_t i = 0; i + 1 < coordinates; i += 2) m->points.emplace_back(n[i].value, n[i + 1].value);
+    return true;
+  }
+
+  // OBJECT's mobility and colour, ATTRACTOR's and BASKET's optional colour.
+  bool words(const Spec& spec, const std::string& what, Measure* m) {
+    auto is_word = [&] {
+      return in_statement() && (peek().type == TokenType::quoted || (peek().type == TokenType::word && !is_number(peek())));
+    };
+    const Token* last = &tokens_[pos_ - 1];
+    if (spec.words == Words::mobility_colour) {
+      if (!is_word()) {
+        error_after(*last, what + " needs a mobility after its radius: FIXED, MOVABLE or CONTAINER");
+        resync();
+        return false;
+      }
+      const Token& mobility = peek();
+      if (same_text(mobility.text, "FIXED")) {
+        m->mobility = Mobility::fixed;
+      } else if (same_text(mobility.text, "MOVABLE")) {
+        m->mobility = Mobility::movable;
+      } else if (same_text(mobility.text, "CONTAINER")) {
+        m->mobility = Mobility::container;
+      } else {
+        complain_about(mobility, what + " mobility must be FIXED, MOVABLE or CONTAINER, found " + quoted(mobility));
+        resync();
+        return false;
+      }
+      last = &advance();
+      if (!is_word()) {
+        error_after(*last, what + " needs a colour after its mobility: " + std::string(spec.syntax));
+        resync();
+        return false;
+      }
+    }
+    if (is_word()) m->colour = std::string(advance().text);
+    return true;
+  }
+
+  void measure(const Spec& spec) {
+    const Token& keyword = advance();
+    if (control_line_ == 0)
+      error_at(keyword, "'" + std::string(spec.keyword) + "' must come after 'CONTROL MEASURES:'");
+    Measure m;
+    m.kind = spec.kind;
+    m.line = keyword.line;
+    m.column = keyword.column;
+    std::string what(spec.keyword);
+    const Token* name = nullptr;
+    if (spec.named) {
+      if (!in_statement() || peek().type == TokenType::colon || is_number(peek())) {
+        const std::string message =
+            what + " needs a name" + (in_statement() && is_number(peek()) ? " before its coordinates" : "") + ": " +
+            std::string(spec.syntax);
+        if (in_statement()) {
+          complain_about(peek(), message);
+        } else {
+          error_after(keyword, message);
+        }
+        resync();
+        return;
+      }
+      name = &advance();
+      if (name->unterminated) {
+        resync();
+        return;
+      }
+      std::string_view text = name->text;
+      if (!text.empty() && text.back() == '*') {
+        m.hidden = true;
+        text.remove_suffix(1);
+      }
+      m.name = std::string(text);
+      if (!name->text.empty()) what += " '" + shown(name->text) + "'";
+    }
+    std::vector<Number> n;
+    if (!read_numbers(&n)) {
+      resync();
+      return;
+    }
+    const Token& before = n.empty() ? (name != nullptr ? *name : keyword) : *n.back().token;
+    if (spec.words == Words::none) {
+      if (!finish(spec.keyword, n.empty() ? name : nullptr)) return;
+      if (!shape(spec, what, before, n, &m)) return;
+    } else {
+      if (!shape(spec, what, before, n, &m)) {
+        resync();
+        return;
+      }
+      if (!words(spec, what, &m)) return;
+      if (!finish(spec.keyword, nullptr)) return;
+    }
+    if (!m.name.empty()) {
+      const auto key = std::make_pair(static_cast<int>(m.kind), to_lower(m.name));
+      const auto [first, inserted] = names_.try_emplace(key, std::make_pair(m.line, m.column));
+      if (!inserted) {
+        report(runtime::Severity::warning, m.line, m.column, what + " is defined again; missions refer to the first");
+        report(runtime::Severity::note, first->second.first, first->second.second, "first defined here");
+      }
+    }
+    out_.measures.push_back(std::move(m));
+  }
+
+  std::vector<Token> tokens_;
+  std::size_t pos_ = 0;
+  std::string_view file_;
+  Overlay& out_;
+  runtime::Diagnostics& diags_;
+  int max_errors_ = kMaxErrors;
+  int errors_ = 0;
+  bool stopped_ = false;
+  int control_line_ = 0;  // Line of CONTROL MEASURES:, 0 before it.
+  int scenario_line_ = 0, site_line_ = 0, origin_line_ = 0, area_line_ = 0;
+  std::map<std::pair<int, std::string>, std::pair<int, int>> names_;  // (kind, name) -> line, column.
+};
+
+}  // namespace
+
+bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, runtime::Diagnostics& diags) {
+  diags.add_source(file, text);
+  *out = Overlay{};
+  out->file = std::string(file);
+  Parser parser(text, out->file, *out, diags);
+  return parser.run();
+}
+
+bool parse_measures(std::string_view text, const runtime::SourceLocation& start, int max_errors,
+                    std::vector<Measure>* out, runtime::Diagnostics& diags, bool* stopped) {
+  Overlay overlay;
+  overlay.file = std::string(start.file);
+  Parser parser(text, overlay.file, overlay, diags, {start.line, start.column, max_errors, true});
+  const bool ok = parser.run();
+  for (auto& m : overlay.measures) out->push_back(std::move(m));
+  if (stopped != nullptr) *stopped = parser.stopped();
+  return ok;
+}
+
+}  // namespace cohort::odl

@@ -1,0 +1,186 @@
+// The golden ODL files: each fail_*.ovl with its exact rendered diagnostics
+// (fail_*.expected), each ok_*.ovl with its exact description (ok_*.expected).
+// tests/sim/testdata/odl/regenerate.sh rewrites the expectations; review the diff.
+
+#include "cohort/runtime/diagnostic.hpp"
+#include "cohort/odl/describe.hpp"
+#include "cohort/odl/diagnostic_kinds.hpp"
+#include "cohort/odl/parser.hpp"
+
+#include "golden_files.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using cohort::runtime::Diagnostics;
+using cohort::runtime::Severity;
+using namespace cohort::odl;
+
+using cohort::test::slurp;
+
+namespace {
+
+const fs::path kTestData(COHORT_ODL_TESTDATA_DIR);
+
+// The test files whose names start with `prefix`, sorted.
+std::vector<fs::path> files(const std::string& prefix) { return cohort::test::golden_files(kTestData, prefix, ".ovl"); }
+
+fs::path expected_of(const fs::path& ovl) {
+  fs::path p = ovl;
+  return p.replace_extension(".expected");
+}
+
+struct Parsed {
+  bool ok = false;
+  Overlay overlay;
+  Diagnostics diags;
+};
+
+// Parses a test file under its bare name, as regenerate.sh runs the checker.
+Parsed parse_file(const fs::path& path) {
+  Parsed p;
+  p.ok = parse_overlay(slurp(path), path.filename().string(), &p.overlay, p.diags);
+  return p;
+}
+
+// The one kind whose severity and fragment match `d`; null when none or several do.
+const DiagnosticKind* kind_of(const cohort::runtime::Diagnostic& d) {
+  const DiagnosticKind* found = nullptr;
+  for (const auto& k : diagnostic_kinds()) {
+    if (k.severity != d.severity || d.message.find(k.fragment) == std::string::npos) continue;
+    if (found != nullptr) return nullptr;
+    found = &k;
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("each fail_*.ovl renders exactly the diagnostics in its .expected file, carets included") {
+  const auto fails = files("fail_");
+  REQUIRE(fails.size() >= diagnostic_kinds().size());
+  for (const auto& path : fails) {
+    INFO(path.filename().string());
+    const Parsed p = parse_file(path);
+    REQUIRE(fs::exists(expected_of(path)));
+    CHECK(p.diags.render() == slurp(expected_of(path)));
+    CHECK_FALSE(p.diags.all().empty());
+    // The result says whether there were errors; a file of warnings alone is valid.
+    CHECK(p.ok == !p.diags.has_errors());
+  }
+}
+
+TEST_CASE("every ODL diagnostic kind has a failing example, and every example's message has a kind") {
+  for (const auto& kind : diagnostic_kinds()) {
+    INFO(std::string(kind.id));
+    const fs::path path = kTestData / ("fail_" + std::string(kind.id) + ".ovl");
+    REQUIRE(fs::exists(path));
+    const Parsed p = parse_file(path);
+    const bool shown = std::any_of(p.diags.all().begin(), p.diags.all().end(),
+                                   [&](const auto& d) { return kind_of(d) == &kind; });
+    CHECK(shown);
+  }
+  for (const auto& path : files("fail_")) {
+    const Parsed p = parse_file(path);
+    for (const auto& d : p.diags.all()) {
+      INFO(path.filename().string() << ": " << d.message);
+      CHECK(kind_of(d) != nullptr);
+    }
+  }
+}
+
+TEST_CASE("the catalogue's ids are unique and no fragment is found in another kind's example") {
+  const auto kinds = diagnostic_kinds();
+  for (std::size_t i = 0; i < kinds.size(); ++i)
+    for (std::size_t j = i + 1; j < kinds.size(); ++j) {
+      CHECK(kinds[i].id != kinds[j].id);
+      // Each message must match one kind only, so fragments may not contain each other.
+      CHECK(kinds[i].fragment.find(kinds[j].fragment) == std::string_view::npos);
+      CHECK(kinds[j].fragment.find(kinds[i].fragment) == std::string_view::npos);
+    }
+}
+
+TEST_CASE("each ok_*.ovl parses with no diagnostics and describes exactly as its .expected file") {
+  const auto oks = files("ok_");
+  REQUIRE(oks.size() == 7);
+  for (const auto& path : oks) {
+    INFO(path.filename().string());
+    const Parsed p = parse_file(path);
+    INFO(p.diags.render());
+    CHECK(p.ok);
+    CHECK(p.diags.all().empty());
+    REQUIRE(fs::exists(expected_of(path)));
+    CHECK(describe(p.overlay) == slurp(expected_of(path)));
+  }
+}
+
+TEST_CASE("ok_wall.ovl: WALL is an unnamed polyline that may continue over lines") {
+  const Parsed p = parse_file(kTestData / "ok_wall.ovl");
+  REQUIRE(p.overlay.count(MeasureKind::wall) == 3);
+  const Measure& l = p.overlay.measures[1];
+  CHECK(l.name.empty());
+  REQUIRE(l.points.size() == 4);
+  CHECK(l.points[0] == Vec2(0, 5));
+  CHECK(l.points[3] == Vec2(10, 8));
+  CHECK_FALSE(l.size);
+}
+
+TEST_CASE("ok_room.ovl and ok_door.ovl: ROOM is a named polygon, DOOR a named two-point opening") {
+  const Parsed rooms = parse_file(kTestData / "ok_room.ovl");
+  const Measure* lab = rooms.overlay.find(MeasureKind::room, "robot lab");
+  REQUIRE(lab != nullptr);
+  REQUIRE(lab->points.size() == 4);
+  CHECK(lab->points[2] == Vec2(10.7, 6.1));
+  const Measure* closet = rooms.overlay.find(MeasureKind::room, "Closet");
+  REQUIRE(closet != nullptr);
+  CHECK(closet->hidden);
+  CHECK(closet->points.size() == 3);
+
+  const Parsed doors = parse_file(kTestData / "ok_door.ovl");
+  const Measure* door = doors.overlay.find(MeasureKind::door, "LabDoor");
+  REQUIRE(door != nullptr);
+  REQUIRE(door->points.size() == 2);
+  CHECK(door->points[0] == Vec2(10, 2));
+  CHECK(door->points[1] == Vec2(10, 3));
+  CHECK_FALSE(door->size);
+  const Measure* back = doors.overlay.find(MeasureKind::door, "Back Door");
+  REQUIRE(back != nullptr);
+  CHECK(back->hidden);
+}
+
+TEST_CASE("ok_hallway.ovl: HALLWAY's last number is its width") {
+  const Parsed p = parse_file(kTestData / "ok_hallway.ovl");
+  const Measure* main_hall = p.overlay.find(MeasureKind::hallway, "Main");
+  REQUIRE(main_hall != nullptr);
+  REQUIRE(main_hall->points.size() == 2);
+  CHECK(main_hall->points[1] == Vec2(12.5, 1.35));
+  CHECK(*main_hall->size == 2.7);
+  const Measure* east = p.overlay.find(MeasureKind::hallway, "East Wing");
+  REQUIRE(east != nullptr);
+  REQUIRE(east->points.size() == 3);
+  CHECK(east->points[2] == Vec2(14, 12.6));
+  CHECK(*east->size == 1.8);
+}
+
+TEST_CASE("ok_attractor.ovl and ok_basket.ovl: a position, a radius and an optional colour") {
+  const Parsed a = parse_file(kTestData / "ok_attractor.ovl");
+  REQUIRE(a.overlay.count(MeasureKind::attractor) == 3);
+  CHECK(a.overlay.measures[0].colour == "red");
+  CHECK(a.overlay.measures[1].colour.empty());
+  CHECK(a.overlay.measures[2].points[0] == Vec2(1, -2));
+  CHECK(*a.overlay.measures[2].size == 0.25);
+  CHECK(a.overlay.measures[2].colour == "Light Blue");
+  const Parsed b = parse_file(kTestData / "ok_basket.ovl");
+  REQUIRE(b.overlay.count(MeasureKind::basket) == 2);
+  CHECK(b.overlay.measures[0].points[0] == Vec2(8, 1));
+  CHECK(*b.overlay.measures[0].size == 0.5);
+  CHECK(b.overlay.measures[0].colour == "green");
+  CHECK(b.overlay.measures[1].colour.empty());
+}
