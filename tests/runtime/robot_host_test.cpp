@@ -1,5 +1,6 @@
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/controllers/formation_robot.hpp"
+#include "cohort/runtime/exec/manual_clock.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
 
@@ -326,4 +327,45 @@ TEST_CASE("robot host refuses a negative status period") {
   config.status_period_s = -0.5;
   CHECK_FALSE(rl::RobotHost::create(*robot, config, &error));
   CHECK(error == "robot.status_period_s = -0.500000: must be >= 0 (0: no status)");
+}
+
+TEST_CASE("heartbeats and status follow the injected wall clock, whether or not perceptions come") {
+  ::lcm::LCM bus("memq://");
+  std::string error;
+  auto robot = FormationRobot::create({}, &error);
+  exec::ManualClock wall(5'000'000'000);
+  rl::RobotHostConfig config;
+  config.id = 3;
+  config.shared_lcm = &bus;
+  config.heartbeat_period_s = 1.0;
+  config.status_period_s = 0.25;
+  config.wall_clock = &wall;
+  auto host = rl::RobotHost::create(*robot, config, &error);
+  REQUIRE(host);
+  Peer peer;
+  bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::status), &Peer::on_status, &peer);
+  // 3 s of wall time in 50 ms steps, no perception at all (a paused simulator).
+  for (int i = 0; i < 60; ++i) {
+    wall.advance(50'000'000);
+    host->spin_once(0);
+    while (bus.handleTimeout(0) > 0) {
+    }
+  }
+  // The first of each at the start, then one a period.
+  CHECK(host->stats().heartbeats == 4);
+  CHECK(host->stats().statuses == 13);
+  REQUIRE(peer.statuses.size() == 13);
+  CHECK(peer.statuses.back().loop.cycles == 0);  // no step yet: no pose to report
+}
+
+TEST_CASE("a heartbeat period that is not a whole multiple of the status period is refused") {
+  ::lcm::LCM bus("memq://");
+  std::string error;
+  auto robot = FormationRobot::create({}, &error);
+  rl::RobotHostConfig config;
+  config.shared_lcm = &bus;
+  config.heartbeat_period_s = 0.3;
+  config.status_period_s = 0.2;
+  CHECK_FALSE(rl::RobotHost::create(*robot, config, &error));
+  CHECK(error == "robot.heartbeat_period_s = 0.300000: must be a whole multiple of robot.status_period_s = 0.200000");
 }

@@ -44,7 +44,10 @@ struct RobotHost::Impl {
         config(cfg),
         owned_lcm(cfg.shared_lcm ? nullptr : std::make_unique<::lcm::LCM>(cfg.lcm_url)),
         lcm(cfg.shared_lcm ? *cfg.shared_lcm : *owned_lcm),
-        executive({cfg.rate_hz}, cfg.lockstep ? static_cast<exec::Clock&>(tick_clock) : steady_clock, steady_clock) {}
+        executive({cfg.rate_hz}, cfg.lockstep ? static_cast<exec::Clock&>(tick_clock) : steady_clock, steady_clock),
+        wall(cfg.wall_clock ? *cfg.wall_clock : steady_clock),
+        housekeeping({cfg.status_period_s > 0.0 ? 1.0 / cfg.status_period_s : 1.0 / cfg.heartbeat_period_s}, wall,
+                     steady_clock) {}
 
   Controller& controller;
   RobotHostConfig config;
@@ -52,7 +55,9 @@ struct RobotHost::Impl {
   ::lcm::LCM& lcm;
   exec::ExternalTickClock tick_clock;
   exec::SteadyClock steady_clock;
-  exec::Executive executive;
+  exec::Executive executive;     // the control step, on the tick clock (lockstep) or steady
+  exec::Clock& wall;
+  exec::Executive housekeeping;  // heartbeat and status, on the wall clock
   std::string perception_channel, command_channel, heartbeat_channel, status_channel;
   lcmt_perception perception_message;  // decoded into, storage reused
   lcmt_command command_message;
@@ -77,8 +82,6 @@ struct RobotHost::Impl {
   bool quit = false;
   RobotHostStats stats;
   std::int64_t heartbeat_sequence = 0;
-  std::chrono::steady_clock::time_point next_heartbeat = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point next_status = std::chrono::steady_clock::now();
 
   void on_perception(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
     if (perception_message.decode(buffer->data, 0, buffer->data_size) < 0) {
@@ -172,6 +175,8 @@ struct RobotHost::Impl {
     m.num_active_behaviors = 0;
     m.active_behaviors.clear();
     fill_loop_stats(m.loop);
+    // Cycles with no perception yet are no steps: the pose is not known (see the message).
+    if (!stepped_once) m.loop.cycles = 0;
     const int size = m.getEncodedSize();
     encode_buffer.resize(static_cast<std::size_t>(size));
     if (m.encode(encode_buffer.data(), 0, size) == size) {
@@ -180,18 +185,7 @@ struct RobotHost::Impl {
     }
   }
 
-  void status_if_due() {
-    if (config.status_period_s == 0.0) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now < next_status) return;
-    next_status = now + std::chrono::microseconds(static_cast<std::int64_t>(config.status_period_s * 1e6));
-    publish_status();
-  }
-
-  void heartbeat_if_due() {
-    const auto now = std::chrono::steady_clock::now();
-    if (now < next_heartbeat) return;
-    next_heartbeat = now + std::chrono::microseconds(static_cast<std::int64_t>(config.heartbeat_period_s * 1e6));
+  void heartbeat() {
     lcmt_robot_heartbeat beat;
     beat.utime = wall_utime();
     beat.robot_id = config.id;
@@ -208,8 +202,7 @@ struct RobotHost::Impl {
       while (lcm.handleTimeout(0) > 0) after_message();
     }
     if (!config.lockstep) executive.poll(steady_clock.now_ns());
-    heartbeat_if_due();
-    status_if_due();
+    housekeeping.poll(wall.now_ns());
   }
 
   void after_message() {
@@ -259,6 +252,29 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
                              error) ||
       !p->executive.start(error))
     return nullptr;
+  // Heartbeats and status in their own table on the wall clock: they go on while a
+  // lockstep simulator is paused, and say the robot is there.
+  const double heartbeat_hz = 1.0 / config.heartbeat_period_s;
+  const auto base_us = static_cast<std::int64_t>(1e6 / p->housekeeping.config().rate_hz);
+  if (config.status_period_s > 0.0 &&
+      !p->housekeeping.add_task({"status", 1.0 / config.status_period_s,
+                                 base_us,
+                                 exec::TaskFn::member<&Impl::publish_status>(*p)},
+                                error))
+    return nullptr;
+  if (!p->housekeeping.valid()) {
+    if (error) *error = p->housekeeping.config_error();
+    return nullptr;
+  }
+  if (!p->housekeeping.add_task({"heartbeat", heartbeat_hz, base_us,
+                                 exec::TaskFn::member<&Impl::heartbeat>(*p)},
+                                nullptr)) {
+    if (error)
+      *error = "robot.heartbeat_period_s = " + std::to_string(config.heartbeat_period_s) +
+               ": must be a whole multiple of robot.status_period_s = " + std::to_string(config.status_period_s);
+    return nullptr;
+  }
+  if (!p->housekeeping.start(error)) return nullptr;
   p->perception_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::perception);
   p->command_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::command);
   p->heartbeat_channel = lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::heartbeat);

@@ -6,6 +6,7 @@
 /// changes, and announces its death when it stops. What a robot executable's main runs.
 
 #include "cohort/runtime/controller.hpp"
+#include "cohort/runtime/exec/clock.hpp"
 #include "cohort/runtime/params/personality.hpp"
 
 #include <atomic>
@@ -24,7 +25,9 @@ struct RobotHostConfig {
   std::string lcm_url;          ///< "" is LCM's default (udpm); "memq://" in tests.
   double rate_hz = 10.0;        ///< Control rate (real-time mode) and the executive's base rate.
   bool lockstep = true;         ///< Step once per perception received (the simulator's clock).
-  double heartbeat_period_s = 1.0;  ///< Wall-clock seconds between heartbeats.
+  /// Wall-clock seconds between heartbeats; > 0, and a whole multiple of
+  /// `status_period_s` when that is not 0 (both run in one task table).
+  double heartbeat_period_s = 1.0;
   /// Wall-clock seconds between status messages (COHORT/ROBOT/<id>/STATUS); 0: none
   /// (publish_status() still sends one). Must be >= 0.
   double status_period_s = 0.2;
@@ -34,6 +37,10 @@ struct RobotHostConfig {
   /// When set, the host uses this LCM instead of opening `lcm_url` (a memq:// test
   /// shares one instance between the host and its peer). Must outlive the host.
   ::lcm::LCM* shared_lcm = nullptr;
+  /// The wall clock heartbeats and status run on (tasks of an executive of their own,
+  /// whatever clock the controller steps on); null: a steady clock. Tests pass a
+  /// ManualClock and step it by hand. Must outlive the host.
+  exec::Clock* wall_clock = nullptr;
 };
 
 /// Counters a test or the heartbeat can read.
