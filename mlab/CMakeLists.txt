@@ -40,7 +40,7 @@ target_include_directories(cohort_mlab PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(cohort_mlab PRIVATE src)
-target_link_libraries(cohort_mlab PUBLIC cohort::sim cohort::odl cohort::render cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM)
+target_link_libraries(cohort_mlab PUBLIC cohort::sim cohort::body cohort::odl cohort::render cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM)
 cohort_set_warnings(cohort_mlab)
 
 # The default robot (CMDL's ROBOT, "mlab-2.0-robot", "robot") is the scouts robot:

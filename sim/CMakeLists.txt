@@ -38,7 +38,7 @@ target_include_directories(cohort_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(cohort_sim PRIVATE src)
-target_link_libraries(cohort_sim PUBLIC cohort::odl cohort::render cohort::runtime cohort::runtime_lcm PRIVATE box2d::box2d)
+target_link_libraries(cohort_sim PUBLIC cohort::body cohort::odl cohort::render cohort::runtime cohort::runtime_lcm PRIVATE box2d::box2d)
 cohort_set_warnings(cohort_sim)
 
 add_executable(simserver tools/simserver_main.cpp)

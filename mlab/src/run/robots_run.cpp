@@ -1,9 +1,7 @@
 #include "cohort/mlab/run/robots_run.hpp"
 
 #include "cohort/lcmt_mission_step.hpp"
-#include "cohort/lcmt_robot_birth.hpp"
-#include "cohort/lcmt_robot_death.hpp"
-#include "cohort/lcmt_robot_heartbeat.hpp"
+#include "cohort/body/presence_watch.hpp"
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
@@ -39,7 +37,7 @@ struct Robot {
   std::string death_reason;
 };
 
-struct Listener {
+struct Listener final : body::PresenceListener {
   std::map<std::int32_t, Robot> robots;  // by LCM id, as they announced themselves
   std::uint64_t malformed = 0;
 
@@ -49,26 +47,18 @@ struct Listener {
     r.last_heard = Clock::now();
     return r;
   }
-  void on_birth(const ::lcm::ReceiveBuffer* rb, const std::string&) {
-    lcmt_robot_birth m;
-    if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed);
+  void on_birth(const lcmt_robot_birth& m) override {
     Robot& r = heard(m.robot_id);
     r.name = m.name;
     r.host = m.host;
   }
-  void on_death(const ::lcm::ReceiveBuffer* rb, const std::string&) {
-    lcmt_robot_death m;
-    if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed);
+  void on_death(const lcmt_robot_death& m) override {
     auto it = robots.find(m.robot_id);
     if (it == robots.end()) return;
     it->second.dead = true;
     it->second.death_reason = m.reason;
   }
-  void on_heartbeat(const ::lcm::ReceiveBuffer* rb, const std::string&) {
-    lcmt_robot_heartbeat m;
-    if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed);
-    heard(m.robot_id);
-  }
+  void on_heartbeat(const lcmt_robot_heartbeat& m) override { heard(m.robot_id); }
   void on_status(const ::lcm::ReceiveBuffer* rb, const std::string&) {
     lcmt_robot_status m;
     if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed);
@@ -98,9 +88,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
     log->record_all(bus);
   }
   Listener listener;
-  bus.subscribe(std::string(lcmtypes::kBirthChannel), &Listener::on_birth, &listener);
-  bus.subscribe(std::string(lcmtypes::kDeathChannel), &Listener::on_death, &listener);
-  bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::heartbeat)), &Listener::on_heartbeat, &listener);
+  body::PresenceWatch presence(bus, listener);
   bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::status)), &Listener::on_status, &listener);
 
   // START places simulated robots; real ones start where they stand.

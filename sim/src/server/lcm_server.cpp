@@ -1,14 +1,13 @@
 #include "cohort/sim/server/lcm_server.hpp"
 
+#include "cohort/body/perception_link.hpp"
+#include "cohort/body/presence_watch.hpp"
+#include "cohort/body/team_inbox.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 
 #include "cohort/lcmt_command.hpp"
-#include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_perception.hpp"
-#include "cohort/lcmt_robot_birth.hpp"
-#include "cohort/lcmt_robot_death.hpp"
-#include "cohort/lcmt_robot_heartbeat.hpp"
 #include "cohort/lcmt_sim_clock.hpp"
 #include "cohort/lcmt_sim_control.hpp"
 
@@ -31,25 +30,26 @@ int ms_until(Clock::time_point t) {
 
 }  // namespace
 
-struct LcmServer::Impl {
+struct LcmServer::Impl final : body::PresenceListener {
   Simulation* sim = nullptr;
   LcmServerConfig config;
   std::unique_ptr<::lcm::LCM> owned;
   ::lcm::LCM* bus = nullptr;
   Roster roster;
   LcmServerStats stats;
+  std::uint64_t own_malformed = 0;  // commands and controls; the inbox and presence count theirs
   std::vector<std::pair<std::int32_t, std::string>> lost;
   std::vector<std::string> perception_channels;  // by robot position
   std::vector<Clock::time_point> sent_at;         // by robot position: this tick's perception
   std::vector<std::int32_t> position_of_id;       // robot id -> position, -1 if none
   lcmt_perception perception_message;
   lcmt_command command_message;
-  lcmt_mission_step mission_message;  // decoded into, storage reused
+  std::unique_ptr<body::TeamInbox> inbox;  // the console's mission steps and joystick
+  std::unique_ptr<body::PresenceWatch> presence;
   std::vector<std::uint8_t> buffer;
   std::vector<std::vector<std::uint8_t>> sent_perception;  // by robot position: this tick's, encoded; empty: none
   runtime::Perception perception;
   runtime::Command command;
-  runtime::MissionStep mission;
   bool quit = false, paused = false, reset = false;
   std::uint64_t steps_allowed = 0;  // single steps while paused
   std::uint64_t tick_index = 0;
@@ -59,13 +59,8 @@ struct LcmServer::Impl {
   Clock::time_point next_realtime_tick = Clock::now();
 
   void on_command(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
-    if (command_message.decode(rb->data, 0, rb->data_size) < 0) {
-      ++stats.malformed;
-      return;
-    }
-    const auto name = lcmtypes::parse_robot_channel(channel);
-    if (!name || name->robot_id != command_message.robot_id) {
-      ++stats.malformed;
+    if (!body::decode_command(rb, channel, command_message)) {
+      ++own_malformed;
       return;
     }
     const std::int32_t id = command_message.robot_id;
@@ -101,47 +96,9 @@ struct LcmServer::Impl {
     }
   }
 
-  // A mission step from the console for one robot: the robot's id is the channel's.
-  void on_mission(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
-    const auto name = lcmtypes::parse_robot_channel(channel);
-    if (!name || mission_message.decode(rb->data, 0, rb->data_size) < 0) {
-      ++stats.malformed;
-      return;
-    }
-    const std::int32_t id = name->robot_id;
-    if (static_cast<std::size_t>(id) >= position_of_id.size() || position_of_id[static_cast<std::size_t>(id)] < 0) {
-      ++stats.unknown_missions;
-      return;
-    }
-    runtime::lcm::from_message(mission_message, mission);
-    sim->set_mission(id, mission);
-    ++stats.missions;
-  }
-
-  void on_birth(const ::lcm::ReceiveBuffer* rb, const std::string&) {
-    lcmt_robot_birth m;
-    if (m.decode(rb->data, 0, rb->data_size) < 0) {
-      ++stats.malformed;
-      return;
-    }
-    roster.on_presence(m.robot_id);
-  }
-
-  void on_heartbeat(const ::lcm::ReceiveBuffer* rb, const std::string&) {
-    lcmt_robot_heartbeat m;
-    if (m.decode(rb->data, 0, rb->data_size) < 0) {
-      ++stats.malformed;
-      return;
-    }
-    roster.on_presence(m.robot_id);
-  }
-
-  void on_death(const ::lcm::ReceiveBuffer* rb, const std::string&) {
-    lcmt_robot_death m;
-    if (m.decode(rb->data, 0, rb->data_size) < 0) {
-      ++stats.malformed;
-      return;
-    }
+  void on_birth(const lcmt_robot_birth& m) override { roster.on_presence(m.robot_id); }
+  void on_heartbeat(const lcmt_robot_heartbeat& m) override { roster.on_presence(m.robot_id); }
+  void on_death(const lcmt_robot_death& m) override {
     const auto* e = roster.find(m.robot_id);
     if (e == nullptr || e->liveness == RobotLiveness::lost) return;
     roster.on_death(m.robot_id, "died: " + m.reason);
@@ -151,7 +108,7 @@ struct LcmServer::Impl {
   void on_control(const ::lcm::ReceiveBuffer* rb, const std::string&) {
     lcmt_sim_control m;
     if (m.decode(rb->data, 0, rb->data_size) < 0) {
-      ++stats.malformed;
+      ++own_malformed;
       return;
     }
     ++stats.controls;
@@ -191,15 +148,10 @@ struct LcmServer::Impl {
       const auto* e = roster.find(ids[i]);
       if (e == nullptr || e->liveness == RobotLiveness::lost) continue;
       if (!sim->sense(ids[i], perception)) continue;
-      runtime::lcm::to_message(perception, perception_message);
-      const int size = perception_message.getEncodedSize();
-      encoded.resize(static_cast<std::size_t>(size));
-      if (perception_message.encode(encoded.data(), 0, size) != size) {
-        encoded.clear();
-        continue;
-      }
+      if (const runtime::Teleautonomy t = inbox->teleop(ids[i]); t.active) perception.teleop = t;
+      if (!body::encode_perception(perception, perception_message, encoded)) continue;
       sent_at[i] = Clock::now();
-      bus->publish(perception_channels[i], encoded.data(), static_cast<unsigned>(size));
+      bus->publish(perception_channels[i], encoded.data(), static_cast<unsigned>(encoded.size()));
       ++stats.perceptions_sent;
     }
   }
@@ -263,12 +215,14 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
   p->stats.latencies_us.reserve(1 << 20);
   p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
                     p);
-  p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::heartbeat)),
-                    &Impl::on_heartbeat, p);
-  p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::mission)), &Impl::on_mission,
-                    p);
-  p->bus->subscribe(std::string(lcmtypes::kBirthChannel), &Impl::on_birth, p);
-  p->bus->subscribe(std::string(lcmtypes::kDeathChannel), &Impl::on_death, p);
+  p->presence = std::make_unique<body::PresenceWatch>(*p->bus, *p);
+  // The robot the step is for is the channel's; the world keeps it for the robot's
+  // next perception and for its measures.
+  p->inbox = std::make_unique<body::TeamInbox>(*p->bus, simulation.robot_ids(),
+                                               [p](std::int32_t id, const runtime::MissionStep& step) {
+                                                 p->sim->set_mission(id, step);
+                                                 ++p->stats.missions;
+                                               });
   p->bus->subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);
   return std::unique_ptr<LcmServer>(new LcmServer(std::move(impl)));
 }
@@ -361,7 +315,12 @@ void LcmServer::set_simulation(Simulation& simulation) {
   impl_->answered_previous.assign(impl_->answered_previous.size(), false);
 }
 const Roster& LcmServer::roster() const { return impl_->roster; }
-const LcmServerStats& LcmServer::stats() const { return impl_->stats; }
+const LcmServerStats& LcmServer::stats() const {
+  LcmServerStats& s = impl_->stats;
+  s.malformed = impl_->own_malformed + impl_->presence->malformed() + impl_->inbox->stats().malformed;
+  s.unknown_missions = impl_->inbox->stats().unknown_missions;
+  return s;
+}
 const std::vector<std::pair<std::int32_t, std::string>>& LcmServer::lost() const { return impl_->lost; }
 
 }  // namespace cohort::sim
