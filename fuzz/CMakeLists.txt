@@ -32,7 +32,8 @@ list(TRANSFORM cohort_cnl_sources PREPEND "${PROJECT_SOURCE_DIR}/cnl/")
 add_executable(cnl_fuzz cnl_fuzz.cpp ${cohort_cnl_sources} ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp
   ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
 target_include_directories(cnl_fuzz PRIVATE
-  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include)
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include
+  ${PROJECT_BINARY_DIR}/runtime/include)
 target_compile_definitions(cnl_fuzz PRIVATE COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
 target_compile_options(cnl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
@@ -51,7 +52,8 @@ add_executable(cdl_fuzz cdl_fuzz.cpp ${cohort_cdl_sources} ${cohort_cnl_sources}
   ${PROJECT_SOURCE_DIR}/runtime/src/common/diagnostic.cpp ${PROJECT_SOURCE_DIR}/runtime/src/common/read_file.cpp)
 target_include_directories(cdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/cdl/include ${PROJECT_SOURCE_DIR}/cdl/src
-  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include)
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/runtime/include
+  ${PROJECT_BINARY_DIR}/runtime/include)
 target_compile_definitions(cdl_fuzz PRIVATE COHORT_CDL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cdl/lib"
   COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib"
   COHORT_CDL_GOLDEN_ARCH="${PROJECT_SOURCE_DIR}/tests/cdl/testdata/golden_arch.cdl")

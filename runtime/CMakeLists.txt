@@ -66,8 +66,11 @@ target_sources(cohort_runtime PRIVATE
   ${COHORT_RUNTIME_EXEC_SOURCES}
   ${COHORT_RUNTIME_CONTROLLER_SOURCES}
 )
+# cohort/runtime/version.hpp: the project's version, in one place for every tool.
+configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/cohort/runtime/version.hpp @ONLY)
 target_include_directories(cohort_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
@@ -88,3 +91,4 @@ set_target_properties(cohort_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(cohort_runtime_lcm PROPERTIES EXPORT_NAME runtime_lcm)
 install(TARGETS cohort_runtime cohort_runtime_lcm EXPORT CohortTargets ARCHIVE DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/cohort/runtime/version.hpp DESTINATION include/cohort/runtime)

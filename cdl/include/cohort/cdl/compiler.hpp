@@ -8,13 +8,15 @@
 #include "cohort/cnl/compiler.hpp"
 #include "cohort/cnl/source_loader.hpp"
 #include "cohort/runtime/diagnostic.hpp"
+#include "cohort/runtime/version.hpp"
 
 #include <string>
 #include <vector>
 
 namespace cohort::cdl {
 
-inline constexpr const char* kVersion = "0.1.0";
+/// The version the banners of the CNL it emits name: the project's.
+inline constexpr const char* kVersion = runtime::kVersion;
 
 struct LoadOptions {
   /// Folders searched, in order, for imports after the importing file's own folder;

@@ -6,6 +6,7 @@
 #include "cohort/cnl/network.hpp"
 #include "cohort/cnl/source_loader.hpp"
 #include "cohort/runtime/diagnostic.hpp"
+#include "cohort/runtime/version.hpp"
 
 #include <map>
 #include <string>
@@ -13,8 +14,8 @@
 
 namespace cohort::cnl {
 
-/// The version printed in banners and by `cnlc --version`.
-inline constexpr const char* kVersion = "0.1.0";
+/// The version the banners of generated files name: the project's.
+inline constexpr const char* kVersion = runtime::kVersion;
 
 class ParseCache;
 
