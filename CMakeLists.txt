@@ -29,6 +29,7 @@ pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 find_package(box2d REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(CLI11 2 REQUIRED CONFIG)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)

@@ -18,7 +18,7 @@ cohort_set_warnings(cohort_cdl)
 
 add_executable(cdlc tools/cdlc_main.cpp)
 add_executable(cohort::cdlc ALIAS cdlc)
-target_link_libraries(cdlc PRIVATE cohort::cdl)
+target_link_libraries(cdlc PRIVATE cohort::cdl cohort::command_line)
 target_compile_definitions(cdlc PRIVATE COHORT_CDL_LIBRARY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lib"
                                        COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
 cohort_set_warnings(cdlc)

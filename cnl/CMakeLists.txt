@@ -19,7 +19,7 @@ cohort_set_warnings(cohort_cnl)
 
 add_executable(cnlc tools/cnlc_main.cpp)
 add_executable(cohort::cnlc ALIAS cnlc)
-target_link_libraries(cnlc PRIVATE cohort::cnl)
+target_link_libraries(cnlc PRIVATE cohort::cnl cohort::command_line)
 target_compile_definitions(cnlc PRIVATE COHORT_CNL_LIBRARY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lib")
 cohort_set_warnings(cnlc)
 

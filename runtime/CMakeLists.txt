@@ -90,5 +90,7 @@ cohort_set_warnings(cohort_runtime_lcm)
 set_target_properties(cohort_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(cohort_runtime_lcm PROPERTIES EXPORT_NAME runtime_lcm)
 install(TARGETS cohort_runtime cohort_runtime_lcm EXPORT CohortTargets ARCHIVE DESTINATION lib)
-install(DIRECTORY include/ DESTINATION include)
+# command_line.hpp is for Cohort's own tools (it needs CLI11); robot executables get
+# their command line compiled in cohort_runtime_lcm.
+install(DIRECTORY include/ DESTINATION include PATTERN command_line.hpp EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/cohort/runtime/version.hpp DESTINATION include/cohort/runtime)

@@ -4,6 +4,7 @@
 
 #include "cohort/cdl/compiler.hpp"
 #include "cohort/cnl/tool_support.hpp"
+#include "cohort/runtime/command_line.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 
 #include <cstdio>
@@ -17,29 +18,9 @@
 #define COHORT_CDL_LIBRARY_DIR ""
 #endif
 
+namespace cli = cohort::runtime::cli;
+
 namespace {
-
-constexpr const char* kUsage =
-    "usage: cdlc [options] team.cdl\n"
-    "  -o FILE.cnl       write the one selected binding's CNL network to FILE.cnl\n"
-    "  --out-dir DIR     write every binding's network to DIR/<network>.cnl\n"
-    "  --agent NAME      select the bindings of agent NAME\n"
-    "  --robot TYPE      bind to robot type TYPE instead of the binding's own; with\n"
-    "                    --agent, the agent's own binding on TYPE when it has one\n"
-    "  -I DIR            look for imported files in DIR too (repeatable)\n"
-    "  --no-library      do not look in Cohort's CDL library (aura, ugv, robots)\n"
-    "  --dump-ast        print the definitions read\n"
-    "  --dump-cnl        print the CNL of the selected bindings\n"
-    "  --dot FILE        write the configuration tree and every FSA as a Graphviz graph\n"
-    "  --depfile FILE    with -o: write a Makefile rule naming every file read\n"
-    "  --list            print the selected bindings: network agent architecture robot\n"
-    "  --version         print the version\n"
-    "Without -o or --out-dir, cdlc only checks the configuration.\n";
-
-int usage(const std::string& message) {
-  std::fprintf(stderr, "cdlc: %s\n%s", message.c_str(), kUsage);
-  return 2;
-}
 
 std::string library_dir() { return cohort::cnl::installed_library_dir("cdl", "robots.cdl", COHORT_CDL_LIBRARY_DIR); }
 
@@ -53,48 +34,48 @@ bool write_file(const std::string& path, const std::string& text) {
   return false;
 }
 
+// The command line.
+struct Settings {
+  std::string input, output, out_dir, agent, robot, depfile, dot;
+  cohort::cdl::LoadOptions options;
+  bool no_library = false, dump_ast = false, dump_cnl = false, list = false;
+};
+
+void add_options(CLI::App& app, Settings* s) {
+  app.add_option("team.cdl", s->input, "The configuration")->required();
+  app.add_option("-o", s->output, "Write the one selected binding's CNL network to FILE.cnl")->type_name("FILE.cnl");
+  app.add_option("--out-dir", s->out_dir, "Write every selected binding's network to DIR/<network>.cnl")
+      ->type_name("DIR");
+  app.add_option("--agent", s->agent, "Select the bindings of agent NAME")->type_name("NAME");
+  app.add_option("--robot", s->robot,
+                 "Bind to robot type TYPE instead of the binding's own; with --agent, the agent's own binding on "
+                 "TYPE when it has one")
+      ->type_name("TYPE");
+  cli::add_repeatable(app, "-I", &s->options.search_path, "Look for imported files in DIR too (repeatable)")
+      ->type_name("DIR");
+  app.add_flag("--no-library", s->no_library, "Do not look in Cohort's CDL library (aura, ugv, robots)");
+  app.add_flag("--dump-ast", s->dump_ast, "Print the definitions read");
+  app.add_flag("--dump-cnl", s->dump_cnl, "Print the CNL of the selected bindings");
+  app.add_option("--dot", s->dot, "Write the configuration tree and every FSA as a Graphviz graph")->type_name("FILE");
+  app.add_option("--depfile", s->depfile, "With -o: write a Makefile rule naming every file read")->type_name("FILE");
+  app.add_flag("--list", s->list, "Print the selected bindings: network agent architecture robot");
+  app.footer("Without -o or --out-dir, cdlc only checks the configuration.\n"
+             "Exit status: 0 compiled, 1 the configuration has errors, 2 usage or I/O.");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string input, output, out_dir, agent, robot, depfile, dot;
-  cohort::cdl::LoadOptions options;
-  bool library = true, dump_ast = false, dump_cnl = false, list = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-o" || arg == "--out-dir" || arg == "--agent" || arg == "--robot" || arg == "-I" || arg == "--depfile" || arg == "--dot") {
-      if (i + 1 >= argc) return usage("missing value after " + arg);
-      const std::string v = argv[++i];
-      if (arg == "-o") output = v;
-      if (arg == "--out-dir") out_dir = v;
-      if (arg == "--agent") agent = v;
-      if (arg == "--robot") robot = v;
-      if (arg == "-I") options.search_path.push_back(v);
-      if (arg == "--depfile") depfile = v;
-      if (arg == "--dot") dot = v;
-    } else if (arg == "--no-library") {
-      library = false;
-    } else if (arg == "--dump-ast") {
-      dump_ast = true;
-    } else if (arg == "--dump-cnl") {
-      dump_cnl = true;
-    } else if (arg == "--list") {
-      list = true;
-    } else if (arg == "--version") {
-      std::printf("cdlc %s\n", cohort::cdl::kVersion);
-      return 0;
-    } else if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return usage("unknown option " + arg);
-    } else if (input.empty()) {
-      input = arg;
-    } else {
-      return usage("one configuration per run");
-    }
-  }
-  if (input.empty()) return usage("no input file");
-  if (library && !library_dir().empty()) options.search_path.push_back(library_dir());
+  CLI::App app{"cdlc: compiles a CDL configuration to one CNL network per binding of an agent to an "
+               "architecture and a robot type (docs/cdlc.md)."};
+  cli::set_up(app, "cdlc");
+  Settings settings;
+  add_options(app, &settings);
+  if (const auto status = cli::parse(app, argc, argv)) return *status;
+  const auto& [input, output, out_dir, agent, robot, depfile, dot, parsed_options, no_library, dump_ast, dump_cnl,
+               list] = settings;
+  cohort::cdl::LoadOptions options = parsed_options;
+  if (!no_library && !library_dir().empty()) options.search_path.push_back(library_dir());
 
   cohort::cnl::FileLoader loader;
   cohort::cdl::Program program;
@@ -103,10 +84,10 @@ int main(int argc, char** argv) {
   const bool loaded = cohort::cdl::load_program(input, options, loader, program, diagnostics, &io_failure);
   if (io_failure) {
     std::fputs(diagnostics.render().c_str(), stderr);
-    return 2;
+    return cli::kExitUsage;
   }
   if (dump_ast) std::fputs(cohort::cdl::dump_ast(program).c_str(), stdout);
-  if (!dot.empty() && loaded && !write_file(dot, cohort::cdl::to_dot(program))) return 2;
+  if (!dot.empty() && loaded && !write_file(dot, cohort::cdl::to_dot(program))) return cli::kExitUsage;
   // An agent bound to several robot types (bind Driver to aura on holonomic; bind
   // Driver to ugv on hummer;): --robot selects its own binding on that type, with that
   // binding's architecture, rather than rebinding every binding of the agent to the type.
@@ -126,14 +107,14 @@ int main(int argc, char** argv) {
   if (!ok) {
     std::fprintf(stderr, "%zu error%s, %zu warning%s\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s",
                  diagnostics.warning_count(), diagnostics.warning_count() == 1 ? "" : "s");
-    return 1;
+    return cli::kExitBadInput;
   }
   std::vector<const cohort::cdl::CompiledRobot*> selected;
   for (const auto& r : robots)
     if ((agent.empty() || r.agent == agent) && (!robot_selects || r.robot == robot)) selected.push_back(&r);
   if (!agent.empty() && selected.empty()) {
     std::fprintf(stderr, "cdlc: %s binds no agent '%s'\n", input.c_str(), agent.c_str());
-    return 1;
+    return cli::kExitBadInput;
   }
   for (const auto* r : selected) {
     if (list) std::printf("%s %s %s %s\n", r->network.c_str(), r->agent.c_str(), r->architecture.c_str(), r->robot.c_str());
@@ -143,16 +124,16 @@ int main(int argc, char** argv) {
     if (selected.size() != 1) {
       std::fprintf(stderr, "cdlc: -o writes one network, and %zu bindings are selected (use --agent or --out-dir)\n",
                    selected.size());
-      return 2;
+      return cli::kExitUsage;
     }
-    if (!write_file(output, selected.front()->cnl)) return 2;
+    if (!write_file(output, selected.front()->cnl)) return cli::kExitUsage;
     if (!depfile.empty()) {
       const std::string rule = cohort::cnl::make_rule({output}, program.files);
-      if (!write_file(depfile, rule)) return 2;
+      if (!write_file(depfile, rule)) return cli::kExitUsage;
     }
   }
   if (!out_dir.empty())
     for (const auto* r : selected)
-      if (!write_file(out_dir + "/" + r->network + ".cnl", r->cnl)) return 2;
-  return 0;
+      if (!write_file(out_dir + "/" + r->network + ".cnl", r->cnl)) return cli::kExitUsage;
+  return cli::kExitOk;
 }

@@ -5,6 +5,7 @@
 #include "cohort/cnl/compiler.hpp"
 #include "cohort/cnl/emitter.hpp"
 #include "cohort/cnl/tool_support.hpp"
+#include "cohort/runtime/command_line.hpp"
 
 #include <cstdio>
 #include <algorithm>
@@ -15,26 +16,9 @@
 #define COHORT_CNL_LIBRARY_DIR ""
 #endif
 
+namespace cli = cohort::runtime::cli;
+
 namespace {
-
-constexpr const char* kUsage =
-    "usage: cnlc [options] network.cnl [network.cnl ...]\n"
-    "  -o BASE           write BASE.hpp (the controller class), BASE.cpp and BASE_main.cpp\n"
-    "  --out-dir DIR     write each network's files to DIR/<file stem>.* (several networks\n"
-    "                    in one run share one parse of the library)\n"
-    "  -I DIR            look for used files in DIR too (repeatable)\n"
-    "  --namespace NS    C++ namespace of the output (default cohort::generated::<network>)\n"
-    "  --no-library      do not look in Cohort's behavior library\n"
-    "  --depfile FILE    with -o: write a Makefile rule naming every file read\n"
-    "  --dump-ast        print the declarations read\n"
-    "  --dump-schedule   print the nodes in the order they run\n"
-    "  --version         print the version\n"
-    "Without -o, cnlc only checks the network.\n";
-
-int usage(const char* message) {
-  std::fprintf(stderr, "cnlc: %s\n%s", message, kUsage);
-  return 2;
-}
 
 // The library beside an installed cnlc (<prefix>/bin/../share/cohort/cnl), else the
 // source tree's, compiled in.
@@ -55,65 +39,62 @@ struct Settings {
   bool dump_schedule = false;
 };
 
+// The command line: the networks, one output (-o) or a folder of them, and the rest.
+struct CommandLine {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string out_dir;
+  bool no_library = false;
+  Settings settings;
+};
+
+void add_options(CLI::App& app, CommandLine* c) {
+  app.add_option("network.cnl", c->inputs, "The networks")->required();
+  app.add_option("-o", c->output, "Write BASE.hpp (the controller class), BASE.cpp and BASE_main.cpp")
+      ->type_name("BASE");
+  app.add_option("--out-dir", c->out_dir,
+                 "Write each network's files to DIR/<file stem>.* (several networks in one run share one parse of "
+                 "the library)")
+      ->type_name("DIR");
+  cli::add_repeatable(app, "-I", &c->settings.options.search_path, "Look for used files in DIR too (repeatable)")
+      ->type_name("DIR");
+  app.add_option("--namespace", c->settings.cpp_namespace,
+                 "C++ namespace of the output (default cohort::generated::<network>)")
+      ->type_name("NS");
+  app.add_flag("--no-library", c->no_library, "Do not look in Cohort's behavior library");
+  app.add_option("--depfile", c->settings.depfile, "With -o: write a Makefile rule naming every file read")
+      ->type_name("FILE");
+  app.add_flag("--dump-ast", c->settings.dump_ast, "Print the declarations read");
+  app.add_flag("--dump-schedule", c->settings.dump_schedule, "Print the nodes in the order they run");
+  app.footer("Without -o or --out-dir, cnlc only checks the networks.\n"
+             "Exit status: 0 compiled, 1 the input has errors, 2 usage or I/O.");
+}
+
 int compile(const std::string& input, const std::string& output, const Settings& settings);
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> inputs;
-  std::string out_dir;
-  std::string output;
-  std::string cpp_namespace;
-  std::string depfile;
-  cohort::cnl::LoadOptions options;
-  bool library = true;
-  bool dump_ast = false;
-  bool dump_schedule = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&](const char* what) -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      (void)what;
-      return argv[++i];
-    };
-    if (arg == "-o" || arg == "-I" || arg == "--namespace" || arg == "--depfile" || arg == "--out-dir") {
-      const char* v = value(arg.c_str());
-      if (v == nullptr) return usage(("missing value after " + arg).c_str());
-      if (arg == "-o") output = v;
-      if (arg == "--out-dir") out_dir = v;
-      if (arg == "-I") options.search_path.emplace_back(v);
-      if (arg == "--namespace") cpp_namespace = v;
-      if (arg == "--depfile") depfile = v;
-    } else if (arg == "--no-library") {
-      library = false;
-    } else if (arg == "--dump-ast") {
-      dump_ast = true;
-    } else if (arg == "--dump-schedule") {
-      dump_schedule = true;
-    } else if (arg == "--version") {
-      std::printf("cnlc %s\n", cohort::cnl::kVersion);
-      return 0;
-    } else if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (!arg.empty() && arg[0] == '-') {
-      return usage(("unknown option " + arg).c_str());
-    } else {
-      inputs.push_back(arg);
-    }
-  }
-  if (inputs.empty()) return usage("no input file");
-  if (inputs.size() > 1 && !output.empty()) return usage("-o names one network's output; use --out-dir for several");
-  if (!depfile.empty() && (output.empty() || inputs.size() > 1)) return usage("--depfile goes with -o and one network");
-  if (library) {
+  CLI::App app{"cnlc: compiles a CNL network to a C++ controller class and a robot executable's main "
+               "(docs/cnlc.md)."};
+  cli::set_up(app, "cnlc");
+  CommandLine command_line;
+  add_options(app, &command_line);
+  if (const auto status = cli::parse(app, argc, argv)) return *status;
+  const auto& [inputs, output, out_dir, no_library, parsed_settings] = command_line;
+  Settings settings = parsed_settings;
+  if (inputs.size() > 1 && !output.empty())
+    return cli::usage_error(app, "-o names one network's output; use --out-dir for several");
+  if (!settings.depfile.empty() && (output.empty() || inputs.size() > 1))
+    return cli::usage_error(app, "--depfile goes with -o and one network");
+  if (!no_library) {
     const std::string dir = library_dir();
-    if (!dir.empty()) options.search_path.push_back(dir);
+    if (!dir.empty()) settings.options.search_path.push_back(dir);
   }
-  Settings settings{cpp_namespace, depfile, options, dump_ast, dump_schedule};
   // Several networks share one parse of the files they use (the library).
   cohort::cnl::ParseCache cache;
   if (inputs.size() > 1) settings.options.cache = &cache;
-  int status = 0;
+  int status = cli::kExitOk;
   for (const auto& input : inputs) {
     std::string base = output;
     if (!out_dir.empty()) {
@@ -143,7 +124,7 @@ int compile(const std::string& input, const std::string& output, const Settings&
   const bool loaded = cohort::cnl::load_program(input, options, loader, program, diagnostics, &io_failure);
   if (io_failure) {
     std::fputs(diagnostics.render().c_str(), stderr);
-    return 2;
+    return cli::kExitUsage;
   }
   if (dump_ast) std::fputs(cohort::cnl::dump_ast(program).c_str(), stdout);
   const bool checked = loaded && cohort::cnl::check(program, network, diagnostics);
@@ -151,10 +132,10 @@ int compile(const std::string& input, const std::string& output, const Settings&
   if (!checked) {
     std::fprintf(stderr, "%zu error%s, %zu warning%s\n", diagnostics.error_count(), diagnostics.error_count() == 1 ? "" : "s",
                  diagnostics.warning_count(), diagnostics.warning_count() == 1 ? "" : "s");
-    return 1;
+    return cli::kExitBadInput;
   }
   if (dump_schedule) std::fputs(cohort::cnl::dump_schedule(program, network).c_str(), stdout);
-  if (output.empty()) return 0;
+  if (output.empty()) return cli::kExitOk;
 
   cohort::cnl::EmitOptions emit;
   const auto slash = output.find_last_of('/');
@@ -166,13 +147,13 @@ int compile(const std::string& input, const std::string& output, const Settings&
   const auto files = cohort::cnl::emit_cpp(program, network, emit);
   if (!write_file(output + ".hpp", files.header) || !write_file(output + ".cpp", files.source) ||
       !write_file(output + "_main.cpp", files.main))
-    return 2;
+    return cli::kExitUsage;
   if (!depfile.empty()) {
     const std::string rule =
         cohort::cnl::make_rule({output + ".hpp", output + ".cpp", output + "_main.cpp"}, program.files);
-    if (!write_file(depfile, rule)) return 2;
+    if (!write_file(depfile, rule)) return cli::kExitUsage;
   }
-  return 0;
+  return cli::kExitOk;
 }
 
 }  // namespace
