@@ -7,6 +7,7 @@
 // overlay is valid; 1 the run did not finish or the overlay has errors; 2 usage or
 // I/O errors.
 
+#include "cohort/runtime/command_line.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/parse_number.hpp"
 #include "cohort/sim/odl/parser.hpp"
@@ -23,277 +24,297 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
+#include <functional>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
-#include <string_view>
+#include <vector>
 
 using namespace cohort;
 using namespace cohort::sim;
+namespace cli = cohort::runtime::cli;
 
 namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-constexpr const char* kUsage = R"(usage: simserver --check world.ovl
-       simserver world.ovl --start KIND-name --goal KIND-name [options]
-team and mission:
-  --robots N              robots in the team (4)
-  --vehicle KIND          holonomic | synchro | ackermann (holonomic)
-  --start-offset DX,DY    added to the start point (0,0)
-  --start-spacing M       robots start abreast this far apart (25)
-  --formation NAME        line, column, diamond, wedge, ... (wedge)
-  --reference NAME        unit-center | leader | neighbor (unit-center)
-  --obstacle-coverage P   percent of the area in random obstacles (0)
-  --min-obstacle-radius R --max-obstacle-radius R --obstacle-seed N
-  --seed N                sensors' seed; in-process controllers get N + id (1)
-  --teammate-delay S      position report latency (0)   --teammate-drop P (0)
-running:
-  --inproc                step formation robots inside this process (no LCM)
-  --lcm-url URL           LCM for robot processes (LCM's default)
-  --realtime              tick on the wall clock instead of lockstep
-  --speed-factor F        real time: simulated seconds per wall second (1)
-  --command-timeout S     lockstep: wait for a tick's commands (2)
-  --resend-after S        lockstep: perception again to a robot slow to answer (0.05; 0 never)
-  --wait-births S         wait for robot processes to announce themselves (30)
-  --rate HZ               control rate (10)   --physics-rate HZ (20)
-  --max-time S            stop after this much simulated time (600)
-  --linger S              keep running this long after everyone arrived (0)
-output:
-  --picture FILE.png      --svg FILE.svg      --quiet
-)";
+// The command line.
+struct Settings {
+  std::string check_path;  // --check: only check this overlay
+  std::string overlay_path;
+  ScenarioOptions scenario;
+  LcmServerConfig server;
+  bool inproc = false, quiet = false;
+  double max_time_s = 600.0, linger_s = 0.0;
+  std::string picture, svg;
+};
 
-int usage(const std::string& why) {
-  std::cerr << "simserver: " << why << "\n" << kUsage;
-  return 2;
+// A word of the command line read by `parse`, which throws CLI11's usage error for a
+// word it refuses.
+CLI::Option* add_word(CLI::App& app, const std::string& name, std::function<void(const std::string&)> parse,
+                      const std::string& help, const std::string& type) {
+  return app.add_option_function<std::string>(name, std::move(parse), help)->type_name(type);
 }
 
-}  // namespace
+void add_place_options(CLI::App& app, ScenarioOptions* o, const std::string& group) {
+  app.add_option("--start", o->start, "The team's start point (required)")->type_name("KIND-name")->group(group);
+  app.add_option("--goal", o->goal, "Where it goes (required)")->type_name("KIND-name")->group(group);
+  add_word(app, "--start-offset", [o](const std::string& v) {
+    const auto comma = v.find(',');
+    double dx = 0, dy = 0;
+    if (comma == std::string::npos || !runtime::parse_finite_number(v.substr(0, comma), &dx) ||
+        !runtime::parse_finite_number(v.substr(comma + 1), &dy))
+      throw CLI::ValidationError("--start-offset needs DX,DY");
+    o->start_offset_m = Vec2(dx, dy);
+  }, "Added to the start point (0,0)", "DX,DY")->group(group);
+  cli::add_number(app, "--start-spacing", &o->start_spacing_m, "Robots start abreast this far apart (25)")
+      ->type_name("M")->group(group);
+  add_word(app, "--formation", [o](const std::string& v) {
+    const auto f = runtime::parse_formation_shape(v);
+    if (!f) throw CLI::ValidationError("unknown formation '" + v + "'");
+    o->formation = *f;
+  }, "line, column, diamond, wedge, ... (wedge)", "NAME")->group(group);
+  add_word(app, "--reference", [o](const std::string& v) {
+    const auto r = runtime::parse_formation_reference(v);
+    if (!r) throw CLI::ValidationError("unknown formation reference '" + v + "'");
+    o->reference = *r;
+  }, "unit-center | leader | neighbor (unit-center)", "NAME")->group(group);
+}
 
-int main(int argc, char** argv) {
-  ScenarioOptions options;
-  std::string overlay_path, picture, svg, lcm_url;
-  bool inproc = false, quiet = false;
-  LcmServerConfig server;
-  double max_time_s = 600.0, linger_s = 0.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    auto next = [&]() -> std::string_view { return i + 1 < argc ? std::string_view(argv[++i]) : std::string_view(); };
-    auto number = [&](double* out) {
-      const auto v = next();
-      if (!cohort::runtime::parse_finite_number(v, out)) {
-        usage(std::string(a) + " needs a number, got '" + std::string(v) + "'");
-        std::exit(2);
-      }
-    };
-    double x = 0;
-    if (a == "--check") {
-      const auto path = next();
-      if (path.empty()) return usage("--check needs an overlay file");
-      return tools::check_overlay(std::string(path), std::cout, std::cerr);
-    } else if (a == "--robots") {
-      number(&x);
-      options.robots = static_cast<int>(x);
-    } else if (a == "--vehicle") {
-      const auto v = next();
-      if (v == "holonomic") options.vehicle = VehicleKind::holonomic;
-      else if (v == "synchro") options.vehicle = VehicleKind::synchro;
-      else if (v == "ackermann") options.vehicle = VehicleKind::ackermann;
-      else return usage("--vehicle must be holonomic, synchro or ackermann");
-    } else if (a == "--start") {
-      options.start = std::string(next());
-    } else if (a == "--goal") {
-      options.goal = std::string(next());
-    } else if (a == "--start-spacing") {
-      number(&options.start_spacing_m);
-    } else if (a == "--start-offset") {
-      const std::string v(next());
-      const auto comma = v.find(',');
-      double dx = 0, dy = 0;
-      if (comma == std::string::npos || !cohort::runtime::parse_finite_number(v.substr(0, comma), &dx) || !cohort::runtime::parse_finite_number(v.substr(comma + 1), &dy))
-        return usage("--start-offset needs DX,DY");
-      options.start_offset_m = Vec2(dx, dy);
-    } else if (a == "--formation") {
-      const auto f = runtime::parse_formation_shape(next());
-      if (!f) return usage("unknown formation '" + std::string(argv[i]) + "'");
-      options.formation = *f;
-    } else if (a == "--reference") {
-      const auto r = runtime::parse_formation_reference(next());
-      if (!r) return usage("unknown formation reference '" + std::string(argv[i]) + "'");
-      options.reference = *r;
-    } else if (a == "--obstacle-coverage") {
-      number(&options.obstacle_coverage_percent);
-    } else if (a == "--min-obstacle-radius") {
-      number(&options.min_obstacle_radius_m);
-    } else if (a == "--max-obstacle-radius") {
-      number(&options.max_obstacle_radius_m);
-    } else if (a == "--obstacle-seed") {
-      number(&x);
-      options.obstacle_seed = static_cast<std::uint64_t>(x);
-    } else if (a == "--seed") {
-      number(&x);
-      options.seed = static_cast<std::uint64_t>(x);
-    } else if (a == "--teammate-delay") {
-      number(&options.teammate_delay_s);
-    } else if (a == "--teammate-drop") {
-      number(&options.teammate_drop_rate);
-    } else if (a == "--inproc") {
-      inproc = true;
-    } else if (a == "--lcm-url") {
-      server.lcm_url = std::string(next());
-    } else if (a == "--realtime") {
-      server.lockstep = false;
-    } else if (a == "--speed-factor") {
-      number(&server.speed_factor);
-    } else if (a == "--command-timeout") {
-      number(&server.command_timeout_s);
-    } else if (a == "--resend-after") {
-      number(&server.resend_after_s);
-    } else if (a == "--wait-births") {
-      number(&server.wait_births_s);
-    } else if (a == "--rate") {
-      number(&options.control_rate_hz);
-    } else if (a == "--physics-rate") {
-      number(&options.physics_rate_hz);
-    } else if (a == "--max-time") {
-      number(&max_time_s);
-    } else if (a == "--linger") {
-      number(&linger_s);
-    } else if (a == "--picture") {
-      picture = std::string(next());
-    } else if (a == "--svg") {
-      svg = std::string(next());
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage("unknown option '" + std::string(a) + "'");
-    } else if (overlay_path.empty()) {
-      overlay_path = std::string(a);
-    } else {
-      return usage("one overlay only");
-    }
-  }
-  if (overlay_path.empty()) return usage("no overlay given");
-  if (options.start.empty() || options.goal.empty()) return usage("--start and --goal are required");
+void add_team_options(CLI::App& app, ScenarioOptions* o) {
+  const std::string group = "Team and mission";
+  cli::add_number(app, "--robots", [o](double x) { o->robots = static_cast<int>(x); }, "Robots in the team (4)")
+      ->type_name("N")->group(group);
+  add_word(app, "--vehicle", [o](const std::string& v) {
+    if (v == "holonomic") o->vehicle = VehicleKind::holonomic;
+    else if (v == "synchro") o->vehicle = VehicleKind::synchro;
+    else if (v == "ackermann") o->vehicle = VehicleKind::ackermann;
+    else throw CLI::ValidationError("--vehicle must be holonomic, synchro or ackermann");
+  }, "holonomic | synchro | ackermann (holonomic)", "KIND")->group(group);
+  add_place_options(app, o, group);
+  cli::add_number(app, "--obstacle-coverage", &o->obstacle_coverage_percent,
+                  "Percent of the area in random obstacles (0)")->type_name("P")->group(group);
+  cli::add_number(app, "--min-obstacle-radius", &o->min_obstacle_radius_m, "Random obstacles' smallest radius (3)")
+      ->type_name("R")->group(group);
+  cli::add_number(app, "--max-obstacle-radius", &o->max_obstacle_radius_m, "Random obstacles' largest radius (15)")
+      ->type_name("R")->group(group);
+  cli::add_number(app, "--obstacle-seed", [o](double x) { o->obstacle_seed = static_cast<std::uint64_t>(x); },
+                  "The random obstacle field's seed (5052)")->type_name("N")->group(group);
+  cli::add_number(app, "--seed", [o](double x) { o->seed = static_cast<std::uint64_t>(x); },
+                  "Sensors' seed; in-process controllers get N + id (1)")->type_name("N")->group(group);
+  cli::add_number(app, "--teammate-delay", &o->teammate_delay_s, "Position report latency (0)")
+      ->type_name("S")->group(group);
+  cli::add_number(app, "--teammate-drop", &o->teammate_drop_rate, "Share of position reports lost (0)")
+      ->type_name("P")->group(group);
+}
 
-  runtime::Diagnostics diagnostics;
+void add_running_options(CLI::App& app, Settings* s) {
+  const std::string group = "Running";
+  app.add_flag("--inproc", s->inproc, "Step formation robots inside this process (no LCM)")->group(group);
+  app.add_option("--lcm-url", s->server.lcm_url, "LCM for robot processes (LCM's default)")
+      ->type_name("URL")->group(group);
+  app.add_flag_callback("--realtime", [s] { s->server.lockstep = false; },
+                        "Tick on the wall clock instead of lockstep")->group(group);
+  cli::add_number(app, "--speed-factor", &s->server.speed_factor,
+                  "Real time: simulated seconds per wall second (1)")->type_name("F")->group(group);
+  cli::add_number(app, "--command-timeout", &s->server.command_timeout_s,
+                  "Lockstep: wait for a tick's commands (2)")->type_name("S")->group(group);
+  cli::add_number(app, "--resend-after", &s->server.resend_after_s,
+                  "Lockstep: perception again to a robot slow to answer (0.05; 0 never)")->type_name("S")->group(group);
+  cli::add_number(app, "--wait-births", &s->server.wait_births_s,
+                  "Wait for robot processes to announce themselves (30)")->type_name("S")->group(group);
+  cli::add_number(app, "--rate", &s->scenario.control_rate_hz, "Control rate (10)")->type_name("HZ")->group(group);
+  cli::add_number(app, "--physics-rate", &s->scenario.physics_rate_hz, "Physics rate (20)")
+      ->type_name("HZ")->group(group);
+  cli::add_number(app, "--max-time", &s->max_time_s, "Stop after this much simulated time (600)")
+      ->type_name("S")->group(group);
+  cli::add_number(app, "--linger", &s->linger_s, "Keep running this long after everyone arrived (0)")
+      ->type_name("S")->group(group);
+}
+
+void add_options(CLI::App& app, Settings* s) {
+  app.add_option("world.ovl", s->overlay_path, "The overlay (ODL) the run takes place in");
+  app.add_option("--check", s->check_path, "Only check this overlay: print what it holds, or its errors")
+      ->type_name("FILE.ovl");
+  add_team_options(app, &s->scenario);
+  add_running_options(app, s);
+  const std::string group = "Output";
+  app.add_option("--picture", s->picture, "Draw the run")->type_name("FILE.png")->group(group);
+  app.add_option("--svg", s->svg, "Draw the run as SVG")->type_name("FILE.svg")->group(group);
+  app.add_flag("--quiet", s->quiet, "No progress lines")->group(group);
+  app.footer("Exit status: 0 every robot arrived (--check: the overlay is valid), 1 not (--check: it has errors),\n"
+             "2 usage or I/O.");
+}
+
+// A run set up: the world, and the robots' host (in process, or robot processes on LCM).
+struct Run {
   odl::Overlay overlay;
-  bool unreadable = false;
-  if (!odl::load_overlay(overlay_path, &overlay, diagnostics, &unreadable)) {
-    std::cerr << diagnostics.render();
-    return unreadable ? 2 : 1;
-  }
-  std::string error;
-  const auto config = make_scenario(overlay, options, &error);
-  if (!config) {
-    std::cerr << "simserver: " << error << "\n";
-    return 2;
-  }
-  auto simulation = Simulation::create(overlay, *config, &error);
-  if (!simulation) {
-    std::cerr << "simserver: " << error << "\n";
-    return 2;
-  }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-
+  SimulationConfig config;
+  std::unique_ptr<Simulation> simulation;
   std::unique_ptr<InProcessTeam> team;
   std::unique_ptr<LcmServer> lcm_server;
-  if (inproc) {
+};
+
+// The overlay, the scenario on it and its simulation; the status to exit with when any fails.
+std::optional<int> build_world(const Settings& s, Run* run) {
+  runtime::Diagnostics diagnostics;
+  bool unreadable = false;
+  if (!odl::load_overlay(s.overlay_path, &run->overlay, diagnostics, &unreadable)) {
+    std::cerr << diagnostics.render();
+    return unreadable ? cli::kExitUsage : cli::kExitBadInput;
+  }
+  std::string error;
+  auto config = make_scenario(run->overlay, s.scenario, &error);
+  if (!config) {
+    std::cerr << "simserver: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  run->config = *config;
+  run->simulation = Simulation::create(run->overlay, run->config, &error);
+  if (!run->simulation) {
+    std::cerr << "simserver: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  return std::nullopt;
+}
+
+// The formation robots in process, or the LCM server once the robot processes have
+// announced themselves; the status to exit with when the server cannot start.
+std::optional<int> start_robots(const Settings& s, Run* run) {
+  std::string error;
+  Simulation& simulation = *run->simulation;
+  if (s.inproc) {
     std::vector<std::unique_ptr<runtime::Controller>> controllers;
     // The formation robot compiled from robots/formation_robot.cnl: the same
     // controller the formation_robot executable runs, seeded as it would be.
-    for (auto id : simulation->robot_ids())
-      controllers.push_back(generated::formation_robot::make_controller(options.seed + static_cast<std::uint64_t>(id), &error));
-    team = std::make_unique<InProcessTeam>(*simulation, std::move(controllers));
-  } else {
-    lcm_server = LcmServer::create(*simulation, server, &error);
-    if (!lcm_server) {
-      std::cerr << error << "\n";
-      return 2;
-    }
-    if (!quiet) std::cout << "simserver: waiting for " << simulation->robot_ids().size() << " robots\n" << std::flush;
-    if (!lcm_server->wait_for_births(g_stop))
-      for (const auto& [id, why] : lcm_server->lost()) std::cerr << "simserver: robot " << id << " lost: " << why << "\n";
+    for (auto id : simulation.robot_ids())
+      controllers.push_back(
+          generated::formation_robot::make_controller(s.scenario.seed + static_cast<std::uint64_t>(id), &error));
+    run->team = std::make_unique<InProcessTeam>(simulation, std::move(controllers));
+    return std::nullopt;
   }
+  run->lcm_server = LcmServer::create(simulation, s.server, &error);
+  if (!run->lcm_server) {
+    std::cerr << error << "\n";
+    return cli::kExitUsage;
+  }
+  if (!s.quiet) std::cout << "simserver: waiting for " << simulation.robot_ids().size() << " robots\n" << std::flush;
+  if (!run->lcm_server->wait_for_births(g_stop))
+    for (const auto& [id, why] : run->lcm_server->lost()) std::cerr << "simserver: robot " << id << " lost: " << why << "\n";
+  return std::nullopt;
+}
 
-  // Wall time counts the run itself, not the wait for robot processes to start.
-  const auto wall_start = std::chrono::steady_clock::now();
-  double arrived_at = -1;
+// Robots the LCM server lost since the last call (`*reported` of them already told).
+void report_losses(const Run& run, std::size_t* reported) {
+  const auto& lost = run.lcm_server->lost();
+  for (; *reported < lost.size(); ++*reported) {
+    const auto& [id, why] = lost[*reported];
+    const RobotBody* body = run.simulation->world().robot(id);
+    std::cerr << "simserver: robot " << id << " lost at t=" << run.simulation->metrics().time_s << " s: " << why;
+    if (body) std::cerr << " (last at " << body->pose.position_m.x() << ", " << body->pose.position_m.y() << ")";
+    std::cerr << "\n";
+  }
+}
+
+// Ticks until the time is up, everyone arrived (and lingered), every robot is lost,
+// the console quits or a signal comes; a RESET starts the scenario again.
+void run_loop(const Settings& s, Run* run) {
   std::size_t reported_lost = 0;
   while (!g_stop.load()) {
-    const auto& m = simulation->metrics();
-    if (m.time_s >= max_time_s) break;
-    if (m.first_all_arrived_s >= 0 && m.time_s >= m.first_all_arrived_s + linger_s) break;
+    const auto& m = run->simulation->metrics();
+    if (m.time_s >= s.max_time_s) break;
+    if (m.first_all_arrived_s >= 0 && m.time_s >= m.first_all_arrived_s + s.linger_s) break;
     if (m.robots_alive == 0) break;
-    if (team) {
-      team->tick();
-    } else if (lcm_server->reset_requested()) {
+    if (run->team) {
+      run->team->tick();
+    } else if (run->lcm_server->reset_requested()) {
       // RESET: the same scenario from its start; robots already lost stay out.
-      if (!apply_reset(*lcm_server, overlay, *config, simulation, &error)) {
+      std::string error;
+      if (!apply_reset(*run->lcm_server, run->overlay, run->config, run->simulation, &error)) {
         std::cerr << "simserver: reset failed: " << error << "\n";
         break;
       }
-      if (!quiet) std::cout << "simserver: reset\n";
+      if (!s.quiet) std::cout << "simserver: reset\n";
+    } else if (run->lcm_server->tick()) {
+      report_losses(*run, &reported_lost);
     } else {
-      if (!lcm_server->tick()) {
-        if (lcm_server->quit_requested()) break;
-        lcm_server->spin(50);  // paused
-        continue;
-      }
-      for (; reported_lost < lcm_server->lost().size(); ++reported_lost) {
-        const auto& [id, why] = lcm_server->lost()[reported_lost];
-        const RobotBody* body = simulation->world().robot(id);
-        std::cerr << "simserver: robot " << id << " lost at t=" << m.time_s << " s: " << why;
-        if (body) std::cerr << " (last at " << body->pose.position_m.x() << ", " << body->pose.position_m.y() << ")";
-        std::cerr << "\n";
-      }
+      if (run->lcm_server->quit_requested()) break;
+      run->lcm_server->spin(50);  // paused
     }
-    if (arrived_at < 0 && simulation->metrics().first_all_arrived_s >= 0) arrived_at = simulation->metrics().time_s;
   }
-  if (lcm_server) lcm_server->publish_quit();
-  simulation->finish();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+}
 
-  const auto& m = simulation->metrics();
+void print_lcm_stats(const LcmServer& server, const SimulationMetrics& m, double wall_s) {
+  const auto& s = server.stats();
+  std::printf("simserver: lcm: %llu perceptions, %llu commands, %llu late, %llu malformed, %llu missed, "
+              "%llu mission steps (%llu for unknown robots), %llu resent, %llu duplicate\n",
+              static_cast<unsigned long long>(s.perceptions_sent), static_cast<unsigned long long>(s.commands),
+              static_cast<unsigned long long>(s.late_commands), static_cast<unsigned long long>(s.malformed),
+              static_cast<unsigned long long>(s.missed_commands), static_cast<unsigned long long>(s.missions),
+              static_cast<unsigned long long>(s.unknown_missions),
+              static_cast<unsigned long long>(s.perceptions_resent),
+              static_cast<unsigned long long>(s.duplicate_commands));
+  if (s.latencies_us.empty()) return;
+  std::vector<float> l = s.latencies_us;
+  auto at = [&](double q) {
+    const auto k = static_cast<std::size_t>(q * static_cast<double>(l.size() - 1));
+    std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(k), l.end());
+    return l[k];
+  };
+  std::printf("simserver: lockstep %.0f ticks/s; perception-to-command latency p50 %.0f us, p99 %.0f us\n",
+              static_cast<double>(m.ticks) / wall_s, at(0.5), at(0.99));
+}
+
+// What happened, and the pictures of it; the exit status: 0 when everyone arrived.
+int report(const Settings& s, const Run& run, double wall_s) {
+  const Simulation& simulation = *run.simulation;
+  const auto& m = simulation.metrics();
   std::printf("simserver: t=%.1f s (%llu ticks) in %.2f s wall; %zu of %zu robots alive, %zu arrived%s\n", m.time_s,
-              static_cast<unsigned long long>(m.ticks), wall_s, m.robots_alive, simulation->robot_ids().size(),
+              static_cast<unsigned long long>(m.ticks), wall_s, m.robots_alive, simulation.robot_ids().size(),
               m.robots_arrived, m.first_all_arrived_s >= 0 ? "" : " (not all)");
   std::printf("simserver: collisions robot-obstacle %llu, robot-robot %llu; formation error mean %.2f m, max %.2f m\n",
               static_cast<unsigned long long>(m.obstacle_collisions),
               static_cast<unsigned long long>(m.robot_collisions), m.mean_formation_error_m,
               m.max_formation_error_m);
   std::printf("simserver: trajectory hash %016llx\n", static_cast<unsigned long long>(m.trajectory_hash));
-  if (lcm_server) {
-    const auto& s = lcm_server->stats();
-    std::printf("simserver: lcm: %llu perceptions, %llu commands, %llu late, %llu malformed, %llu missed, "
-                "%llu mission steps (%llu for unknown robots), %llu resent, %llu duplicate\n",
-                static_cast<unsigned long long>(s.perceptions_sent), static_cast<unsigned long long>(s.commands),
-                static_cast<unsigned long long>(s.late_commands), static_cast<unsigned long long>(s.malformed),
-                static_cast<unsigned long long>(s.missed_commands), static_cast<unsigned long long>(s.missions),
-                static_cast<unsigned long long>(s.unknown_missions),
-                static_cast<unsigned long long>(s.perceptions_resent),
-                static_cast<unsigned long long>(s.duplicate_commands));
-    if (!s.latencies_us.empty()) {
-      std::vector<float> l = s.latencies_us;
-      auto at = [&](double q) {
-        const auto k = static_cast<std::size_t>(q * static_cast<double>(l.size() - 1));
-        std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(k), l.end());
-        return l[k];
-      };
-      std::printf("simserver: lockstep %.0f ticks/s; perception-to-command latency p50 %.0f us, p99 %.0f us\n",
-                  static_cast<double>(m.ticks) / wall_s, at(0.5), at(0.99));
-    }
-  }
+  if (run.lcm_server) print_lcm_stats(*run.lcm_server, m, wall_s);
   render::RenderOptions render_options;
-  render_options.title = overlay.scenario;
-  if (!picture.empty() && !render::render_png(simulation->record(), render_options, picture, &error))
+  render_options.title = run.overlay.scenario;
+  std::string error;
+  if (!s.picture.empty() && !render::render_png(simulation.record(), render_options, s.picture, &error))
     std::cerr << "simserver: " << error << "\n";
-  if (!svg.empty() && !render::render_svg(simulation->record(), render_options, svg, &error))
+  if (!s.svg.empty() && !render::render_svg(simulation.record(), render_options, s.svg, &error))
     std::cerr << "simserver: " << error << "\n";
-  return m.first_all_arrived_s >= 0 ? 0 : 1;
+  return m.first_all_arrived_s >= 0 ? cli::kExitOk : cli::kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"simserver: the Cohort simulation server (docs/simserver.md).\n"
+               "  simserver --check world.ovl\n"
+               "  simserver world.ovl --start KIND-name --goal KIND-name [options]"};
+  cli::set_up(app, "simserver");
+  Settings settings;
+  add_options(app, &settings);
+  if (const auto status = cli::parse(app, argc, argv)) return *status;
+  if (!settings.check_path.empty()) return tools::check_overlay(settings.check_path, std::cout, std::cerr);
+  if (settings.overlay_path.empty()) return cli::usage_error(app, "no overlay given");
+  if (settings.scenario.start.empty() || settings.scenario.goal.empty())
+    return cli::usage_error(app, "--start and --goal are required");
+
+  Run run;
+  if (const auto status = build_world(settings, &run)) return *status;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (const auto status = start_robots(settings, &run)) return *status;
+  // Wall time counts the run itself, not the wait for robot processes to start.
+  const auto wall_start = std::chrono::steady_clock::now();
+  run_loop(settings, &run);
+  if (run.lcm_server) run.lcm_server->publish_quit();
+  run.simulation->finish();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return report(settings, run, wall_s);
 }
