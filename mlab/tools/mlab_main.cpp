@@ -13,6 +13,7 @@
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
+#include "cohort/runtime/command_line.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/runtime/parse_number.hpp"
 #include "scouts.hpp"
@@ -24,45 +25,16 @@
 #include <iostream>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 using namespace cohort;
+namespace cli = cohort::runtime::cli;
 
 namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
-
-constexpr const char* kUsage = R"(usage: mlab check MISSION
-       mlab run [options] MISSION
-       mlab replay LOG [--picture FILE.png] [--svg FILE.svg] [--overlay FILE.ovl]
-commands:
-  check   parse a CMDL script and its overlay, print the plan
-  run     carry the mission out in the embedded simulator (or with robots: --robots)
-  replay  draw a run again from its LCM log
-run options:
-  --inproc                 step the robots inside mlab instead of one process each
-  --robots                 no simulator: command robots that announce themselves on LCM
-  --robot NAME=EXECUTABLE  run NEW-ROBOT NAME (or an executable the script names) with
-                           EXECUTABLE; =ROBOT for the default robot (repeatable)
-  --default-robot PATH     the default robot's executable (the built scouts robot)
-  --lcm-url URL            LCM for robot processes (LCM's default)
-  --seed N                 sensors' seed; robot n gets N + n (1)
-  --param KEY=NUMBER       give every robot this parameter, over NEW-ROBOT's (repeatable)
-  --picture FILE.png       --svg FILE.svg       --log FILE (an lcm-logger log)
-  --max-time S             stop after this much mission time (7200)
-  --step-timeout S         a step not done in this much mission time fails (3600)
-  --stop-on-loss           stop when a unit has lost all its robots (else go on)
-  --command-timeout S      lockstep: wait for a tick's commands (2)
-  --wait-births S          wait for robots to announce themselves (30)
-  --lost-after S           --robots: silence after which a robot is lost (3)
-  --solid-boundaries       BOUNDARY lines are walls (MissionLab only drew them)
-  --quiet                  no progress lines, only the summary
-)";
-
-int usage(const std::string& why) {
-  std::cerr << "mlab: " << why << "\n" << kUsage;
-  return 2;
-}
 
 // --param: every robot kind of the plan gets KEY = value, replacing its own.
 void set_parameter(mlab::Plan* plan, const std::string& key, double value) {
@@ -82,167 +54,192 @@ std::string default_robot_path() {
   return COHORT_DEFAULT_ROBOT;
 }
 
-int run_command(int argc, char** argv) {
+// `mlab run`'s command line.
+struct RunSettings {
   std::string mission;
   bool robots = false;
   mlab::SimRunOptions sim;
-  mlab::RobotsRunOptions real;
   mlab::ExecutableOptions executables;
-  executables.default_robot = default_robot_path();
   std::string picture, svg, log;
   double max_time_s = 7200, step_timeout_s = 3600, command_timeout_s = 2, wait_births_s = 30, lost_after_s = 3;
   bool stop_on_loss = false, quiet = false;
   std::string lcm_url;
   double seed = 1;
-  std::vector<std::pair<std::string, double>> overrides;
-  for (int i = 2; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    auto next = [&]() -> std::string_view { return i + 1 < argc ? std::string_view(argv[++i]) : std::string_view(); };
-    auto number = [&](double* out) {
-      const auto v = next();
-      if (!cohort::runtime::parse_finite_number(v, out)) {
-        usage(std::string(a) + " needs a number, got '" + std::string(v) + "'");
-        std::exit(2);
-      }
-    };
-    if (a == "--inproc") sim.inproc = true;
-    else if (a == "--robots") robots = true;
-    else if (a == "--robot") {
-      const std::string v(next());
-      const auto eq = v.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == v.size()) return usage("--robot needs NAME=EXECUTABLE");
-      executables.mappings.emplace_back(v.substr(0, eq), v.substr(eq + 1));
-    } else if (a == "--param") {
-      const std::string v(next());
-      const auto eq = v.find('=');
-      double value = 0;
-      if (eq == std::string::npos || eq == 0 || !cohort::runtime::parse_finite_number(std::string_view(v).substr(eq + 1), &value))
-        return usage("--param needs KEY=NUMBER, got '" + v + "'");
-      overrides.emplace_back(v.substr(0, eq), value);
-    } else if (a == "--default-robot") executables.default_robot = std::string(next());
-    else if (a == "--lcm-url") lcm_url = std::string(next());
-    else if (a == "--seed") {
-      number(&seed);
-      if (seed < 0 || seed != std::floor(seed)) return usage("--seed needs a whole number >= 0");
-    } else if (a == "--picture") picture = std::string(next());
-    else if (a == "--svg") svg = std::string(next());
-    else if (a == "--log") log = std::string(next());
-    else if (a == "--max-time") number(&max_time_s);
-    else if (a == "--step-timeout") number(&step_timeout_s);
-    else if (a == "--stop-on-loss") stop_on_loss = true;
-    else if (a == "--command-timeout") number(&command_timeout_s);
-    else if (a == "--wait-births") number(&wait_births_s);
-    else if (a == "--lost-after") number(&lost_after_s);
-    else if (a == "--quiet") quiet = true;
-    else if (a == "--solid-boundaries") sim.world.solid_boundaries = true;
-    else if (!a.empty() && a[0] == '-') return usage("unknown option '" + std::string(a) + "'");
-    else if (mission.empty()) mission = std::string(a);
-    else return usage("one mission only");
-  }
-  if (mission.empty()) return usage("run needs a mission file");
-  if (robots && sim.inproc) return usage("--robots and --inproc exclude each other");
-  if (robots && !overrides.empty())
-    return usage("--param sets the parameters of robots mlab starts; with --robots give them to the robots");
+  std::vector<std::pair<std::string, double>> overrides;  // --param
+};
 
+// --robot NAME=EXECUTABLE and --param KEY=NUMBER.
+void add_mapping_options(CLI::App& run, RunSettings* r) {
+  cli::add_repeatable(run, "--robot", [r](const std::string& v) {
+    const auto eq = v.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == v.size())
+      throw CLI::ValidationError("--robot needs NAME=EXECUTABLE");
+    r->executables.mappings.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+  }, "Run NEW-ROBOT NAME (or an executable the script names) with EXECUTABLE; =ROBOT for the default robot "
+     "(repeatable)")->type_name("NAME=EXECUTABLE");
+  cli::add_repeatable(run, "--param", [r](const std::string& v) {
+    const auto eq = v.find('=');
+    double value = 0;
+    if (eq == std::string::npos || eq == 0 ||
+        !runtime::parse_finite_number(std::string_view(v).substr(eq + 1), &value))
+      throw CLI::ValidationError("--param needs KEY=NUMBER, got '" + v + "'");
+    r->overrides.emplace_back(v.substr(0, eq), value);
+  }, "Give every robot this parameter, over NEW-ROBOT's (repeatable)")->type_name("KEY=NUMBER");
+}
+
+void add_run_options(CLI::App& run, RunSettings* r) {
+  run.add_option("MISSION", r->mission, "The CMDL script")->required();
+  run.add_flag("--inproc", r->sim.inproc, "Step the robots inside mlab instead of one process each");
+  run.add_flag("--robots", r->robots, "No simulator: command robots that announce themselves on LCM");
+  add_mapping_options(run, r);
+  run.add_option("--default-robot", r->executables.default_robot,
+                 "The default robot's executable (the built scouts robot)")->type_name("PATH");
+  run.add_option("--lcm-url", r->lcm_url, "LCM for robot processes (LCM's default)")->type_name("URL");
+  cli::add_number(run, "--seed", [r](double x) {
+    if (x < 0 || x != std::floor(x)) throw CLI::ValidationError("--seed needs a whole number >= 0");
+    r->seed = x;
+  }, "Sensors' seed; robot n gets N + n (1)")->type_name("N");
+  run.add_option("--picture", r->picture, "Draw the run")->type_name("FILE.png");
+  run.add_option("--svg", r->svg, "Draw the run as SVG")->type_name("FILE.svg");
+  run.add_option("--log", r->log, "Write an lcm-logger log of the run")->type_name("FILE");
+  cli::add_number(run, "--max-time", &r->max_time_s, "Stop after this much mission time (7200)")->type_name("S");
+  cli::add_number(run, "--step-timeout", &r->step_timeout_s, "A step not done in this much mission time fails (3600)")
+      ->type_name("S");
+  run.add_flag("--stop-on-loss", r->stop_on_loss, "Stop when a unit has lost all its robots (else go on)");
+  cli::add_number(run, "--command-timeout", &r->command_timeout_s, "Lockstep: wait for a tick's commands (2)")
+      ->type_name("S");
+  cli::add_number(run, "--wait-births", &r->wait_births_s, "Wait for robots to announce themselves (30)")
+      ->type_name("S");
+  cli::add_number(run, "--lost-after", &r->lost_after_s, "--robots: silence after which a robot is lost (3)")
+      ->type_name("S");
+  run.add_flag("--solid-boundaries", r->sim.world.solid_boundaries,
+               "BOUNDARY lines are walls (MissionLab only drew them)");
+  run.add_flag("--quiet", r->quiet, "No progress lines, only the summary");
+  run.footer("Exit status: 0 the mission completed, 1 it did not (or the script has errors), 2 usage or I/O.");
+}
+
+// The mission with robots that run on their own; false when it could not run.
+bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
+                     mlab::RunResult* result, std::string* error) {
+  mlab::RobotsRunOptions real;
+  real.lcm_url = r.lcm_url;
+  real.wait_births_s = r.wait_births_s;
+  real.lost_after_s = r.lost_after_s;
+  real.max_time_s = r.max_time_s;
+  real.executor = executor;
+  real.log_path = r.log;
+  real.picture_png = r.picture;
+  real.picture_svg = r.svg;
+  real.quiet = r.quiet;
+  return mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, result, error);
+}
+
+// The mission in the embedded simulator; false when it could not run.
+bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
+                      mlab::RunResult* result, std::string* error) {
+  mlab::SimRunOptions sim = r.sim;
+  std::vector<std::string> notes;
+  if (!mlab::resolve_executables(plan, r.executables, &sim.kinds, &notes, error)) return false;
+  for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
+  sim.lcm_url = r.lcm_url;
+  sim.command_timeout_s = r.command_timeout_s;
+  sim.wait_births_s = r.wait_births_s;
+  sim.max_time_s = r.max_time_s;
+  sim.seed = static_cast<std::uint64_t>(r.seed);
+  sim.world.seed = sim.seed;
+  sim.executor = executor;
+  sim.default_controller = &generated::scout::make_controller;
+  sim.log_path = r.log;
+  sim.picture_png = r.picture;
+  sim.picture_svg = r.svg;
+  sim.quiet = r.quiet;
+  return mlab::run_in_simulator(plan, sim, g_stop, std::cout, std::cerr, result, error);
+}
+
+int run_mission(const RunSettings& r) {
   runtime::Diagnostics diagnostics;
   mlab::Plan plan;
   bool unreadable = false;
-  const bool ok = mlab::load_plan(mission, &plan, diagnostics, &unreadable);
+  const bool ok = mlab::load_plan(r.mission, &plan, diagnostics, &unreadable);
   std::cerr << diagnostics.render();
-  if (!ok) return unreadable ? 2 : 1;
-  for (const auto& [key, value] : overrides) set_parameter(&plan, key, value);
+  if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
+  for (const auto& [key, value] : r.overrides) set_parameter(&plan, key, value);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   mlab::ExecutorConfig executor;
-  executor.step_timeout_s = step_timeout_s;
-  executor.stop_on_loss = stop_on_loss;
+  executor.step_timeout_s = r.step_timeout_s;
+  executor.stop_on_loss = r.stop_on_loss;
   std::string error;
   mlab::RunResult result;
-  if (robots) {
-    real.lcm_url = lcm_url;
-    real.wait_births_s = wait_births_s;
-    real.lost_after_s = lost_after_s;
-    real.max_time_s = max_time_s;
-    real.executor = executor;
-    real.log_path = log;
-    real.picture_png = picture;
-    real.picture_svg = svg;
-    real.quiet = quiet;
-    if (!mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, &result, &error)) {
-      std::cerr << "mlab: " << error << "\n";
-      return 2;
-    }
-  } else {
-    std::vector<std::string> notes;
-    if (!mlab::resolve_executables(plan, executables, &sim.kinds, &notes, &error)) {
-      std::cerr << "mlab: " << error << "\n";
-      return 2;
-    }
-    for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
-    sim.lcm_url = lcm_url;
-    sim.command_timeout_s = command_timeout_s;
-    sim.wait_births_s = wait_births_s;
-    sim.max_time_s = max_time_s;
-    sim.seed = static_cast<std::uint64_t>(seed);
-    sim.world.seed = sim.seed;
-    sim.executor = executor;
-    sim.default_controller = &generated::scout::make_controller;
-    sim.log_path = log;
-    sim.picture_png = picture;
-    sim.picture_svg = svg;
-    sim.quiet = quiet;
-    if (!mlab::run_in_simulator(plan, sim, g_stop, std::cout, std::cerr, &result, &error)) {
-      std::cerr << "mlab: " << error << "\n";
-      return 2;
-    }
+  const bool ran = r.robots ? run_with_robots(plan, r, executor, &result, &error)
+                            : run_in_simulator(plan, r, executor, &result, &error);
+  if (!ran) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
   }
   mlab::print_summary(plan, result, std::cout);
-  if (!log.empty()) std::cout << "mlab: log " << log << " (" << result.log_events << " events)\n";
-  if (!picture.empty()) std::cout << "mlab: picture " << picture << "\n";
-  return result.completed ? 0 : 1;
+  if (!r.log.empty()) std::cout << "mlab: log " << r.log << " (" << result.log_events << " events)\n";
+  if (!r.picture.empty()) std::cout << "mlab: picture " << r.picture << "\n";
+  return result.completed ? cli::kExitOk : cli::kExitBadInput;
 }
 
-int replay_command(int argc, char** argv) {
+// `mlab replay`'s command line.
+struct ReplaySettings {
   std::string log;
   mlab::ReplayOptions options;
-  for (int i = 2; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    auto next = [&]() -> std::string { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
-    if (a == "--picture") options.picture_png = next();
-    else if (a == "--svg") options.picture_svg = next();
-    else if (a == "--overlay") options.overlay_path = next();
-    else if (!a.empty() && a[0] == '-') return usage("unknown option '" + std::string(a) + "'");
-    else if (log.empty()) log = std::string(a);
-    else return usage("one log only");
-  }
-  if (log.empty()) return usage("replay needs a log file");
-  if (options.picture_png.empty() && options.picture_svg.empty()) return usage("replay needs --picture or --svg");
+};
+
+void add_replay_options(CLI::App& replay, ReplaySettings* r) {
+  replay.add_option("LOG", r->log, "The LCM log of a run (mlab run --log)")->required();
+  replay.add_option("--picture", r->options.picture_png, "Draw the run")->type_name("FILE.png");
+  replay.add_option("--svg", r->options.picture_svg, "Draw the run as SVG")->type_name("FILE.svg");
+  replay.add_option("--overlay", r->options.overlay_path, "The overlay, instead of the one the log names")
+      ->type_name("FILE.ovl");
+  replay.footer("Exit status: 0 drawn, 2 usage or I/O.");
+}
+
+int replay_run(const ReplaySettings& r) {
   mlab::ReplayResult result;
   std::string error;
-  if (!mlab::replay_log(log, options, std::cout, &result, &error)) {
+  if (!mlab::replay_log(r.log, r.options, std::cout, &result, &error)) {
     std::cerr << "mlab: " << error << "\n";
-    return 2;
+    return cli::kExitUsage;
   }
   std::cout << "mlab: replayed " << result.events << " events, " << result.states << " states of " << result.robots
             << " robots; mission " << (result.completed ? "completed" : "not completed") << "\n";
-  return 0;
+  return cli::kExitOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage("no command given");
-  const std::string_view command = argv[1];
-  if (command == "--help" || command == "-h") {
-    std::cout << kUsage;
-    return 0;
+  CLI::App app{"mlab: the Cohort console (docs/mlab.md)."};
+  cli::set_up(app, "mlab");
+  app.require_subcommand(1);
+  std::string check_mission;
+  auto* check = app.add_subcommand("check", "Parse a CMDL script and its overlay, print the plan");
+  check->add_option("MISSION", check_mission, "The CMDL script")->required();
+  check->footer("Exit status: 0 the script is valid, 1 it has errors, 2 usage or I/O.");
+  RunSettings run_settings;
+  run_settings.executables.default_robot = default_robot_path();
+  auto* run = app.add_subcommand("run", "Carry the mission out in the embedded simulator (or with robots: --robots)");
+  add_run_options(*run, &run_settings);
+  ReplaySettings replay_settings;
+  auto* replay = app.add_subcommand("replay", "Draw a run again from its LCM log");
+  add_replay_options(*replay, &replay_settings);
+  if (const auto status = cli::parse(app, argc, argv)) return *status;
+
+  if (check->parsed()) return mlab::tools::check_mission(check_mission, std::cout, std::cerr);
+  if (run->parsed()) {
+    if (run_settings.robots && run_settings.sim.inproc)
+      return cli::usage_error(app, "--robots and --inproc exclude each other");
+    if (run_settings.robots && !run_settings.overrides.empty())
+      return cli::usage_error(app, "--param sets the parameters of robots mlab starts; with --robots give them to "
+                                   "the robots");
+    return run_mission(run_settings);
   }
-  if (command == "check") {
-    if (argc != 3) return usage("check takes one mission file");
-    return mlab::tools::check_mission(argv[2], std::cout, std::cerr);
-  }
-  if (command == "run") return run_command(argc, argv);
-  if (command == "replay") return replay_command(argc, argv);
-  return usage("unknown command '" + std::string(command) + "'");
+  if (replay_settings.options.picture_png.empty() && replay_settings.options.picture_svg.empty())
+    return cli::usage_error(app, "replay needs --picture or --svg");
+  return replay_run(replay_settings);
 }
