@@ -76,6 +76,12 @@ target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
 cohort_set_warnings(cohort_runtime)
 
+# cohort::command_line: what a tool's main file links to read its command line
+# (cohort/runtime/command_line.hpp, on CLI11). Header-only; only main files use it.
+add_library(cohort_command_line INTERFACE)
+add_library(cohort::command_line ALIAS cohort_command_line)
+target_link_libraries(cohort_command_line INTERFACE cohort::runtime CLI11::CLI11)
+
 # cohort::runtime_lcm: hosting a controller as a robot process on LCM (what robot
 # executables link besides the runtime; controllers themselves know nothing of LCM).
 add_library(cohort_runtime_lcm STATIC
@@ -84,7 +90,8 @@ add_library(cohort_runtime_lcm STATIC
   src/lcm/robot_main.cpp
 )
 add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
-target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes)
+target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes
+                                         PRIVATE $<BUILD_INTERFACE:cohort::command_line>)
 cohort_set_warnings(cohort_runtime_lcm)
 
 set_target_properties(cohort_runtime PROPERTIES EXPORT_NAME runtime)

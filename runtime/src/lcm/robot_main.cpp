@@ -1,11 +1,16 @@
+// The main of every robot executable (cnlc's BASE_main.cpp calls it), compiled once
+// here in cohort_runtime_lcm so that CLI11 is compiled once, not in every robot.
+
+#include "cohort/runtime/command_line.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
 #include "cohort/runtime/parse_number.hpp"
 
+#include <climits>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -16,94 +21,98 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
-constexpr const char* kUsage =
-    "usage: %s --id N [--lcm-url URL] [--rate HZ] [--realtime] [--seed N]\n"
-    "          [--personality FILE] [--param key=value ...] [--name S] [--robot-type S]\n";
-
-}  // namespace
-
-int robot_main(int argc, char** argv, ControllerFactory make) {
+// The command line.
+struct Settings {
   RobotHostConfig config;
   std::uint64_t seed = 1;
   std::string personality_path;
   std::vector<std::pair<std::string, double>> params;
-  bool have_id = false;
-  auto usage = [&](const std::string& why) {
-    std::fprintf(stderr, "%s: %s\n", argv[0], why.c_str());
-    std::fprintf(stderr, kUsage, argv[0]);
-    return 2;
-  };
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    auto value = [&]() -> std::string_view { return i + 1 < argc ? std::string_view(argv[++i]) : std::string_view(); };
-    long long n = 0;
+};
+
+// `text` as a whole number in [0, max]; else `why` as a usage error.
+long long whole_number(const std::string& text, long long max, const std::string& why) {
+  long long n = 0;
+  if (!parse_whole_number(text, &n) || n < 0 || n > max) throw CLI::ValidationError(why);
+  return n;
+}
+
+void add_options(CLI::App& app, Settings* s) {
+  app.add_option_function<std::string>("--id", [s](const std::string& v) {
+    s->config.id = static_cast<std::int32_t>(whole_number(v, 2147483647, "--id needs a robot id >= 0"));
+  }, "The robot's id")->type_name("N")->required();
+  app.add_option("--lcm-url", s->config.lcm_url, "LCM's URL (LCM's default)")->type_name("URL");
+  cli::add_number(app, "--rate", [s](double x) {
+    if (!(x > 0)) throw CLI::ValidationError("--rate needs a rate in Hz > 0");
+    s->config.rate_hz = x;
+  }, "Control rate (10)")->type_name("HZ");
+  app.add_flag_callback("--realtime", [s] { s->config.lockstep = false; },
+                        "Step at the rate on the wall clock instead of once per perception");
+  app.add_option_function<std::string>("--seed", [s](const std::string& v) {
+    s->seed = static_cast<std::uint64_t>(whole_number(v, LLONG_MAX, "--seed needs a whole number >= 0"));
+  }, "The controller's noise seed (1)")->type_name("N");
+  app.add_option("--personality", s->personality_path, "Personality file: sliders the console may move")
+      ->type_name("FILE");
+  cli::add_repeatable(app, "--param", [s](const std::string& kv) {
+    const auto eq = kv.find('=');
     double x = 0;
-    if (arg == "--id") {
-      if (!parse_whole_number(value(), &n) || n < 0 || n > 2147483647) return usage("--id needs a robot id >= 0");
-      config.id = static_cast<std::int32_t>(n);
-      have_id = true;
-    } else if (arg == "--lcm-url") {
-      config.lcm_url = std::string(value());
-    } else if (arg == "--rate") {
-      if (!parse_finite_number(value(), &x) || !(x > 0)) return usage("--rate needs a rate in Hz > 0");
-      config.rate_hz = x;
-    } else if (arg == "--realtime") {
-      config.lockstep = false;
-    } else if (arg == "--seed") {
-      if (!parse_whole_number(value(), &n) || n < 0) return usage("--seed needs a whole number >= 0");
-      seed = static_cast<std::uint64_t>(n);
-    } else if (arg == "--personality") {
-      personality_path = std::string(value());
-    } else if (arg == "--name") {
-      config.name = std::string(value());
-    } else if (arg == "--robot-type") {
-      config.robot_type = std::string(value());
-    } else if (arg == "--param") {
-      const std::string_view kv = value();
-      const auto eq = kv.find('=');
-      if (eq == std::string_view::npos || !parse_finite_number(kv.substr(eq + 1), &x))
-        return usage("--param needs key=value with a number, got '" + std::string(kv) + "'");
-      params.emplace_back(std::string(kv.substr(0, eq)), x);
-    } else if (arg == "--help" || arg == "-h") {
-      std::printf(kUsage, argv[0]);
-      return 0;
-    } else {
-      return usage("unknown argument '" + std::string(arg) + "'");
-    }
+    if (eq == std::string::npos || !parse_finite_number(std::string_view(kv).substr(eq + 1), &x))
+      throw CLI::ValidationError("--param needs key=value with a number, got '" + kv + "'");
+    s->params.emplace_back(kv.substr(0, eq), x);
+  }, "Set one of the robot's parameters (repeatable)")->type_name("KEY=NUMBER");
+  app.add_option("--name", s->config.name, "The robot's name in its birth message (the controller's)")->type_name("S");
+  app.add_option("--robot-type", s->config.robot_type, "The robot's type: holonomic, nomad150, ...")->type_name("S");
+  app.footer("Exit status: 0 stopped by the simulator's QUIT or a signal, 1 the host failed, 2 usage or a refused "
+             "parameter.");
+}
+
+// The personality file into `*personality`; false (message printed) when it cannot be.
+bool read_personality(const char* program, const std::string& path, Personality* personality) {
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "%s: cannot read personality file '%s'\n", program, path.c_str());
+    return false;
   }
-  if (!have_id) return usage("--id is required");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string error;
+  if (!parse_personality(text.str(), path, personality, &error)) {
+    std::fprintf(stderr, "%s", error.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int robot_main(int argc, char** argv, ControllerFactory make) {
+  const std::string program(argv[0]);
+  CLI::App app{"A Cohort robot executable: a controller hosted on LCM (docs/runtime.md)."};
+  cli::set_up(app, program.substr(program.find_last_of('/') + 1));
+  Settings s;
+  add_options(app, &s);
+  if (const auto status = cli::parse(app, argc, argv)) return *status;
 
   std::string error;
-  auto controller = make(seed, &error);
+  auto controller = make(s.seed, &error);
   if (!controller) {
     std::fprintf(stderr, "%s: %s\n", argv[0], error.c_str());
-    return 2;
+    return cli::kExitUsage;
   }
-  for (const auto& [key, v] : params) {
+  for (const auto& [key, v] : s.params) {
     if (!controller->parameters().set(key, v, &error)) {
       std::fprintf(stderr, "%s: --param %s: %s\n", argv[0], key.c_str(), error.c_str());
-      return 2;
+      return cli::kExitUsage;
     }
   }
   Personality personality;
-  if (!personality_path.empty()) {
-    std::ifstream in(personality_path);
-    if (!in) {
-      std::fprintf(stderr, "%s: cannot read personality file '%s'\n", argv[0], personality_path.c_str());
-      return 2;
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-    if (!parse_personality(text.str(), personality_path, &personality, &error)) {
-      std::fprintf(stderr, "%s", error.c_str());
-      return 2;
-    }
-    config.personality = &personality;
+  if (!s.personality_path.empty()) {
+    if (!read_personality(argv[0], s.personality_path, &personality)) return cli::kExitUsage;
+    s.config.personality = &personality;
   }
-  auto host = RobotHost::create(*controller, config, &error);
+  auto host = RobotHost::create(*controller, s.config, &error);
   if (!host) {
     std::fprintf(stderr, "%s: %s\n", argv[0], error.c_str());
-    return 1;
+    return cli::kExitBadInput;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

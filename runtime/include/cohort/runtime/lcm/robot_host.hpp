@@ -85,9 +85,10 @@ class RobotHost {
 
 /// The whole main of a robot executable: parses `--id N --lcm-url URL --rate HZ
 /// [--realtime] [--seed N] [--personality FILE] [--param key=value ...] [--name S]
-/// [--robot-type S]`, makes the controller with `make(seed, &error)`, applies the
-/// parameters, and runs the host until SIGINT/SIGTERM or QUIT. Exit status: 0 ok,
-/// 1 runtime failure, 2 usage or a refused parameter.
+/// [--robot-type S]` (also --help, and --version: the executable's name and Cohort's
+/// version), makes the controller with `make(seed, &error)`, applies the parameters,
+/// and runs the host until SIGINT/SIGTERM or QUIT. Exit status: 0 ok, 1 runtime
+/// failure, 2 usage or a refused parameter.
 using ControllerFactory = std::unique_ptr<Controller> (*)(std::uint64_t seed, std::string* error);
 int robot_main(int argc, char** argv, ControllerFactory make);
 
