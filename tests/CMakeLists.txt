@@ -19,6 +19,7 @@ add_subdirectory(cnl)
 add_subdirectory(cdl)
 add_subdirectory(sim)
 add_subdirectory(mlab)
+add_subdirectory(tools)
 
 if(COHORT_BUILD_EXAMPLES)
   add_subdirectory(examples)
