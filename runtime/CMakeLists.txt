@@ -66,12 +66,21 @@ target_sources(cohort_runtime PRIVATE
   ${COHORT_RUNTIME_EXEC_SOURCES}
   ${COHORT_RUNTIME_CONTROLLER_SOURCES}
 )
+# cohort/runtime/version.hpp: the project's version, in one place for every tool.
+configure_file(src/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/cohort/runtime/version.hpp @ONLY)
 target_include_directories(cohort_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
 cohort_set_warnings(cohort_runtime)
+
+# cohort::command_line: what a tool's main file links to read its command line
+# (cohort/runtime/command_line.hpp, on CLI11). Header-only; only main files use it.
+add_library(cohort_command_line INTERFACE)
+add_library(cohort::command_line ALIAS cohort_command_line)
+target_link_libraries(cohort_command_line INTERFACE cohort::runtime CLI11::CLI11)
 
 # cohort::runtime_lcm: hosting a controller as a robot process on LCM (what robot
 # executables link besides the runtime; controllers themselves know nothing of LCM).
@@ -81,10 +90,14 @@ add_library(cohort_runtime_lcm STATIC
   src/lcm/robot_main.cpp
 )
 add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
-target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes)
+target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes
+                                         PRIVATE $<BUILD_INTERFACE:cohort::command_line>)
 cohort_set_warnings(cohort_runtime_lcm)
 
 set_target_properties(cohort_runtime PROPERTIES EXPORT_NAME runtime)
 set_target_properties(cohort_runtime_lcm PROPERTIES EXPORT_NAME runtime_lcm)
 install(TARGETS cohort_runtime cohort_runtime_lcm EXPORT CohortTargets ARCHIVE DESTINATION lib)
-install(DIRECTORY include/ DESTINATION include)
+# command_line.hpp is for Cohort's own tools (it needs CLI11); robot executables get
+# their command line compiled in cohort_runtime_lcm.
+install(DIRECTORY include/ DESTINATION include PATTERN command_line.hpp EXCLUDE)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/cohort/runtime/version.hpp DESTINATION include/cohort/runtime)

@@ -42,5 +42,5 @@ target_link_libraries(cohort_sim PUBLIC cohort::body cohort::odl cohort::render 
 cohort_set_warnings(cohort_sim)
 
 add_executable(simserver tools/simserver_main.cpp)
-target_link_libraries(simserver PRIVATE cohort::sim formation_robot_controller)
+target_link_libraries(simserver PRIVATE cohort::sim formation_robot_controller cohort::command_line)
 cohort_set_warnings(simserver)

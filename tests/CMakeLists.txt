@@ -22,6 +22,7 @@ add_subdirectory(odl)
 add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(mlab)
+add_subdirectory(tools)
 
 if(COHORT_BUILD_EXAMPLES)
   add_subdirectory(examples)
