@@ -30,6 +30,9 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/run_log.cpp
   src/run/run_info.cpp
   src/run/progress_line.cpp
+  src/run/run_result.cpp
+  src/run/run_loop.cpp
+  src/run/run_pictures.cpp
   src/run/sim_run.cpp
   src/run/robots_run.cpp
   src/run/replay.cpp

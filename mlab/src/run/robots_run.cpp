@@ -5,13 +5,15 @@
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
+#include "cohort/mlab/run/run_loop.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
-#include "cohort/render/render.hpp"
 #include "cohort/render/run_record.hpp"
 #include "cohort/render/world_state.hpp"
 #include "cohort/odl/scene.hpp"
+
+#include "run_pictures.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -70,6 +72,199 @@ struct Listener final : body::PresenceListener {
   }
 };
 
+// Says once that START does not move real robots.
+void note_start(const Plan& plan, std::ostream& out) {
+  for (const auto& step : plan.steps) {
+    const auto c = std::find_if(step.commands.begin(), step.commands.end(),
+                                [](const PlanCommand& pc) { return pc.command == runtime::MissionCommand::start; });
+    if (c == step.commands.end()) continue;
+    out << "mlab: " << c->where.file << ":" << c->where.line
+        << ": START places simulated robots only; robots start where they stand\n";
+    return;
+  }
+}
+
+// Waits for as many robots as the plan has (birth, heartbeat or status); false when
+// fewer came within the wait.
+bool wait_for_robots(const Plan& plan, const RobotsRunOptions& o, ::lcm::LCM& bus, const Listener& listener,
+                     const std::atomic<bool>& stop, std::ostream& out, std::string* error) {
+  const std::size_t wanted = plan.robots.size();
+  if (!o.quiet) out << "mlab: waiting for " << wanted << " robots on LCM\n" << std::flush;
+  const auto wait_until =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.wait_births_s));
+  auto live_count = [&] {
+    std::size_t n = 0;
+    for (const auto& [id, r] : listener.robots) n += r.dead ? 0 : 1;
+    return n;
+  };
+  while (live_count() < wanted && !stop.load() && Clock::now() < wait_until) bus.handleTimeout(100);
+  if (live_count() >= wanted) return true;
+  if (error)
+    *error = "only " + std::to_string(live_count()) + " of " + std::to_string(wanted) +
+             " robots announced themselves within " + std::to_string(static_cast<int>(o.wait_births_s)) + " s";
+  return false;
+}
+
+// Plan robot -> LCM id: by name where a robot carries a plan robot's name, then in id order.
+std::vector<std::int32_t> assign_robots(const Plan& plan, Listener& listener, bool quiet, std::ostream& out) {
+  std::vector<std::int32_t> lcm_of(plan.robots.size(), -1);
+  std::vector<std::int32_t> free_ids;
+  for (const auto& [id, r] : listener.robots)
+    if (!r.dead) free_ids.push_back(id);
+  for (const auto& pr : plan.robots)
+    for (auto it = free_ids.begin(); it != free_ids.end(); ++it)
+      if (listener.robots[*it].name == pr.name) {
+        lcm_of[static_cast<std::size_t>(pr.id)] = *it;
+        free_ids.erase(it);
+        break;
+      }
+  for (auto& l : lcm_of)
+    if (l < 0) {
+      l = free_ids.front();
+      free_ids.erase(free_ids.begin());
+    }
+  for (const auto& pr : plan.robots) {
+    const Robot& r = listener.robots[lcm_of[static_cast<std::size_t>(pr.id)]];
+    if (!quiet)
+      out << "mlab: " << pr.name << " is robot " << r.lcm_id << (r.name.empty() ? "" : " (" + r.name + ")")
+          << (r.host.empty() ? "" : " on " + r.host) << "\n";
+  }
+  return lcm_of;
+}
+
+std::int64_t utime_now() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The robots out there as the run loop sees them: positions from their status
+// reports, mission time from their perception times, mission steps on their MISSION
+// channels (again every resend period: UDP may drop one).
+class RobotsLink final : public TeamLink {
+ public:
+  RobotsLink(const Plan& plan, const RobotsRunOptions& o, ::lcm::LCM& bus, Listener& listener,
+             std::vector<std::int32_t> lcm_of, render::WorldState snapshot, std::ostream& err)
+      : plan_(plan),
+        o_(o),
+        bus_(bus),
+        listener_(listener),
+        lcm_of_(std::move(lcm_of)),
+        snapshot_(std::move(snapshot)),
+        err_(err),
+        lost_(plan.robots.size(), false),
+        current_(plan.robots.size()),
+        current_unit_(plan.robots.size()),
+        has_step_(plan.robots.size(), false) {
+    record_.set_mission_name(plan.mission_name);
+    record_.set_overlay(plan.overlay);
+    for (const auto& pr : plan.robots) record_.set_robot_name(pr.id, pr.name);
+  }
+
+  bool view(TeamView* out) override {
+    double latest = 0.0;
+    bool any_status = false;
+    for (const auto& pr : plan_.robots) {
+      const Robot& r = robot(pr.id);
+      if (!r.has_status) continue;
+      latest = std::max(latest, r.perception_time_s);
+      any_status = true;
+    }
+    if (!any_status) return false;
+    if (time0_ < 0) time0_ = latest;
+    mission_time_ = latest - time0_;
+    out->time_s = mission_time_;
+    out->robots.clear();
+    snapshot_.time_s = mission_time_;
+    snapshot_.tick = ticks_;
+    snapshot_.robots.clear();
+    for (const auto& pr : plan_.robots) {
+      const auto k = static_cast<std::size_t>(pr.id);
+      const Robot& r = robot(pr.id);
+      const double silent_s = std::chrono::duration<double>(Clock::now() - r.last_heard).count();
+      if (!lost_[k] && (r.dead || silent_s > o_.lost_after_s)) {
+        lost_[k] = true;
+        err_ << "mlab: " << pr.name << " (robot " << r.lcm_id << ") lost at t=" << mission_time_ << " s: "
+             << (r.dead ? "died (" + r.death_reason + ")" : "no heartbeat for " + std::to_string(silent_s) + " s")
+             << "; last at (" << r.pose.position_m.x() << ", " << r.pose.position_m.y() << ")\n";
+      }
+      out->robots.push_back({pr.id, r.pose.position_m, !lost_[k]});
+      render::RobotBody body;
+      body.id = pr.id;
+      body.pose = r.pose;
+      body.alive = !lost_[k];
+      snapshot_.robots.push_back(body);
+    }
+    if (!record_started_) record_.start(snapshot_);
+    else record_.sample(snapshot_);
+    record_started_ = true;
+    return true;
+  }
+
+  void send(const RobotOrder& order) override {
+    const auto k = static_cast<std::size_t>(order.robot_id);
+    // The plan's ids become the robots' own, members included.
+    current_[k] = order.step;
+    current_[k].unit_members.clear();
+    for (auto m : order.step.unit_members) current_[k].unit_members.push_back(lcm_of_[static_cast<std::size_t>(m)]);
+    current_unit_[k] = order.unit_name;
+    has_step_[k] = true;
+    publish_step(k);
+  }
+
+  void progress(const ProgressEvent& event, const std::string& line) override {
+    const auto m = progress_message(event, line, utime_now());
+    bus_.publish(std::string(lcmtypes::kMissionProgressChannel), &m);
+  }
+
+  bool advance() override {
+    bus_.handleTimeout(50);
+    ++ticks_;
+    if (std::chrono::duration<double>(Clock::now() - last_resent_).count() >= o_.resend_period_s) {
+      last_resent_ = Clock::now();
+      for (std::size_t k = 0; k < plan_.robots.size(); ++k) publish_step(k);
+    }
+    return true;
+  }
+
+  /// Closes the picture's record with the last snapshot.
+  void finish() {
+    if (record_started_) record_.finish(snapshot_);
+  }
+  const render::RunRecord& record() const { return record_; }
+  std::uint64_t ticks() const { return ticks_; }
+  double mission_time_s() const { return mission_time_; }
+  std::size_t robots_lost() const { return static_cast<std::size_t>(std::count(lost_.begin(), lost_.end(), true)); }
+
+ private:
+  const Robot& robot(std::int32_t plan_id) { return listener_.robots[lcm_of_[static_cast<std::size_t>(plan_id)]]; }
+
+  void publish_step(std::size_t k) {
+    if (!has_step_[k] || lost_[k]) return;
+    runtime::lcm::to_message(current_[k], message_);
+    message_.unit_name = current_unit_[k];
+    message_.utime = utime_now();
+    bus_.publish(lcmtypes::robot_channel(lcm_of_[k], lcmtypes::RobotChannel::mission), &message_);
+  }
+
+  const Plan& plan_;
+  const RobotsRunOptions& o_;
+  ::lcm::LCM& bus_;
+  Listener& listener_;
+  std::vector<std::int32_t> lcm_of_;
+  render::WorldState snapshot_;
+  std::ostream& err_;
+  render::RunRecord record_;
+  bool record_started_ = false;
+  double time0_ = -1.0, mission_time_ = 0.0;
+  std::uint64_t ticks_ = 0;
+  std::vector<bool> lost_;
+  std::vector<runtime::MissionStep> current_;
+  std::vector<std::string> current_unit_;
+  std::vector<bool> has_step_;
+  Clock::time_point last_resent_ = Clock::now();
+  lcmt_mission_step message_;
+};
+
 }  // namespace
 
 bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::atomic<bool>& stop, std::ostream& out,
@@ -89,193 +284,41 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   }
   Listener listener;
   body::PresenceWatch presence(bus, listener);
-  bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::status)), &Listener::on_status, &listener);
+  bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::status)), &Listener::on_status,
+                &listener);
+  note_start(plan, out);
+  if (!wait_for_robots(plan, o, bus, listener, stop, out, error)) return false;
+  auto lcm_of = assign_robots(plan, listener, o.quiet, out);
 
-  // START places simulated robots; real ones start where they stand.
-  for (const auto& step : plan.steps) {
-    const auto c = std::find_if(step.commands.begin(), step.commands.end(),
-                                [](const PlanCommand& pc) { return pc.command == runtime::MissionCommand::start; });
-    if (c == step.commands.end()) continue;
-    out << "mlab: " << c->where.file << ":" << c->where.line
-        << ": START places simulated robots only; robots start where they stand\n";
-    break;
-  }
-  // Wait for the robots to announce themselves (birth, heartbeat or status).
-  const std::size_t wanted = plan.robots.size();
-  if (!o.quiet) out << "mlab: waiting for " << wanted << " robots on LCM\n" << std::flush;
-  const auto wait_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.wait_births_s));
-  auto live_count = [&] {
-    std::size_t n = 0;
-    for (const auto& [id, r] : listener.robots) n += r.dead ? 0 : 1;
-    return n;
-  };
-  while (live_count() < wanted && !stop.load() && Clock::now() < wait_until) bus.handleTimeout(100);
-  if (live_count() < wanted)
-    return fail("only " + std::to_string(live_count()) + " of " + std::to_string(wanted) +
-                " robots announced themselves within " + std::to_string(static_cast<int>(o.wait_births_s)) + " s");
-
-  // Plan robot -> LCM id: by name where a robot carries a plan robot's name, then in id order.
-  std::vector<std::int32_t> lcm_of(plan.robots.size(), -1);
-  std::vector<std::int32_t> free_ids;
-  for (const auto& [id, r] : listener.robots)
-    if (!r.dead) free_ids.push_back(id);
-  for (const auto& pr : plan.robots)
-    for (auto it = free_ids.begin(); it != free_ids.end(); ++it)
-      if (listener.robots[*it].name == pr.name) {
-        lcm_of[static_cast<std::size_t>(pr.id)] = *it;
-        free_ids.erase(it);
-        break;
-      }
-  for (auto& l : lcm_of)
-    if (l < 0) {
-      l = free_ids.front();
-      free_ids.erase(free_ids.begin());
-    }
-  for (const auto& pr : plan.robots) {
-    const Robot& r = listener.robots[lcm_of[static_cast<std::size_t>(pr.id)]];
-    if (!o.quiet)
-      out << "mlab: " << pr.name << " is robot " << r.lcm_id << (r.name.empty() ? "" : " (" + r.name + ")")
-          << (r.host.empty() ? "" : " on " + r.host) << "\n";
-  }
-
-  MissionExecutor executor(plan, o.executor);
-  const auto wall_start = Clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(Clock::now() - wall_start).count(); };
-  auto utime = [] {
-    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
-        .count();
-  };
-  // Mission time: the robots' own clock, from the first status after the start.
-  double time0 = -1.0, mission_time = 0.0;
-  std::vector<bool> lost(plan.robots.size(), false);
-  std::vector<runtime::MissionStep> current(plan.robots.size());
-  std::vector<std::string> current_unit(plan.robots.size());
-  std::vector<bool> has_step(plan.robots.size(), false);
-  auto last_sent = Clock::now();
-
-  // The picture: a record of the robots' reported positions over the overlay.
-  std::string world_error;
+  // The picture: the robots' reported positions over the overlay's scene.
   odl::SceneOptions drawn;
   drawn.solid_boundaries = false;
   odl::OverlayScene scene;
-  if (!odl::build_overlay_scene(plan.overlay, drawn, &scene, &world_error)) scene = {};
+  if (!odl::build_overlay_scene(plan.overlay, drawn, &scene, &why)) scene = {};
   render::WorldState snapshot = render::world_of(std::move(scene));
-  render::RunRecord record;
-  record.set_mission_name(plan.mission_name);
-  record.set_overlay(plan.overlay);
-  for (const auto& pr : plan.robots) record.set_robot_name(pr.id, pr.name);
-  bool record_started = false;
-  lcmt_mission_step message;
-  std::vector<RobotOrder> orders;
-  std::vector<ProgressEvent> events;
-  std::uint64_t ticks = 0;
-  const lcmt_run_info info = make_run_info(plan, snapshot, false, utime());
+  const lcmt_run_info info = make_run_info(plan, snapshot, false, utime_now());
   bus.publish(std::string(lcmtypes::kRunInfoChannel), &info);
 
-  while (!stop.load()) {
-    bus.handleTimeout(50);
-    ++ticks;
-    double latest = 0.0;
-    bool any_status = false;
-    for (const auto& pr : plan.robots) {
-      const Robot& r = listener.robots[lcm_of[static_cast<std::size_t>(pr.id)]];
-      if (r.has_status) {
-        latest = std::max(latest, r.perception_time_s);
-        any_status = true;
-      }
-    }
-    if (!any_status) continue;
-    if (time0 < 0) time0 = latest;
-    mission_time = latest - time0;
-
-    TeamView view;
-    view.time_s = mission_time;
-    snapshot.time_s = mission_time;
-    snapshot.tick = ticks;
-    snapshot.robots.clear();
-    for (const auto& pr : plan.robots) {
-      const auto k = static_cast<std::size_t>(pr.id);
-      const Robot& r = listener.robots[lcm_of[k]];
-      const double silent_s = std::chrono::duration<double>(Clock::now() - r.last_heard).count();
-      if (!lost[k] && (r.dead || silent_s > o.lost_after_s)) {
-        lost[k] = true;
-        err << "mlab: " << pr.name << " (robot " << r.lcm_id << ") lost at t=" << mission_time << " s: "
-            << (r.dead ? "died (" + r.death_reason + ")" : "no heartbeat for " + std::to_string(silent_s) + " s")
-            << "; last at (" << r.pose.position_m.x() << ", " << r.pose.position_m.y() << ")\n";
-      }
-      view.robots.push_back({pr.id, r.pose.position_m, !lost[k]});
-      render::RobotBody body;
-      body.id = pr.id;
-      body.pose = r.pose;
-      body.alive = !lost[k];
-      snapshot.robots.push_back(body);
-    }
-    if (!record_started) {
-      record.start(snapshot);
-      record_started = true;
-    } else {
-      record.sample(snapshot);
-    }
-    orders.clear();
-    events.clear();
-    executor.update(view, &orders, &events);
-    for (auto& order : orders) {
-      const auto k = static_cast<std::size_t>(order.robot_id);
-      // The plan's ids become the robots' own, members included.
-      runtime::MissionStep step = order.step;
-      step.unit_members.clear();
-      for (auto m : order.step.unit_members) step.unit_members.push_back(lcm_of[static_cast<std::size_t>(m)]);
-      current[k] = step;
-      current_unit[k] = order.unit_name;
-      has_step[k] = true;
-    }
-    const bool resend = std::chrono::duration<double>(Clock::now() - last_sent).count() >= o.resend_period_s;
-    if (!orders.empty() || resend) {
-      last_sent = Clock::now();
-      std::vector<bool> fresh(plan.robots.size(), resend);
-      for (const auto& order : orders) fresh[static_cast<std::size_t>(order.robot_id)] = true;
-      for (std::size_t k = 0; k < plan.robots.size(); ++k) {
-        if (!has_step[k] || !fresh[k] || lost[k]) continue;
-        runtime::lcm::to_message(current[k], message);
-        message.unit_name = current_unit[k];
-        message.utime = utime();
-        bus.publish(lcmtypes::robot_channel(lcm_of[k], lcmtypes::RobotChannel::mission), &message);
-      }
-    }
-    for (const auto& e : events) {
-      const std::string line = progress_line(e, wall());
-      if (!o.quiet || e.kind == ProgressKind::mission_failed || e.kind == ProgressKind::step_failed)
-        out << line << "\n" << std::flush;
-      const auto m = progress_message(e, line, utime());
-      bus.publish(std::string(lcmtypes::kMissionProgressChannel), &m);
-    }
-    if (executor.finished()) break;
-    if (mission_time >= o.max_time_s) {
-      out << "mlab: stopped at the time limit, t=" << mission_time << " s (--max-time)\n";
-      break;
-    }
-  }
+  MissionExecutor executor(plan, o.executor);
+  RobotsLink link(plan, o, bus, listener, std::move(lcm_of), std::move(snapshot), err);
+  const auto wall_start = Clock::now();
+  run_loop(executor, link, {o.max_time_s, o.quiet}, stop, wall_start, out);
   bus.handleTimeout(10);  // let the log take the last messages
-  if (record_started) record.finish(snapshot);
+  link.finish();
 
   RunResult& r = *result;
   r = {};
   r.completed = executor.completed();
   r.steps_done = executor.steps_done();
   r.steps_total = plan.steps.size();
-  r.mission_time_s = mission_time;
-  r.wall_s = wall();
-  r.ticks = ticks;
+  r.mission_time_s = link.mission_time_s();
+  r.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  r.ticks = link.ticks();
   r.robots = plan.robots.size();
   r.simulated = false;
-  r.robots_lost = static_cast<std::size_t>(std::count(lost.begin(), lost.end(), true));
+  r.robots_lost = link.robots_lost();
   r.log_events = log ? log->events() : 0;
-  render::RenderOptions render_options;
-  render_options.title = plan.mission_name.empty() ? plan.overlay.scenario : plan.mission_name;
-  if (!o.picture_png.empty() && !render::render_png(record, render_options, o.picture_png, &why))
-    err << "mlab: " << why << "\n";
-  if (!o.picture_svg.empty() && !render::render_svg(record, render_options, o.picture_svg, &why))
-    err << "mlab: " << why << "\n";
+  write_pictures(plan, link.record(), o.picture_png, o.picture_svg, err);
   return true;
 }
 

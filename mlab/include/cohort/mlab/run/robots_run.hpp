@@ -10,7 +10,7 @@
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
-#include "cohort/mlab/run/sim_run.hpp"
+#include "cohort/mlab/run/run_result.hpp"
 
 #include <atomic>
 #include <ostream>

@@ -7,6 +7,7 @@
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
 #include "cohort/mlab/run/robot_executables.hpp"
+#include "cohort/mlab/run/run_result.hpp"
 #include "cohort/mlab/run/world_setup.hpp"
 #include "cohort/runtime/controller.hpp"
 
@@ -38,29 +39,10 @@ struct SimRunOptions {
   bool quiet = false;               ///< No progress lines (the summary still prints).
 };
 
-struct RunResult {
-  bool completed = false;
-  std::size_t steps_done = 0;
-  std::size_t steps_total = 0;
-  double mission_time_s = 0.0;
-  double wall_s = 0.0;
-  std::uint64_t ticks = 0;
-  std::uint64_t robot_collisions = 0;
-  std::uint64_t obstacle_collisions = 0;
-  std::size_t robots = 0;
-  std::size_t robots_lost = 0;
-  std::uint64_t trajectory_hash = 0;
-  bool simulated = true;              ///< False with --robots: no trajectory hash.
-  std::uint64_t log_events = 0;
-};
-
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.
 /// False (with `error`) when the run could not be set up; otherwise true, with the
 /// outcome in `result` (completed or not).
 bool run_in_simulator(const Plan& plan, const SimRunOptions& options, const std::atomic<bool>& stop, std::ostream& out,
                       std::ostream& err, RunResult* result, std::string* error);
-
-/// The summary lines every run ends with.
-void print_summary(const Plan& plan, const RunResult& result, std::ostream& out);
 
 }  // namespace cohort::mlab

@@ -1,0 +1,31 @@
+#pragma once
+/// How a run ended, whatever carried it out, and the summary lines every run ends with.
+
+#include "cohort/mlab/plan.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <ostream>
+
+namespace cohort::mlab {
+
+struct RunResult {
+  bool completed = false;
+  std::size_t steps_done = 0;
+  std::size_t steps_total = 0;
+  double mission_time_s = 0.0;
+  double wall_s = 0.0;
+  std::uint64_t ticks = 0;
+  std::uint64_t robot_collisions = 0;
+  std::uint64_t obstacle_collisions = 0;
+  std::size_t robots = 0;
+  std::size_t robots_lost = 0;
+  std::uint64_t trajectory_hash = 0;
+  bool simulated = true;              ///< False with --robots: no trajectory hash.
+  std::uint64_t log_events = 0;
+};
+
+/// The summary lines every run ends with.
+void print_summary(const Plan& plan, const RunResult& result, std::ostream& out);
+
+}  // namespace cohort::mlab

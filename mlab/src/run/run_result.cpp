@@ -1,0 +1,24 @@
+#include "cohort/mlab/run/run_result.hpp"
+
+#include <cstdio>
+
+namespace cohort::mlab {
+
+void print_summary(const Plan& plan, const RunResult& r, std::ostream& out) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "mlab: mission \"%s\" %s: %zu of %zu steps in %.1f s simulated (%llu ticks), %.2f s wall\n",
+                plan.mission_name.c_str(), r.completed ? "completed" : "NOT completed", r.steps_done, r.steps_total,
+                r.mission_time_s, static_cast<unsigned long long>(r.ticks), r.wall_s);
+  out << line;
+  if (r.simulated)
+    std::snprintf(line, sizeof line,
+                  "mlab: %zu robots, %zu lost; collisions robot-obstacle %llu, robot-robot %llu; trajectory hash %016llx\n",
+                  r.robots, r.robots_lost, static_cast<unsigned long long>(r.obstacle_collisions),
+                  static_cast<unsigned long long>(r.robot_collisions), static_cast<unsigned long long>(r.trajectory_hash));
+  else
+    std::snprintf(line, sizeof line, "mlab: %zu robots, %zu lost\n", r.robots, r.robots_lost);
+  out << line;
+}
+
+}  // namespace cohort::mlab
