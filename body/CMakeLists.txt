@@ -20,6 +20,5 @@ target_link_libraries(cohort_body PUBLIC cohort::runtime cohort::runtime_lcm coh
 cohort_set_warnings(cohort_body)
 
 add_executable(scripted_body tools/scripted_body_main.cpp)
-target_link_libraries(scripted_body PRIVATE cohort::body CLI11::CLI11)
-target_compile_definitions(scripted_body PRIVATE COHORT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(scripted_body PRIVATE cohort::body cohort::command_line)
 cohort_set_warnings(scripted_body)

@@ -3,10 +3,9 @@
 #include "cohort/body/body_server.hpp"
 #include "cohort/body/pose_script.hpp"
 #include "cohort/body/scripted_body.hpp"
+#include "cohort/runtime/command_line.hpp"
 #include "cohort/runtime/exec/steady_clock.hpp"
 #include "cohort/runtime/read_file.hpp"
-
-#include <CLI/CLI.hpp>
 
 #include <csignal>
 #include <cstdio>
@@ -57,26 +56,25 @@ int make_bodies(const Options& o, std::vector<std::unique_ptr<cohort::body::Scri
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"scripted_body: test bodies served to robot executables over LCM, as a hardware driver would"};
-  app.set_version_flag("--version", std::string("scripted_body ") + COHORT_VERSION);
-  app.add_option("--id", o.ids, "Robot id a body serves (repeat for several)")->required();
-  app.add_option("--script", o.scripts, "Pose script of the body of the same position (at TIME_S X_M Y_M [HEADING_DEG])");
-  app.add_option("--start", o.start, "X_M Y_M [HEADING_DEG]: where a body with no script starts")->expected(2, 3);
-  app.add_option("--spacing", o.spacing_m, "Metres between bodies with no script, along y");
+  namespace cli = cohort::runtime::cli;
+  CLI::App app{"Test bodies (no simulator, no hardware) served to robot executables over LCM, as a driver would"};
+  cli::set_up(app, "scripted_body");
+  app.add_option("--id", o.ids, "Robot id a body serves (repeat for several)")
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cli::add_repeatable(app, "--script", &o.scripts,
+                      "Pose script of the body of the same position (at TIME_S X_M Y_M [HEADING_DEG])");
+  app.add_option("--start", o.start, "X_M Y_M [HEADING_DEG]: where a body with no script starts")
+      ->expected(2, 3)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cli::add_number(app, "--spacing", &o.spacing_m, "Metres between bodies with no script, along y (5)");
   app.add_option("--lcm-url", o.server.lcm_url, "LCM URL (default: LCM's own)");
-  app.add_option("--rate", o.server.rate_hz, "Perceptions per second")->check(CLI::PositiveNumber);
-  app.add_option("--command-timeout", o.server.command_timeout_s, "Seconds without a command before the safe state")
-      ->check(CLI::PositiveNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  if (o.scripts.size() > o.ids.size()) {
-    std::cerr << "scripted_body: " << o.scripts.size() << " scripts for " << o.ids.size() << " ids\n";
-    return 2;
-  }
+  cli::add_number(app, "--rate", &o.server.rate_hz, "Perceptions per second (10)");
+  cli::add_number(app, "--command-timeout", &o.server.command_timeout_s,
+                  "Seconds without a command before a body's safe state (1)");
+  if (const auto status = cli::parse(app, argc, argv)) return *status;
+  if (o.scripts.size() > o.ids.size())
+    return cli::usage_error(app, std::to_string(o.scripts.size()) + " scripts for " + std::to_string(o.ids.size()) + " ids");
   std::vector<std::unique_ptr<cohort::body::ScriptedBody>> bodies;
   if (const int status = make_bodies(o, &bodies); status != 0) return status;
   std::vector<cohort::body::BoundBody> bound;
@@ -86,7 +84,7 @@ int main(int argc, char** argv) {
   auto server = cohort::body::BodyServer::create(bound, o.server, clock, &error);
   if (!server) {
     std::cerr << "scripted_body: " << error << "\n";
-    return 2;
+    return cli::kExitUsage;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -36,3 +36,5 @@ cohort_add_cli_tests("mlab replay" mlab ARGS replay run.lcmlog CASES help unknow
 # Robot executables: the main every one shares (robot_main), from CNL and from CDL.
 cohort_add_cli_tests(formation_robot formation_robot ARGS --id 0)
 cohort_add_cli_tests(scouts scouts ARGS --id 0)
+# The test body (a driver's pattern).
+cohort_add_cli_tests(scripted_body scripted_body ARGS --id 0)
