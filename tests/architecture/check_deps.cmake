@@ -1,0 +1,33 @@
+# Fails when an object file includes a header matching FORBIDDEN, or when a target
+# links a library matching FORBIDDEN. The includes are the compiler's own record,
+# as Ninja keeps it (`ninja -t deps`), so a header included through another counts.
+#   cmake -DNINJA=... -DBUILD_DIR=... -DOBJECTS=a.o|b.o -DLINKS=x|y -DFORBIDDEN=regex -P check_deps.cmake
+string(REPLACE "|" ";" objects "${OBJECTS}")
+string(REPLACE "|" ";" links "${LINKS}")
+set(failures "")
+foreach(object IN LISTS objects)
+  file(RELATIVE_PATH relative "${BUILD_DIR}" "${object}")
+  execute_process(COMMAND "${NINJA}" -C "${BUILD_DIR}" -t deps "${relative}"
+                  OUTPUT_VARIABLE deps RESULT_VARIABLE status)
+  if(NOT status EQUAL 0 OR NOT deps MATCHES "#deps")
+    string(APPEND failures "${relative}: Ninja has no record of its includes (build it first)\n")
+    continue()
+  endif()
+  string(REPLACE "\n" ";" lines "${deps}")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "${FORBIDDEN}")
+      string(STRIP "${line}" line)
+      string(APPEND failures "${relative} includes ${line}\n")
+    endif()
+  endforeach()
+endforeach()
+foreach(library IN LISTS links)
+  if(library MATCHES "${FORBIDDEN}")
+    string(APPEND failures "links ${library}\n")
+  endif()
+endforeach()
+if(failures)
+  message(FATAL_ERROR "matches '${FORBIDDEN}':\n${failures}")
+endif()
+list(LENGTH objects n)
+message(STATUS "${n} objects, none includes or links '${FORBIDDEN}'")
