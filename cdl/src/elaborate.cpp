@@ -29,6 +29,7 @@ struct Contribution {
   std::string channel;  // vector, steer, speed, action
   std::string node;
   Src gain;
+  std::string behavior;  // the behavior's name in the configuration, for the status
 };
 
 // What an expression compiles to: contributions to coordinate, or (an FSA) a
@@ -691,7 +692,7 @@ class Elaborator {
       const auto& part = prim.parts[k];
       NodeText n{fresh(prim.name + (prim.parts.size() > 1 ? "_" + part.channel : "")), part.procedure, {}, false};
       for (const auto& in : part.inputs) n.inputs.emplace_back(in.name, part_input(in, &args, gain, c.where));
-      out.parts.push_back({part.channel, n.name, gain});
+      out.parts.push_back({part.channel, n.name, gain, c.name});
       nodes_.push_back(std::move(n));
     }
     return out;
@@ -854,7 +855,7 @@ class Elaborator {
     if (!winners.empty()) {
       const std::string winner = fresh("compete");
       nodes_.push_back({winner, "strongest", {{"vectors", join(winners)}}, false});
-      out.parts.push_back({"vector", winner, gain});
+      out.parts.push_back({"vector", winner, gain, "compete"});
     }
     return out;
   }
@@ -863,6 +864,26 @@ class Elaborator {
     std::string out;
     for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
     return out;
+  }
+
+  // The behaviors of `parts` and their gains, for the command to report (a UGV
+  // behavior's steer and speed votes are one behavior); "" when there is none.
+  std::string behaviors_node(const std::vector<Contribution>& parts) {
+    std::vector<std::string> names, gains;
+    const Contribution* previous = nullptr;
+    for (const auto& c : parts) {
+      if (c.channel == "action" || c.behavior.empty()) continue;
+      const bool same = previous != nullptr && previous->behavior == c.behavior && previous->gain.cnl == c.gain.cnl &&
+                        previous->channel != c.channel;
+      previous = &c;
+      if (same) continue;
+      names.push_back("{\"" + c.behavior + "\"}");
+      gains.push_back(c.gain.cnl);
+    }
+    if (names.empty()) return "";
+    const std::string node = fresh("behaviors");
+    nodes_.push_back({node, "active_behaviors", {{"names", join(names)}, {"gains", join(gains)}}, false});
+    return node;
   }
 
   // Contributions into one Command node: the architecture's coordination.
@@ -902,7 +923,9 @@ class Elaborator {
       if (speed.empty()) nodes_.push_back({pace, "no_speed", {}, false});
       else nodes_.push_back({pace, "speed_arbiter", {{"votes", join(speed)}}, false});
       command = fresh("command");
-      nodes_.push_back({command, "steer_speed_command", {{"turn", turn}, {"speed", pace}}, false});
+      std::vector<std::pair<std::string, std::string>> inputs{{"turn", turn}, {"speed", pace}};
+      if (const std::string behaviors = behaviors_node(parts); !behaviors.empty()) inputs.emplace_back("behaviors", behaviors);
+      nodes_.push_back({command, "steer_speed_command", std::move(inputs), false});
     } else {
       std::string velocity = "{0, 0}";
       if (!vectors.empty()) {
@@ -915,7 +938,9 @@ class Elaborator {
                           false});
       }
       command = fresh("command");
-      nodes_.push_back({command, "velocity_command", {{"velocity", velocity}}, false});
+      std::vector<std::pair<std::string, std::string>> inputs{{"velocity", velocity}};
+      if (const std::string behaviors = behaviors_node(parts); !behaviors.empty()) inputs.emplace_back("behaviors", behaviors);
+      nodes_.push_back({command, "velocity_command", std::move(inputs), false});
     }
     if (!actions.empty()) {
       const std::string action = fresh("action");

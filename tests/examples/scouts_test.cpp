@@ -287,4 +287,21 @@ TEST_CASE("a scout hosted on LCM reports its position, its mission step and its 
   CHECK(s.pose.position_m.x == 40.0);
   CHECK(s.pose.position_m.y == 60.0);
   CHECK(s.perception_time_s == 12.5);
+  // The behaviors Move runs, with their gains: what the console shows.
+  const std::vector<std::string> move{"move_to_goal", "avoid_obstacles", "avoid_robots", "maintain_formation",
+                                      "noise",        "avoid_past",      "teleautonomy"};
+  CHECK(s.active_behaviors == move);
+  CHECK(s.active_gains == std::vector<double>{0.8, 1.5, 2.0, 1.0, 0.1, 3.0, 1.0});
+  CHECK(s.num_active_behaviors == 7);
+  // A gain moved by a slider is the one reported at the next step.
+  REQUIRE(scout->parameters().set("navigation_move_to_goal_gain", 0.25, &error));
+  p.time_s = 12.6;
+  cohort::runtime::lcm::to_message(p, message);
+  bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::perception), &message);
+  host->spin_once(0);
+  host->publish_status();
+  while (bus.handleTimeout(0) > 0) {
+  }
+  REQUIRE(watch.statuses.size() == 2);
+  CHECK(watch.statuses[1].active_gains[0] == 0.25);
 }

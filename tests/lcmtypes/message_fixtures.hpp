@@ -214,6 +214,7 @@ inline lcmt_robot_status make<lcmt_robot_status>() {
   m.fsa_state = 2;
   m.fsa_state_name = "Advance";
   m.active_behaviors = {"move_to_goal", "avoid_static_obstacle", "maintain_formation"};
+  m.active_gains = {0.8, 1.5, 1.0};
   m.num_active_behaviors = static_cast<std::int32_t>(m.active_behaviors.size());
   m.loop = make<lcmt_loop_stats>();
   return m;
@@ -401,6 +402,7 @@ inline void check_same(const lcmt_robot_status& a, const lcmt_robot_status& b) {
   CHECK(a.fsa_state_name == b.fsa_state_name);
   CHECK(a.num_active_behaviors == b.num_active_behaviors);
   CHECK(a.active_behaviors == b.active_behaviors);
+  CHECK(a.active_gains == b.active_gains);
   check_same(a.loop, b.loop);
 }
 

@@ -75,6 +75,7 @@ struct RobotHost::Impl {
     Label step_label;
     std::int32_t fsa_state = -1;
     Label fsa_state_name;
+    ActiveBehaviors behaviors;
   } stepped;
   bool have_perception = false;
   bool stepped_once = false;  // the controller has stepped (since the start or a reset)
@@ -135,6 +136,7 @@ struct RobotHost::Impl {
     stepped.step_label = perception.mission.step_label;
     stepped.fsa_state = command.fsa_state;
     stepped.fsa_state_name = command.fsa_state_name;
+    stepped.behaviors = command.behaviors;
     to_message(command, config.id, perception.time_s, command_message);
     if (publish_command()) ++stats.commands;
   }
@@ -171,9 +173,14 @@ struct RobotHost::Impl {
     m.fsa_state = stepped.fsa_state;
     const std::string_view state = stepped.fsa_state_name.view();
     m.fsa_state_name.assign(state.data(), state.size());
-    // The controller contract does not say which behaviors a state runs.
-    m.num_active_behaviors = 0;
-    m.active_behaviors.clear();
+    // What the command that answered it reports it came from. The arrays keep room
+    // for kMaxActiveBehaviors (set at create); LCM encodes the first num of them.
+    m.num_active_behaviors = static_cast<std::int32_t>(stepped.behaviors.size());
+    for (std::size_t i = 0; i < stepped.behaviors.size(); ++i) {
+      const std::string_view name = stepped.behaviors[i].name.view();
+      m.active_behaviors[i].assign(name.data(), name.size());
+      m.active_gains[i] = stepped.behaviors[i].gain;
+    }
     fill_loop_stats(m.loop);
     // Cycles with no perception yet are no steps: the pose is not known (see the message).
     if (!stepped_once) m.loop.cycles = 0;
@@ -282,6 +289,9 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
   // Room for any label (31 characters), so filling the status never allocates.
   p->status_message.mission_step_label.reserve(Label::kMaxLength + 1);
   p->status_message.fsa_state_name.reserve(Label::kMaxLength + 1);
+  p->status_message.active_behaviors.resize(kMaxActiveBehaviors);
+  for (auto& name : p->status_message.active_behaviors) name.reserve(Label::kMaxLength + 1);
+  p->status_message.active_gains.resize(kMaxActiveBehaviors);
   if (p->config.name.empty()) p->config.name = std::string(controller.name());
   p->lcm.subscribe(p->perception_channel, &Impl::on_perception, p);
   p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);

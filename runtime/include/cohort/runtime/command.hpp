@@ -1,6 +1,7 @@
 #pragma once
 /// What a controller asks of its vehicle at each step.
 
+#include "cohort/runtime/bounded_list.hpp"
 #include "cohort/runtime/geometry.hpp"
 #include "cohort/runtime/label.hpp"
 
@@ -16,6 +17,17 @@ enum class CommandMode : std::uint8_t {
 
 enum class Action : std::uint8_t { none, pick_up, drop };
 
+/// A behavior the command came from, for display: its name in the configuration
+/// and the gain (AuRA) or vote weight (UGV) it had in this step.
+struct ActiveBehavior {
+  Label name;
+  double gain = 0.0;
+};
+
+/// The most behaviors a command reports (more are cut, and counted by the list).
+inline constexpr std::size_t kMaxActiveBehaviors = 16;
+using ActiveBehaviors = BoundedList<ActiveBehavior, kMaxActiveBehaviors>;
+
 struct Command {
   CommandMode mode = CommandMode::velocity;
   Vec2 velocity_mps = Vec2::Zero();  ///< World-aligned movement vector.
@@ -25,6 +37,7 @@ struct Command {
   std::int32_t action_object_id = -1;  ///< Object to pick up; -1: the nearest.
   std::int32_t fsa_state = -1;         ///< For display; -1: no FSA.
   Label fsa_state_name;
+  ActiveBehaviors behaviors;           ///< For display: what the current state runs.
 };
 
 }  // namespace cohort::runtime
