@@ -13,6 +13,8 @@ set(COHORT_CORPUS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/corpus/missionlab"
     CACHE PATH "Folder of the original MissionLab mission files (mlab-2.0_demos, ...)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CohortFloatingPoint)
+add_compile_options(${COHORT_FLOATING_POINT_OPTIONS})
 include(CohortWarnings)
 include(CohortLcm)
 include(CohortCnl)

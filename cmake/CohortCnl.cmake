@@ -8,7 +8,9 @@
 # uses (from cnlc's depfile), the behavior library or cnlc itself changes.
 #
 # Shipped with Cohort: after find_package(Cohort) an outside project calls it the
-# same way.
+# same way. The generated code is compiled with Cohort's floating-point options
+# (-ffp-contract=off, cmake/CohortFloatingPoint.cmake), which cohort::runtime carries
+# to everything that links it, so a robot built here or there moves the same.
 function(cohort_add_cnl_executable name network)
   cmake_parse_arguments(ARG "" "NAMESPACE" "INCLUDE_DIRS" ${ARGN})
   get_filename_component(network "${network}" ABSOLUTE)

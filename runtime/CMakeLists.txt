@@ -74,6 +74,9 @@ target_include_directories(cohort_runtime PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(cohort_runtime PUBLIC Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
+# Whatever links the runtime (robots, generated controllers, outside projects) computes
+# as it does: no fused multiply-add (cmake/CohortFloatingPoint.cmake).
+target_compile_options(cohort_runtime INTERFACE ${COHORT_FLOATING_POINT_OPTIONS})
 cohort_set_warnings(cohort_runtime)
 
 # cohort::command_line: what a tool's main file links to read its command line

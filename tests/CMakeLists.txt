@@ -13,6 +13,7 @@ function(cohort_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}::")
 endfunction()
 
+add_subdirectory(cmake)
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
 add_subdirectory(cnl)

@@ -15,12 +15,14 @@ add_test(NAME cnl_line_directive::a_cpp_error_in_a_procedure_body_is_reported_at
     "-D INCLUDES=${PROJECT_SOURCE_DIR}/cnl/include|${PROJECT_SOURCE_DIR}/runtime/include|${COHORT_EIGEN_INCLUDES}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/line_directive/check_line_directive.cmake)
 
-# find_package(Cohort) from an outside project, against this build installed.
+# find_package(Cohort) from an outside project, against this build installed; its
+# generated robot code is compiled with Cohort's floating-point options.
 add_test(NAME cnl_install::an_outside_project_builds_a_robot_from_cnl_with_find_package_Cohort
   COMMAND ${CMAKE_COMMAND}
     -D BUILD_DIR=${PROJECT_BINARY_DIR}
     -D SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/outside_project
     -D WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/outside_project
+    -D FP_CHECK=${PROJECT_SOURCE_DIR}/tests/cmake/check_floating_point_options.cmake
     -P ${CMAKE_CURRENT_SOURCE_DIR}/outside_project/check_outside_project.cmake)
 add_subdirectory(library)
 

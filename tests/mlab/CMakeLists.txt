@@ -18,3 +18,6 @@ target_compile_definitions(mlab_cmdl_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_C
 add_executable(cmdl_check cmdl_check_main.cpp)
 target_link_libraries(cmdl_check PRIVATE cohort::mlab)
 cohort_set_warnings(cmdl_check)
+# The demo mission's trajectory hash, pinned (mlab's library, the scouts in process).
+cohort_add_test(mlab_determinism_tests SOURCES determinism_test.cpp LIBS cohort::mlab scouts_controller)
+target_compile_definitions(mlab_determinism_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")

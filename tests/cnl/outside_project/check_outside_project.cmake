@@ -1,6 +1,8 @@
 # Installs the build tree into a fresh prefix, builds tests/cnl/outside_project
-# against it with find_package(Cohort), and runs the robot executable it made.
+# against it with find_package(Cohort), checks that the robot code it generated was
+# compiled with -ffp-contract=off, and runs the robot executables it made.
 # -D BUILD_DIR=<Cohort's build> SOURCE_DIR=<outside project> WORK_DIR=<scratch>
+#    FP_CHECK=<tests/cmake/check_floating_point_options.cmake>
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 function(run)
@@ -11,8 +13,10 @@ function(run)
 endfunction()
 run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
 run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
-    "-DCMAKE_PREFIX_PATH=${prefix}")
+    "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON)
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
+run("${CMAKE_COMMAND}" -D "COMPILE_COMMANDS=${WORK_DIR}/build/compile_commands.json"
+    "-D GENERATED=wanderer.cpp|wanderer_main.cpp|courier.cpp|courier_main.cpp" -P "${FP_CHECK}")
 set(robot "${WORK_DIR}/build/wanderer")
 run("${robot}" --help)
 # The controller is made and its parameters are the network's: a key it lacks is refused.
