@@ -1,7 +1,7 @@
 # The formation robot as a CNL network against the hand-written C++ one.
 cohort_add_test(cnl_formation_network_tests SOURCES formation_network_test.cpp
                 LIBS formation_robot_controller cohort::sim)
-target_compile_definitions(cnl_formation_network_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}")
+target_compile_definitions(cnl_formation_network_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 
 # A C++ error in a procedure body is reported by the C++ compiler at the .cnl line.
 get_target_property(COHORT_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)

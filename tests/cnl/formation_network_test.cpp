@@ -13,7 +13,6 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
-#include <filesystem>
 #include <string>
 
 namespace {
@@ -22,7 +21,7 @@ using Generated = cohort::generated::formation_robot::FormationRobot;
 using cohort::runtime::FormationRobot;
 using cohort::runtime::FormationRobotConfig;
 
-const std::string kOverlay = std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/example_formation.ovl";
+const std::string kOverlay = std::string(COHORT_MISSIONS_DIR) + "/dogleg.ovl";
 
 std::unique_ptr<cohort::runtime::Controller> hand_written(std::uint64_t seed) {
   FormationRobotConfig config;
@@ -47,17 +46,17 @@ struct Run {
   std::uint64_t collisions = 0;
 };
 
-// example_formation's first leg across a 2 % random field, as the integration test
-// runs it through simserver.
+// The first leg of Cohort's demo mission (missions/dogleg: AA-Staging east to PP-Bend)
+// across a 2 % random field, as the integration test runs it through simserver.
 template <class Make>
 Run run(Make make, double obstacle_coverage_percent) {
   cohort::odl::Overlay overlay;
   cohort::runtime::Diagnostics diagnostics;
   REQUIRE(cohort::odl::load_overlay(kOverlay, &overlay, diagnostics));
   cohort::sim::ScenarioOptions options;
-  options.start = "PP-Charlie";
+  options.start = "AA-Staging";
   options.start_offset_m = cohort::sim::Vec2(0, 20);
-  options.goal = "PP-Delta";
+  options.goal = "PP-Bend";
   options.obstacle_coverage_percent = obstacle_coverage_percent;
   options.min_obstacle_radius_m = 3;
   options.max_obstacle_radius_m = 15;
@@ -75,16 +74,9 @@ Run run(Make make, double obstacle_coverage_percent) {
   return {m.trajectory_hash, m.first_all_arrived_s, m.obstacle_collisions + m.robot_collisions};
 }
 
-bool corpus_present() {
-  if (std::filesystem::exists(kOverlay)) return true;
-  WARN("corpus not present: " << kOverlay);
-  return false;
-}
-
 }  // namespace
 
-TEST_CASE("the CNL formation robot drives example_formation's team along the hand-written robot's trajectory") {
-  if (!corpus_present()) return;
+TEST_CASE("the CNL formation robot drives the demo mission's team along the hand-written robot's trajectory") {
   const Run reference = run(hand_written, 2.0);
   const Run network = run(generated, 2.0);
   REQUIRE(reference.all_arrived_s > 0);

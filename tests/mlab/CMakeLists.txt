@@ -1,19 +1,19 @@
 # Tests of the console: CMDL and plans, the mission executor, runs of the corpus missions.
 cohort_add_test(mlab_executor_tests SOURCES executor_test.cpp LIBS cohort::mlab)
-# End to end: the mlab executable on the corpus missions, in process, with robot
-# processes, and with robots started on their own (--robots).
-cohort_add_test(mlab_missions_tests SOURCES missions_test.cpp LIBS)
-target_compile_definitions(mlab_missions_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}"
+# End to end: the mlab executable on Cohort's missions (missions/) and the corpus
+# missions, in process, with robot processes, and with robots started on their own
+# (--robots).
+cohort_add_test(mlab_missions_tests CORPUS SOURCES missions_test.cpp LIBS)
+target_compile_definitions(mlab_missions_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                            MLAB_PATH="$<TARGET_FILE:mlab>" SCOUTS_PATH="$<TARGET_FILE:scouts>"
                            SIMSERVER_PATH="$<TARGET_FILE:simserver>")
 add_dependencies(mlab_missions_tests mlab scouts simserver)
 
 # CMDL: the parser, plans, the corpus scripts, the golden files (testdata/cmdl, rewritten
 # by scripts/regen-cmdl-golden with cmdl_check) and `mlab check`.
-cohort_add_test(mlab_cmdl_tests SOURCES cmdl_parser_test.cpp cmdl_plan_test.cpp cmdl_corpus_test.cpp
+cohort_add_test(mlab_cmdl_tests CORPUS SOURCES cmdl_parser_test.cpp cmdl_plan_test.cpp cmdl_corpus_test.cpp
                 cmdl_golden_test.cpp check_mission_test.cpp LIBS cohort::mlab)
-target_compile_definitions(mlab_cmdl_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}"
-                           COHORT_CMDL_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/cmdl")
+target_compile_definitions(mlab_cmdl_tests PRIVATE COHORT_CMDL_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/cmdl")
 # `mlab check` on its own, for scripts/regen-cmdl-golden.
 add_executable(cmdl_check cmdl_check_main.cpp)
 target_link_libraries(cmdl_check PRIVATE cohort::mlab)

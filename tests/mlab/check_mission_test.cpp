@@ -28,9 +28,9 @@ TEST_CASE("mlab check prints the plan of a valid script on stdout and exits 0") 
 }
 
 TEST_CASE("mlab check writes warnings and their count on stderr, and still the plan, for a valid script") {
-  const Checked c = check(std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/tech-demo4");
+  const Checked c = check(kTestData + "/fail_duplicate_label.cmdl");
   CHECK(c.status == tools::kCheckOk);
-  CHECK(c.err.find(": warning: step label '1' is given again (first at line 22)\n") != std::string::npos);
+  CHECK(c.err.find(": warning: step label '1' is given again (first at line 7)\n") != std::string::npos);
   CHECK(c.err.find("\n0 errors, 1 warning\n") != std::string::npos);
   CHECK_FALSE(c.out.empty());
 }

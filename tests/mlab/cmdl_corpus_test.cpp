@@ -2,12 +2,15 @@
 // against its overlay: a test per file, with the facts a reader can check by eye
 // (units, robots, step labels, a goal in world coordinates, the warnings).
 
+#include "corpus.hpp"
+
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/runtime/diagnostic.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -24,10 +27,10 @@ struct Loaded {
   std::vector<std::string> kinds;  // Each diagnostic's kind id, in order.
 };
 
-Loaded load(const std::string& script) {
+Loaded load(const std::filesystem::path& corpus, const std::string& script) {
   Loaded l;
   Diagnostics diags;
-  const bool ok = load_plan(std::string(COHORT_CORPUS_DIR) + "/" + script, &l.plan, diags);
+  const bool ok = load_plan((corpus / script).string(), &l.plan, diags);
   INFO(diags.render());
   REQUIRE(ok);
   REQUIRE(diags.error_count() == 0);
@@ -72,7 +75,9 @@ void check_formation_demo(const Loaded& l, const std::string& kind) {
 }  // namespace
 
 TEST_CASE("corpus box: four ROBOTs start at AA-AA1 spaced (5, -10) and occupy BP-End") {
-  const Loaded l = load("mlab-2.0_demos/box");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/box");
   CHECK(l.plan.mission_name == "Box Canyon");
   CHECK(unit_names(l.plan) == Names{"scouts"});
   CHECK(l.plan.robots.size() == 4);
@@ -84,7 +89,9 @@ TEST_CASE("corpus box: four ROBOTs start at AA-AA1 spaced (5, -10) and occupy BP
 }
 
 TEST_CASE("corpus democ: two bluerobots in sub-units split to Rec-1 and Rec-2 by bare names") {
-  const Loaded l = load("mlab-2.0_demos/democ");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/democ");
   CHECK(unit_names(l.plan) == Names{"scouts", "veh-a", "veh-b"});
   REQUIRE(l.plan.robots.size() == 2);
   CHECK(l.plan.kinds[0].executable == "mlab-2.0-robot");
@@ -98,7 +105,9 @@ TEST_CASE("corpus democ: two bluerobots in sub-units split to Rec-1 and Rec-2 by
 }
 
 TEST_CASE("corpus democ-photo: the democ mission with ROBOTs and trails on") {
-  const Loaded l = load("mlab-2.0_demos/democ-photo");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/democ-photo");
   CHECK(unit_names(l.plan) == Names{"scouts", "veh-a", "veh-b"});
   CHECK(l.plan.kinds.at(0).name == "ROBOT");
   CHECK(l.plan.robots.size() == 2);
@@ -109,7 +118,9 @@ TEST_CASE("corpus democ-photo: the democ mission with ROBOTs and trails on") {
 }
 
 TEST_CASE("corpus drv: the script's own SP line is the start, and tty_num is noted") {
-  const Loaded l = load("mlab-2.0_demos/drv");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/drv");
   CHECK(unit_names(l.plan) == Names{"unit-george"});
   REQUIRE(l.plan.robots.size() == 1);
   const RobotKind& george = l.plan.kinds.at(0);
@@ -125,7 +136,9 @@ TEST_CASE("corpus drv: the script's own SP line is the start, and tty_num is not
 }
 
 TEST_CASE("corpus example3: obstacles seeded, AND on its own line, AXIS-Gamma1 is PP Gamma1") {
-  const Loaded l = load("mlab-2.0_demos/example3");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/example3");
   CHECK(unit_names(l.plan) == Names{"scouts", "scouts-1", "scouts-2"});
   CHECK(l.plan.robots.size() == 4);
   CHECK(l.plan.world.create_obstacles);
@@ -142,14 +155,18 @@ TEST_CASE("corpus example3: obstacles seeded, AND on its own line, AXIS-Gamma1 i
 }
 
 TEST_CASE("corpus example_formation: every formation between PP-CHARLIE and PP-DELTA") {
-  const Loaded l = load("mlab-2.0_demos/example_formation");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/example_formation");
   check_formation_demo(l, "ROBOT");
   CHECK(l.plan.world.seed == 5052u);
   CHECK(l.kinds == Names{"setting_ignored"});
 }
 
 TEST_CASE("corpus example_multi: a NEW-ROBOT on another host, noted") {
-  const Loaded l = load("mlab-2.0_demos/example_multi");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/example_multi");
   check_formation_demo(l, "desotorobot");
   CHECK(l.plan.kinds[0].executable == "~robot/mission.linux/src/robot/robot");
   CHECK(l.plan.kinds[0].colour == "red");
@@ -158,7 +175,9 @@ TEST_CASE("corpus example_multi: a NEW-ROBOT on another host, noted") {
 }
 
 TEST_CASE("corpus example_turn: a diamond that turns at PP-ECHO") {
-  const Loaded l = load("mlab-2.0_demos/example_turn");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/example_turn");
   CHECK(l.plan.robots.size() == 4);
   CHECK(labels(l.plan) == Names{"0", "1", "2", "3", "4", "11", "12"});
   CHECK(goal(l.plan, 2) == Vec2(400, 500));
@@ -168,7 +187,9 @@ TEST_CASE("corpus example_turn: a diamond that turns at PP-ECHO") {
 }
 
 TEST_CASE("corpus peaceful: NEW-ROBOT over many lines, and the script's SP StartPlace") {
-  const Loaded l = load("mlab-2.0_demos/peaceful");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/peaceful");
   CHECK(unit_names(l.plan) == Names{"peaceful-robot"});
   const RobotKind& slow = l.plan.kinds.at(0);
   CHECK(slow.name == "slow-robot");
@@ -183,7 +204,9 @@ TEST_CASE("corpus peaceful: NEW-ROBOT over many lines, and the script's SP Start
 }
 
 TEST_CASE("corpus robot-lab1: StartPlace is the overlay's hidden PP") {
-  const Loaded l = load("mlab-2.0_demos/robot-lab1");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/robot-lab1");
   CHECK(unit_names(l.plan) == Names{"unit-stimpy"});
   CHECK(l.plan.robots.size() == 1);
   CHECK(l.plan.steps.size() == 7);
@@ -193,7 +216,9 @@ TEST_CASE("corpus robot-lab1: StartPlace is the overlay's hidden PP") {
 }
 
 TEST_CASE("corpus robot-lab2: a parameter list whose last lines are comments") {
-  const Loaded l = load("mlab-2.0_demos/robot-lab2");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/robot-lab2");
   CHECK(l.plan.kinds.at(0).parameters.size() == 5);
   CHECK(labels(l.plan) == Names{"0", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10"});
   CHECK(goal(l.plan, 1) == Vec2(11.6, 6.9));
@@ -201,7 +226,9 @@ TEST_CASE("corpus robot-lab2: a parameter list whose last lines are comments") {
 }
 
 TEST_CASE("corpus squeeze: the box mission through a gap") {
-  const Loaded l = load("mlab-2.0_demos/squeeze");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/squeeze");
   CHECK(l.plan.robots.size() == 4);
   CHECK(l.plan.steps.size() == 6);
   CHECK(goal(l.plan, 2) == Vec2(600, 300));
@@ -209,8 +236,10 @@ TEST_CASE("corpus squeeze: the box mission through a gap") {
 }
 
 TEST_CASE("corpus tech-demo2 and tech-demo3: two and three ROBOTs along tech-demo.ovl") {
-  const Loaded two = load("mlab-2.0_demos/tech-demo2");
-  const Loaded three = load("mlab-2.0_demos/tech-demo3");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded two = load(*corpus, "mlab-2.0_demos/tech-demo2");
+  const Loaded three = load(*corpus, "mlab-2.0_demos/tech-demo3");
   CHECK(two.plan.robots.size() == 2);
   CHECK(three.plan.robots.size() == 3);
   for (const Loaded* l : {&two, &three}) {
@@ -222,7 +251,9 @@ TEST_CASE("corpus tech-demo2 and tech-demo3: two and three ROBOTs along tech-dem
 }
 
 TEST_CASE("corpus tech-demo4: two steps labelled 1, both run in order") {
-  const Loaded l = load("mlab-2.0_demos/tech-demo4");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Loaded l = load(*corpus, "mlab-2.0_demos/tech-demo4");
   CHECK(l.plan.robots.size() == 4);
   CHECK(labels(l.plan) == Names{"0", "1", "1", "2", "3", "4", "5", "6", "7", "8", "9", "10", "11", "12"});
   CHECK(l.plan.steps[1].commands[0].command == MissionCommand::occupy);
@@ -231,9 +262,11 @@ TEST_CASE("corpus tech-demo4: two steps labelled 1, both run in order") {
 }
 
 TEST_CASE("corpus usability Task0 and Task4 example: one CDL robot started at StartPlace") {
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
   for (const char* script : {"usability_demos-1997/Task0/example", "usability_demos-1997/Task4/example"}) {
     INFO(script);
-    const Loaded l = load(script);
+    const Loaded l = load(*corpus, script);
     CHECK(unit_names(l.plan) == Names{"all"});
     REQUIRE(l.plan.robots.size() == 1);
     CHECK(l.plan.kinds[0].executable == "exampleRobot1");

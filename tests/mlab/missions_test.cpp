@@ -1,13 +1,16 @@
-// The corpus missions run with the mlab executable, as a user runs them: in process
-// and with robot processes over LCM multicast on loopback (each test its own port),
-// and with robots started on their own before mlab (--robots).
+// Missions run with the mlab executable, as a user runs them: in process and with
+// robot processes over LCM multicast on loopback (each test its own port), and with
+// robots started on their own before mlab (--robots). Cohort's own mission
+// (missions/dogleg) runs on a bare clone; the corpus missions when the corpus is there.
 
 #include "child_process.hpp"
+#include "corpus.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +19,15 @@ using cohort::test::value_after;
 
 namespace {
 
-const std::string kDemos = std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/";
+const std::string kMissions = std::string(COHORT_MISSIONS_DIR) + "/";
+const std::string kDogleg = kMissions + "dogleg";
+
+// The corpus's mlab-2.0_demos folder, ending in '/', or a skip (common/corpus.hpp).
+std::optional<std::string> corpus_demos() {
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return std::nullopt;
+  return (*corpus / "mlab-2.0_demos").string() + "/";
+}
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("cohort_mlab_" + name + "_" + std::to_string(getpid()))).string();
@@ -58,44 +69,86 @@ void require_completed(const Run& r, const std::string& steps) {
 
 }  // namespace
 
-// Every mission the issue names, in process, to completion (seed 1).
+// Cohort's own mission: what scripts/demo runs, on any clone.
+TEST_CASE("dogleg, the demo mission, runs to completion in process with no collision") {
+  const Run r = mlab({"run", "--inproc", kDogleg}, "dogleg");
+  require_completed(r, "6 of 6");
+  CHECK(r.output.find("scouts MOVETO PP-Bend (wedge)") != std::string::npos);
+  CHECK(r.output.find("scouts MOVETO PP-Saddle (column)") != std::string::npos);
+  CHECK(r.output.find("scouts MOVETO OBJ-Summit (line)") != std::string::npos);
+  CHECK(r.output.find("4 robots, 0 lost; collisions robot-obstacle 0, robot-robot 0") != std::string::npos);
+}
+
+TEST_CASE("dogleg with robot processes in lockstep gives the in-process run's trajectory") {
+  const Run inproc = mlab({"run", "--inproc", "--quiet", kDogleg}, "dogleg_inproc");
+  const Run procs = mlab({"run", "--quiet", "--lcm-url", lcm_url(17715), kDogleg}, "dogleg_procs");
+  require_completed(procs, "6 of 6");
+  CHECK_FALSE(hash_of(procs.output).empty());
+  CHECK(hash_of(procs.output) == hash_of(inproc.output));
+}
+
+// Every corpus mission the issue names, in process, to completion (seed 1).
 TEST_CASE("example_turn runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "example_turn"}, "turn"), "7 of 7");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "example_turn"}, "turn"), "7 of 7");
 }
 TEST_CASE("example_formation runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "example_formation"}, "formation"), "13 of 13");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "example_formation"}, "formation"), "13 of 13");
 }
 TEST_CASE("example_multi runs to completion with its robot mapped") {
-  require_completed(mlab({"run", "--inproc", "--quiet", "--robot", "desotorobot=ROBOT", kDemos + "example_multi"},
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", "--robot", "desotorobot=ROBOT", *demos + "example_multi"},
                          "multi"),
                     "13 of 13");
 }
 TEST_CASE("example3 runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "example3"}, "example3"), "11 of 11");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "example3"}, "example3"), "11 of 11");
 }
 TEST_CASE("democ runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "democ"}, "democ"), "11 of 11");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "democ"}, "democ"), "11 of 11");
 }
 TEST_CASE("democ-photo runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "democ-photo"}, "democ_photo"), "11 of 11");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "democ-photo"}, "democ_photo"), "11 of 11");
 }
 TEST_CASE("robot-lab1 runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "robot-lab1"}, "lab1"), "7 of 7");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "robot-lab1"}, "lab1"), "7 of 7");
 }
 TEST_CASE("robot-lab2 runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "robot-lab2"}, "lab2"), "11 of 11");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "robot-lab2"}, "lab2"), "11 of 11");
 }
 TEST_CASE("peaceful runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "peaceful"}, "peaceful"), "11 of 11");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "peaceful"}, "peaceful"), "11 of 11");
 }
 TEST_CASE("drv runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "drv"}, "drv"), "7 of 7");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "drv"}, "drv"), "7 of 7");
 }
 TEST_CASE("tech-demo2 runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "tech-demo2"}, "td2"), "13 of 13");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "tech-demo2"}, "td2"), "13 of 13");
 }
 TEST_CASE("tech-demo3 runs to completion") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "tech-demo3"}, "td3"), "13 of 13");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "tech-demo3"}, "td3"), "13 of 13");
 }
 
 // The teleautonomy cases (box canyon, a gap too narrow, a wall across the way): what
@@ -113,48 +166,58 @@ void require_stuck(const Run& r, const std::string& steps) {
 const std::string kNoAvoidPast = "navigation_avoid_past_gain=0";
 
 TEST_CASE("box: the scouts leave the box canyon by avoid-past; without it they stay in it") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "box"}, "box"), "6 of 6");
-  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "box"}, "box_stuck"), "2 of 6");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "box"}, "box"), "6 of 6");
+  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, *demos + "box"}, "box_stuck"), "2 of 6");
 }
 TEST_CASE("squeeze: the scouts go around the canyon with the gap; without avoid-past they stay in it") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "squeeze"}, "squeeze"), "6 of 6");
-  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "squeeze"}, "squeeze_stuck"), "2 of 6");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "squeeze"}, "squeeze"), "6 of 6");
+  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, *demos + "squeeze"}, "squeeze_stuck"), "2 of 6");
 }
 TEST_CASE("tech-demo4: the scouts get around the wall by avoid-past; without it they stay at it") {
-  require_completed(mlab({"run", "--inproc", "--quiet", kDemos + "tech-demo4"}, "td4"), "14 of 14");
-  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "tech-demo4"}, "td4_stuck"), "9 of 14");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  require_completed(mlab({"run", "--inproc", "--quiet", *demos + "tech-demo4"}, "td4"), "14 of 14");
+  require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, *demos + "tech-demo4"}, "td4_stuck"), "9 of 14");
 }
 TEST_CASE("tech-demo2 without avoid-past stays in the box canyon before BP-Telop-end") {
-  const Run r = mlab({"run", "--inproc", "--param", kNoAvoidPast, kDemos + "tech-demo2"}, "td2_stuck");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  const Run r = mlab({"run", "--inproc", "--param", kNoAvoidPast, *demos + "tech-demo2"}, "td2_stuck");
   require_stuck(r, "8 of 13");
   CHECK(r.output.find("step 8    FAILED") != std::string::npos);
 }
 
 TEST_CASE("mlab run refuses a --param key no robot has, naming it") {
-  const Run r = mlab({"run", "--inproc", "--param", "nonsense_gain=1", kDemos + "example_turn"}, "param_bad", 60);
+  const Run r = mlab({"run", "--inproc", "--param", "nonsense_gain=1", kDogleg}, "param_bad", 60);
   INFO(r.output);
   CHECK(r.status == 2);
   CHECK(r.output.find("nonsense_gain: unknown parameter nonsense_gain") != std::string::npos);
-  const Run u = mlab({"run", "--inproc", "--param", "navigation_noise_gain", kDemos + "example_turn"}, "param_use", 60);
+  const Run u = mlab({"run", "--inproc", "--param", "navigation_noise_gain", kDogleg}, "param_use", 60);
   CHECK(u.status == 2);
   CHECK(u.output.find("--param needs KEY=NUMBER") != std::string::npos);
 }
 
 TEST_CASE("robot processes that refuse to start leave the mission NOT completed, never vacuously done") {
   const Run r = mlab({"run", "--lcm-url", lcm_url(17714), "--wait-births", "5", "--param", "nonsense_gain=1",
-                      kDemos + "example_turn"},
+                      kDogleg},
                      "procs_refuse", 120);
   INFO(r.output);
   CHECK(r.status == 1);
   CHECK(r.output.find("unknown parameter nonsense_gain") != std::string::npos);
   CHECK(r.output.find("never announced itself") != std::string::npos);
   CHECK(r.output.find("skipped: a unit of the step has no robot left") != std::string::npos);
-  CHECK(r.output.find("NOT completed: 3 of 7") != std::string::npos);  // STOP, QUIT and START need no robot
+  CHECK(r.output.find("NOT completed: 3 of 6") != std::string::npos);  // STOP, QUIT and START need no robot
   CHECK(r.output.find("4 robots, 4 lost") != std::string::npos);
 }
 
 TEST_CASE("example_multi without a mapping names the robot that does not exist here and how to map it") {
-  const Run r = mlab({"run", "--inproc", kDemos + "example_multi"}, "multi_unmapped", 60);
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  const Run r = mlab({"run", "--inproc", *demos + "example_multi"}, "multi_unmapped", 60);
   INFO(r.output);
   CHECK(r.status == 2);
   CHECK(r.output.find("NEW-ROBOT desotorobot runs \"~robot/mission.linux/src/robot/robot\", which does not exist "
@@ -162,26 +225,30 @@ TEST_CASE("example_multi without a mapping names the robot that does not exist h
 }
 
 TEST_CASE("example_formation with robot processes in lockstep gives the in-process run's trajectory") {
-  const Run inproc = mlab({"run", "--inproc", "--quiet", kDemos + "example_formation"}, "formation_inproc");
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  const Run inproc = mlab({"run", "--inproc", "--quiet", *demos + "example_formation"}, "formation_inproc");
   const Run procs =
-      mlab({"run", "--quiet", "--lcm-url", lcm_url(17711), kDemos + "example_formation"}, "formation_procs");
+      mlab({"run", "--quiet", "--lcm-url", lcm_url(17711), *demos + "example_formation"}, "formation_procs");
   require_completed(procs, "13 of 13");
   CHECK(hash_of(procs.output) == hash_of(inproc.output));
   CHECK_FALSE(hash_of(procs.output).empty());
 }
 
 TEST_CASE("example_multi runs with its robot mapped to robot processes") {
+  const auto demos = corpus_demos();
+  if (!demos) return;
   require_completed(mlab({"run", "--quiet", "--lcm-url", lcm_url(17712), "--robot", "desotorobot=ROBOT",
-                          kDemos + "example_multi"},
+                          *demos + "example_multi"},
                          "multi_procs"),
                     "13 of 13");
 }
 
 TEST_CASE("a run's log replays into a picture, with its progress lines") {
-  const std::string log = temp_path("turn.lcmlog"), png = temp_path("turn_replay.png");
-  const Run r = mlab({"run", "--inproc", "--log", log, kDemos + "example_turn"}, "turn_log");
-  require_completed(r, "7 of 7");
-  const Run replay = mlab({"replay", log, "--picture", png}, "turn_replay", 60);
+  const std::string log = temp_path("dogleg.lcmlog"), png = temp_path("dogleg_replay.png");
+  const Run r = mlab({"run", "--inproc", "--log", log, kDogleg}, "dogleg_log");
+  require_completed(r, "6 of 6");
+  const Run replay = mlab({"replay", log, "--picture", png}, "dogleg_replay", 60);
   INFO(replay.output);
   CHECK(replay.status == 0);
   CHECK(replay.output.find("mission completed") != std::string::npos);
@@ -192,8 +259,8 @@ TEST_CASE("a run's log replays into a picture, with its progress lines") {
 }
 
 TEST_CASE("mlab run --robots commands robots started on their own, and reports one that goes silent") {
-  // The robots' world: a simserver of its own, in real time (20x), its two robots at
-  // PP-CHARLIE waiting there; then two scouts processes; then mlab.
+  // The robots' world: a simserver of its own, in real time (20x), its three robots at
+  // AA-Staging waiting there; then three scouts processes; then mlab.
   const std::string url = lcm_url(17713);
   const std::string dir = temp_path("robots_dir");
   std::filesystem::create_directories(dir);
@@ -201,16 +268,16 @@ TEST_CASE("mlab run --robots commands robots started on their own, and reports o
   {
     std::ofstream out(script);
     out << "MISSION NAME \"Robots out there\"\n"
-        << "OVERLAY \"" << kDemos << "example_formation.ovl\"\n"
+        << "OVERLAY \"" << kMissions << "dogleg.ovl\"\n"
         << "UNIT <pair> ROBOT ROBOT ROBOT\n"
         << "COMMAND LIST:\n"
-        << " 0. UNIT pair START PP-CHARLIE 0 20\n"
-        << " 1. UNIT pair MOVETO PP-DELTA FORMATION Line\n"
+        << " 0. UNIT pair START AA-Staging 0 20\n"
+        << " 1. UNIT pair MOVETO PP-Bend FORMATION Line\n"
         << " 2. UNIT pair STOP\n"
         << " 3. Quit\n";
   }
-  ChildProcess world({SIMSERVER_PATH, kDemos + "example_formation.ovl", "--robots", "3", "--start", "PP-Charlie",
-                      "--goal", "PP-Charlie", "--realtime", "--speed-factor", "20", "--max-time", "3000", "--linger",
+  ChildProcess world({SIMSERVER_PATH, kMissions + "dogleg.ovl", "--robots", "3", "--start", "AA-Staging",
+                      "--goal", "AA-Staging", "--realtime", "--speed-factor", "20", "--max-time", "3000", "--linger",
                       "3000", "--lcm-url", url, "--quiet"},
                      temp_path("robots_world.txt"));
   std::vector<std::unique_ptr<ChildProcess>> robots;

@@ -1,5 +1,7 @@
 // Every overlay of the original MissionLab corpus loads unmodified, with what it holds.
 
+#include "corpus.hpp"
+
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/odl/parser.hpp"
 
@@ -75,14 +77,8 @@ const std::map<std::string, Expected>& corpus_expectations() {
   return table;
 }
 
-bool corpus_present() {
-  const fs::path root(COHORT_CORPUS_DIR);
-  return fs::is_directory(root / "mlab-2.0_demos") && fs::is_directory(root / "usability_demos-1997");
-}
-
-// Every .ovl under mlab-2.0_demos and usability_demos-1997/Task*/, relative to the corpus.
-std::vector<std::string> corpus_overlays() {
-  const fs::path root(COHORT_CORPUS_DIR);
+// Every .ovl under the corpus (mlab-2.0_demos and usability_demos-1997/Task*/), relative to it.
+std::vector<std::string> corpus_overlays(const fs::path& root) {
   std::vector<std::string> found;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
     if (!entry.is_regular_file() || entry.path().extension() != ".ovl") continue;
@@ -92,13 +88,11 @@ std::vector<std::string> corpus_overlays() {
   return found;
 }
 
-std::string corpus_path(const std::string& relative) { return (fs::path(COHORT_CORPUS_DIR) / relative).string(); }
-
 // Loads a corpus overlay and requires that it has no diagnostic at all.
-Overlay load_clean(const std::string& relative) {
+Overlay load_clean(const fs::path& path) {
   Diagnostics diags;
   Overlay overlay;
-  const bool ok = load_overlay(corpus_path(relative), &overlay, diags);
+  const bool ok = load_overlay(path.string(), &overlay, diags);
   INFO(diags.render());
   REQUIRE(ok);
   REQUIRE(diags.all().empty());
@@ -120,11 +114,9 @@ void check_point(const Vec2& p, double x, double y) {
 }  // namespace
 
 TEST_CASE("every corpus overlay loads with no diagnostics and the statement counts counted by hand") {
-  if (!corpus_present()) {
-    WARN("MissionLab corpus not found at " COHORT_CORPUS_DIR "; skipping");
-    return;
-  }
-  const auto files = corpus_overlays();
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const auto files = corpus_overlays(*corpus);
   const auto& table = corpus_expectations();
   // The table covers exactly the files there are: a new corpus file needs its counts.
   std::vector<std::string> listed;
@@ -134,7 +126,7 @@ TEST_CASE("every corpus overlay loads with no diagnostics and the statement coun
 
   for (const auto& file : files) {
     INFO(file);
-    const Overlay overlay = load_clean(file);
+    const Overlay overlay = load_clean(*corpus / file);
     const auto it = table.find(file);
     REQUIRE(it != table.end());
     const Expected& expected = it->second;
@@ -161,8 +153,9 @@ TEST_CASE("every corpus overlay loads with no diagnostics and the statement coun
 }
 
 TEST_CASE("example_formation.ovl holds PP Charlie at (50, 400) in a 1000 x 675 area with origin (30, -200)") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("mlab-2.0_demos/example_formation.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "mlab-2.0_demos/example_formation.ovl");
   CHECK(o.scenario == "Formation Demo");
   CHECK(o.site == "Simulation");
   REQUIRE(o.mission_area);
@@ -186,8 +179,9 @@ TEST_CASE("example_formation.ovl holds PP Charlie at (50, 400) in a 1000 x 675 a
 }
 
 TEST_CASE("tech-demo.ovl's obstacles form a wall of radius-8 circles and its hidden passage points keep their radius") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("mlab-2.0_demos/tech-demo.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "mlab-2.0_demos/tech-demo.ovl");
   CHECK(o.scenario == "GT/UTA Tech Demo");
   REQUIRE(o.origin);
   check_point(*o.origin, 60, 40);
@@ -236,8 +230,9 @@ TEST_CASE("tech-demo.ovl's obstacles form a wall of radius-8 circles and its hid
 }
 
 TEST_CASE("robot-lab2.ovl's boundaries are closed rooms and its gaps are doors 1.5 wide") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("mlab-2.0_demos/robot-lab2.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "mlab-2.0_demos/robot-lab2.ovl");
   REQUIRE(o.mission_area);
   check_point(*o.mission_area, 14, 19);
   check_point(*o.origin, 0.25, 0.5);
@@ -271,8 +266,9 @@ TEST_CASE("robot-lab2.ovl's boundaries are closed rooms and its gaps are doors 1
 }
 
 TEST_CASE("a usability World_A's objects keep their mobility and colour, quoted or bare") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("usability_demos-1997/Task2/World_A.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "usability_demos-1997/Task2/World_A.ovl");
   CHECK(o.scenario.empty());
   CHECK(o.site.empty());
   check_point(*o.mission_area, 21, 15);
@@ -308,8 +304,9 @@ TEST_CASE("a usability World_A's objects keep their mobility and colour, quoted 
 }
 
 TEST_CASE("example3.ovl reads widths, a radius on a one-point OBJ, and an LDLC with a trailing comment") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("mlab-2.0_demos/example3.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "mlab-2.0_demos/example3.ovl");
   check_point(*o.origin, 30, 0);
   const Measure& delta = require(o, K::gap, "Delta");
   check_point(delta.points[0], 150, 300);
@@ -336,8 +333,9 @@ TEST_CASE("example3.ovl reads widths, a radius on a one-point OBJ, and an LDLC w
 }
 
 TEST_CASE("democ-photo.ovl names its map and lists an eight-point area over eight lines") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("mlab-2.0_demos/democ-photo.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "mlab-2.0_demos/democ-photo.ovl");
   REQUIRE(o.maps.size() == 1);
   CHECK(o.maps[0] == "democ-map.mapinfo");
   check_point(*o.mission_area, 1773, 1884);
@@ -354,8 +352,9 @@ TEST_CASE("democ-photo.ovl names its map and lists an eight-point area over eigh
 }
 
 TEST_CASE("urban_street1.ovl keeps unnamed boundaries and a negative origin written before a comment") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("mlab-2.0_demos/urban_street1.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "mlab-2.0_demos/urban_street1.ovl");
   check_point(*o.origin, -185, -170);
   std::size_t unnamed = 0;
   for (const auto& m : o.measures) unnamed += (m.kind == K::boundary && m.name.empty()) ? 1 : 0;
@@ -367,8 +366,9 @@ TEST_CASE("urban_street1.ovl keeps unnamed boundaries and a negative origin writ
 }
 
 TEST_CASE("drv.ovl reads a point separated by a tab and coordinates far outside the area") {
-  if (!corpus_present()) return;
-  const Overlay o = load_clean("mlab-2.0_demos/drv.ovl");
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const Overlay o = load_clean(*corpus / "mlab-2.0_demos/drv.ovl");
   const Measure& west = require(o, K::pp, "west");
   check_point(west.points[0], -100, 1.84);
   CHECK(*west.size == 0.2);

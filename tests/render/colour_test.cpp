@@ -1,3 +1,5 @@
+#include "corpus.hpp"
+
 #include "cohort/render/robot_palette.hpp"
 #include "cohort/render/x11_colour.hpp"
 
@@ -21,9 +23,9 @@ std::string lower(std::string text) {
 }
 
 // The colour word of every OBJECT statement in the corpus's overlays.
-std::vector<std::string> corpus_object_colours() {
+std::vector<std::string> corpus_object_colours(const std::filesystem::path& corpus) {
   std::vector<std::string> colours;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(COHORT_CORPUS_DIR)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(corpus)) {
     if (!entry.is_regular_file() || lower(entry.path().extension().string()) != ".ovl") continue;
     std::ifstream in(entry.path());
     std::string line;
@@ -46,8 +48,9 @@ std::vector<std::string> corpus_object_colours() {
 }  // namespace
 
 TEST_CASE("every object colour in the MissionLab corpus has an X11 value") {
-  REQUIRE(std::filesystem::is_directory(COHORT_CORPUS_DIR));
-  const std::vector<std::string> colours = corpus_object_colours();
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const std::vector<std::string> colours = corpus_object_colours(*corpus);
   REQUIRE(colours.size() >= 150);  // 188 OBJECT statements across the usability demos.
   std::set<std::string> names;
   for (const std::string& colour : colours) {

@@ -1,8 +1,8 @@
 # One binary per runtime area.
 cohort_add_test(runtime_formation_tests SOURCES formation_test.cpp LIBS cohort::runtime)
 cohort_add_test(runtime_executive_tests SOURCES executive_test.cpp LIBS cohort::runtime)
-cohort_add_test(runtime_params_tests SOURCES params_test.cpp diagnostic_test.cpp parse_number_test.cpp LIBS cohort::runtime)
-target_compile_definitions(runtime_params_tests PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}")
+cohort_add_test(runtime_params_tests CORPUS SOURCES params_test.cpp diagnostic_test.cpp parse_number_test.cpp
+                LIBS cohort::runtime)
 cohort_add_test(runtime_fsa_tests SOURCES fsa_test.cpp LIBS cohort::runtime)
 cohort_add_test(runtime_ugv_tests SOURCES ugv_arbiter_test.cpp ugv_formation_test.cpp ugv_behavior_test.cpp
                 ugv_drive_test.cpp ugv_config_test.cpp LIBS cohort::runtime)

@@ -1,3 +1,5 @@
+#include "corpus.hpp"
+
 #include "cohort/runtime/params/parameter_store.hpp"
 #include "cohort/runtime/params/personality.hpp"
 
@@ -137,12 +139,11 @@ TEST_CASE("personality file in MissionLab's format parses") {
 }
 
 TEST_CASE("the corpus personality file parses unmodified") {
-  const std::string path = std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/personality_file";
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  const std::string path = (*corpus / "mlab-2.0_demos/personality_file").string();
   const std::string text = read_file(path);
-  if (text.empty()) {
-    WARN("corpus not present at " << path);
-    return;
-  }
+  REQUIRE_FALSE(text.empty());
   Personality p;
   std::string error;
   REQUIRE(parse_personality(text, path, &p, &error));

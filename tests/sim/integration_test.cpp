@@ -1,8 +1,9 @@
 // End-to-end runs with real processes: simserver and formation_robot executables
 // over LCM multicast on loopback (ttl=0, so nothing leaves the machine), and the same
-// run in-process. The mission is example_formation's first leg: the team starts at
-// PP-Charlie (START PP-CHARLIE 0 20) and moves to PP-Delta across the random field of
-// its SET lines (2 % coverage, radii 3..15 m, seed 5052), in wedge formation.
+// run in-process. The mission is the first leg of Cohort's demo mission
+// (missions/dogleg): the team starts at AA-Staging (START AA-Staging 0 20) and moves
+// 800 m east to PP-Bend across a random field (2 % coverage, radii 3..15 m, seed
+// 5052), in wedge formation.
 
 #include "child_process.hpp"
 
@@ -24,12 +25,12 @@ using cohort::test::value_after;
 
 namespace {
 
-const std::string kOverlay = std::string(COHORT_CORPUS_DIR) + "/mlab-2.0_demos/example_formation.ovl";
+const std::string kOverlay = std::string(COHORT_MISSIONS_DIR) + "/dogleg.ovl";
 constexpr int kSeed = 11;
 
 std::vector<std::string> server_args(const std::vector<std::string>& extra) {
-  std::vector<std::string> args{SIMSERVER_PATH, kOverlay, "--start", "PP-Charlie", "--start-offset", "0,20", "--goal",
-                                "PP-Delta", "--formation", "wedge", "--obstacle-coverage", "2", "--min-obstacle-radius",
+  std::vector<std::string> args{SIMSERVER_PATH, kOverlay, "--start", "AA-Staging", "--start-offset", "0,20", "--goal",
+                                "PP-Bend", "--formation", "wedge", "--obstacle-coverage", "2", "--min-obstacle-radius",
                                 "3", "--max-obstacle-radius", "15", "--obstacle-seed", "5052", "--seed",
                                 std::to_string(kSeed), "--max-time", "400", "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
@@ -80,16 +81,9 @@ bool wait_for_sim_time(lcm::LCM& bus, double t_s) {
   return watch.time_s >= t_s;
 }
 
-bool corpus_present() {
-  if (std::filesystem::exists(kOverlay)) return true;
-  WARN("corpus not present: " << kOverlay);
-  return false;
-}
-
 }  // namespace
 
-TEST_CASE("in-process: four formation robots cross example_formation's obstacle field in wedge") {
-  if (!corpus_present()) return;
+TEST_CASE("in-process: four formation robots cross the demo mission's obstacle field in wedge") {
   const RunResult r = run_in_process();
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -107,7 +101,6 @@ TEST_CASE("in-process: four formation robots cross example_formation's obstacle 
 }
 
 TEST_CASE("a different obstacle seed gives a different obstacle field and trajectory") {
-  if (!corpus_present()) return;
   ChildProcess a(server_args({"--inproc", "--max-time", "1"}), log_path("seed_a"));
   ChildProcess b(server_args({"--inproc", "--max-time", "1", "--obstacle-seed", "450"}), log_path("seed_b"));
   a.wait(std::chrono::seconds(120));
@@ -119,7 +112,6 @@ TEST_CASE("a different obstacle seed gives a different obstacle field and trajec
 }
 
 TEST_CASE("four robot processes in lockstep over LCM give the in-process run's trajectory") {
-  if (!corpus_present()) return;
   const std::string url = lcm_url(17671);
   ChildProcess server(server_args({"--lcm-url", url, "--wait-births", "30"}), log_path("lcm_server"));
   // Listening before the robots start: the run cannot begin without them.
@@ -151,7 +143,6 @@ TEST_CASE("four robot processes in lockstep over LCM give the in-process run's t
 }
 
 TEST_CASE("killing one robot process mid-run: the simulator marks it lost and the others finish") {
-  if (!corpus_present()) return;
   const std::string url = lcm_url(17672);
   ChildProcess server(server_args({"--lcm-url", url, "--command-timeout", "1.0"}), log_path("kill_server"));
   lcm::LCM bus(url);  // listening before the robots start: the run cannot begin without them
@@ -167,10 +158,9 @@ TEST_CASE("killing one robot process mid-run: the simulator marks it lost and th
 }
 
 TEST_CASE("simserver --check exits 0 for a valid overlay, 1 for errors, 2 for I/O and usage") {
-  if (!corpus_present()) return;
   ChildProcess ok({SIMSERVER_PATH, "--check", kOverlay}, log_path("check_ok"));
   CHECK(ok.wait(std::chrono::seconds(30)) == 0);
-  CHECK(ok.output().find("Charlie") != std::string::npos);
+  CHECK(ok.output().find("Staging") != std::string::npos);
   const std::string bad = log_path("bad_overlay") + ".ovl";
   {
     std::ofstream out(bad);
@@ -189,13 +179,12 @@ TEST_CASE("simserver --check exits 0 for a valid overlay, 1 for errors, 2 for I/
 }
 
 TEST_CASE("the formation robot drives synchro-drive and Ackermann vehicles to the goal through simserver") {
-  if (!corpus_present()) return;
-  // Nomad 150 synchro drive at 0.6 m/s: 750 m takes about 21 minutes of simulated time.
-  ChildProcess synchro({SIMSERVER_PATH, kOverlay, "--inproc", "--start", "PP-Charlie", "--goal", "PP-Delta",
+  // Nomad 150 synchro drive at 0.6 m/s: 800 m takes about 22 minutes of simulated time.
+  ChildProcess synchro({SIMSERVER_PATH, kOverlay, "--inproc", "--start", "AA-Staging", "--goal", "PP-Bend",
                         "--formation", "none", "--robots", "2", "--vehicle", "synchro", "--max-time", "3000"},
                        log_path("synchro"));
   // Hummers (Ackermann) in wedge across the obstacle field.
-  ChildProcess ackermann({SIMSERVER_PATH, kOverlay, "--inproc", "--start", "PP-Charlie", "--goal", "PP-Delta",
+  ChildProcess ackermann({SIMSERVER_PATH, kOverlay, "--inproc", "--start", "AA-Staging", "--goal", "PP-Bend",
                           "--formation", "wedge", "--robots", "4", "--vehicle", "ackermann", "--obstacle-coverage",
                           "2", "--obstacle-seed", "5052", "--max-time", "1200"},
                          log_path("ackermann"));
@@ -210,7 +199,6 @@ TEST_CASE("the formation robot drives synchro-drive and Ackermann vehicles to th
 }
 
 TEST_CASE("real-time mode ticks on the wall clock and drives robot processes that run at their own rate") {
-  if (!corpus_present()) return;
   const std::string url = lcm_url(17673);
   // 20 simulated seconds at 20x: about one wall second, 200 ticks.
   ChildProcess server(server_args({"--lcm-url", url, "--realtime", "--speed-factor", "20", "--max-time", "20"}),
@@ -224,7 +212,7 @@ TEST_CASE("real-time mode ticks on the wall clock and drives robot processes tha
   const int status = server.wait(std::chrono::seconds(120));
   const std::string out = server.output();
   INFO(out);
-  CHECK(status == 1);  // 20 s is not enough to reach PP-Delta: the run ends at --max-time
+  CHECK(status == 1);  // 20 s is not enough to reach PP-Bend: the run ends at --max-time
   CHECK(out.find("(200 ticks)") != std::string::npos);
   CHECK(out.find("4 of 4 robots alive") != std::string::npos);
   std::smatch m;

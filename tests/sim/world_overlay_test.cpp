@@ -1,4 +1,6 @@
 // Worlds built from the original MissionLab overlays (the corpus), read by the ODL parser.
+#include "corpus.hpp"
+
 #include "cohort/runtime/diagnostic.hpp"
 #include "cohort/odl/parser.hpp"
 #include "cohort/sim/world/world.hpp"
@@ -14,12 +16,10 @@ namespace odl = cohort::odl;
 
 namespace {
 
-std::string corpus(const std::string& relative) { return std::string(COHORT_CORPUS_DIR) + "/" + relative; }
-
-std::unique_ptr<World> world_from(const std::string& path) {
+std::unique_ptr<World> world_from(const std::filesystem::path& path) {
   odl::Overlay overlay;
   cohort::runtime::Diagnostics diags;
-  const bool parsed = odl::load_overlay(path, &overlay, diags);
+  const bool parsed = odl::load_overlay(path.string(), &overlay, diags);
   INFO(diags.render());
   REQUIRE(parsed);
   std::string error;
@@ -32,18 +32,22 @@ std::unique_ptr<World> world_from(const std::string& path) {
 }  // namespace
 
 TEST_CASE("every corpus overlay builds a world") {
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
   int count = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(COHORT_CORPUS_DIR)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(*corpus)) {
     if (entry.path().extension() != ".ovl") continue;
     INFO(entry.path().string());
-    world_from(entry.path().string());
+    world_from(entry.path());
     ++count;
   }
   CHECK(count == 32);
 }
 
 TEST_CASE("drv.ovl: the MARC 362 boundary is walled, with the Door gap cut out of its east side") {
-  auto world = world_from(corpus("mlab-2.0_demos/drv.ovl"));
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  auto world = world_from(*corpus / "mlab-2.0_demos/drv.ovl");
   const WorldState& s = world->state();
   CHECK(s.area_min_m == Vec2(0.0, 0.0));
   CHECK(s.area_max_m == Vec2(15.0, 10.0));
@@ -74,7 +78,9 @@ TEST_CASE("drv.ovl: the MARC 362 boundary is walled, with the Door gap cut out o
 }
 
 TEST_CASE("usability Task2 World_A: 11 fixed objects are solid, 5 cans and the container are objects") {
-  auto world = world_from(corpus("usability_demos-1997/Task2/World_A.ovl"));
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  auto world = world_from(*corpus / "usability_demos-1997/Task2/World_A.ovl");
   const WorldState& s = world->state();
   CHECK(s.area_max_m == Vec2(21.0, 15.0));
   REQUIRE(s.objects.size() == 17);
