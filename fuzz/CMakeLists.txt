@@ -5,21 +5,19 @@ endif()
 
 set(COHORT_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-# The fuzzer is built from the parser's own sources, so that all of them are
-# instrumented for coverage and the sanitizers, and nothing else of cohort_sim is needed.
-# The list comes from cohort_sim itself and cannot drift from it.
-get_target_property(cohort_sim_sources cohort_sim SOURCES)
-set(odl_sources ${cohort_sim_sources})
-list(FILTER odl_sources INCLUDE REGEX "^src/odl/")
-list(TRANSFORM odl_sources PREPEND "${PROJECT_SOURCE_DIR}/sim/")
+# The fuzzer is built from the ODL library's own sources, so that all of them are
+# instrumented for coverage and the sanitizers. The list comes from cohort_odl itself
+# and cannot drift from it.
+get_target_property(odl_sources cohort_odl SOURCES)
+list(TRANSFORM odl_sources PREPEND "${PROJECT_SOURCE_DIR}/odl/")
 # cohort_support's sources (diagnostics, files, numbers), which every fuzzer uses.
 get_target_property(support_sources cohort_support SOURCES)
 list(TRANSFORM support_sources PREPEND "${PROJECT_SOURCE_DIR}/support/")
 
 add_executable(odl_fuzz odl_fuzz.cpp ${odl_sources} ${support_sources})
 target_include_directories(odl_fuzz PRIVATE
-  ${PROJECT_SOURCE_DIR}/sim/include ${PROJECT_SOURCE_DIR}/sim/src
-  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/odl/include ${PROJECT_SOURCE_DIR}/odl/src ${PROJECT_SOURCE_DIR}/runtime/include
+  ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
 target_link_libraries(odl_fuzz PRIVATE Eigen3::Eigen)
 target_compile_options(odl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
@@ -35,7 +33,8 @@ get_target_property(cohort_cnl_sources cohort_cnl SOURCES)
 list(TRANSFORM cohort_cnl_sources PREPEND "${PROJECT_SOURCE_DIR}/cnl/")
 add_executable(cnl_fuzz cnl_fuzz.cpp ${cohort_cnl_sources} ${support_sources})
 target_include_directories(cnl_fuzz PRIVATE
-  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/support/include
+  ${PROJECT_BINARY_DIR}/support/include)
 target_compile_definitions(cnl_fuzz PRIVATE COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
 target_compile_options(cnl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
@@ -53,7 +52,8 @@ list(TRANSFORM cohort_cdl_sources PREPEND "${PROJECT_SOURCE_DIR}/cdl/")
 add_executable(cdl_fuzz cdl_fuzz.cpp ${cohort_cdl_sources} ${cohort_cnl_sources} ${support_sources})
 target_include_directories(cdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/cdl/include ${PROJECT_SOURCE_DIR}/cdl/src
-  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/support/include
+  ${PROJECT_BINARY_DIR}/support/include)
 target_compile_definitions(cdl_fuzz PRIVATE COHORT_CDL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cdl/lib"
   COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib"
   COHORT_CDL_GOLDEN_ARCH="${PROJECT_SOURCE_DIR}/tests/cdl/testdata/golden_arch.cdl")
@@ -66,20 +66,19 @@ cohort_set_warnings(cdl_fuzz)
 
 # mlab's CMDL parser and make_plan on any script, the overlay (the golden files'
 # world.ovl) served from memory, and describe_plan on every plan. Built from
-# cohort_mlab's CMDL sources, the ODL parser, sim::find_point's file and the runtime
-# files they use.
+# cohort_mlab's CMDL sources, the ODL library and the runtime and support files they
+# use.
 get_target_property(cohort_mlab_sources cohort_mlab SOURCES)
 set(cmdl_sources ${cohort_mlab_sources})
 list(FILTER cmdl_sources INCLUDE REGEX "^src/(cmdl|plan|tools)/")
 list(TRANSFORM cmdl_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
 add_executable(cmdl_fuzz cmdl_fuzz.cpp ${cmdl_sources} ${odl_sources}
-  ${PROJECT_SOURCE_DIR}/sim/src/server/scenario.cpp
   ${PROJECT_SOURCE_DIR}/runtime/src/formation/shape.cpp ${PROJECT_SOURCE_DIR}/runtime/src/formation/stations.cpp
   ${support_sources})
 target_include_directories(cmdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src
-  ${PROJECT_SOURCE_DIR}/sim/include ${PROJECT_SOURCE_DIR}/sim/src
-  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/odl/include ${PROJECT_SOURCE_DIR}/odl/src
+  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
 target_compile_definitions(cmdl_fuzz PRIVATE
   COHORT_CMDL_FUZZ_OVERLAY="${PROJECT_SOURCE_DIR}/tests/mlab/testdata/cmdl/world.ovl")
 target_link_libraries(cmdl_fuzz PRIVATE Eigen3::Eigen)

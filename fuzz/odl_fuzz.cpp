@@ -1,8 +1,8 @@
 // libFuzzer entry point for the ODL parser: any bytes in, never a crash, a hang or a
 // broken promise of parse_overlay's contract.
 
-#include "cohort/sim/odl/describe.hpp"
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/describe.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 
 #include <cmath>
@@ -20,7 +20,7 @@ void require(bool condition) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace cohort::sim::odl;
+  using namespace cohort::odl;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   cohort::support::Diagnostics diags;
   Overlay overlay;

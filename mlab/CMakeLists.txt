@@ -29,6 +29,9 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/run_log.cpp
   src/run/run_info.cpp
   src/run/progress_line.cpp
+  src/run/run_result.cpp
+  src/run/run_loop.cpp
+  src/run/run_pictures.cpp
   src/run/sim_run.cpp
   src/run/robots_run.cpp
   src/run/replay.cpp
@@ -39,13 +42,13 @@ target_include_directories(cohort_mlab PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(cohort_mlab PRIVATE src)
-target_link_libraries(cohort_mlab PUBLIC cohort::support cohort::sim cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM)
+target_link_libraries(cohort_mlab PUBLIC cohort::support cohort::sim cohort::body cohort::odl cohort::render cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM)
 cohort_set_warnings(cohort_mlab)
 
 # The default robot (CMDL's ROBOT, "mlab-2.0-robot", "robot") is the scouts robot:
 # its controller for --inproc, its executable for robot processes.
 add_executable(mlab tools/mlab_main.cpp)
-target_link_libraries(mlab PRIVATE cohort::mlab scouts_controller)
+target_link_libraries(mlab PRIVATE cohort::mlab scouts_controller cohort::command_line)
 target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>")
 add_dependencies(mlab scouts)
 cohort_set_warnings(mlab)

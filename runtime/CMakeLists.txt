@@ -68,6 +68,9 @@ target_include_directories(cohort_runtime PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(cohort_runtime PUBLIC cohort::support Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
+# Whatever links the runtime (robots, generated controllers, outside projects) computes
+# as it does: no fused multiply-add (cmake/CohortFloatingPoint.cmake).
+target_compile_options(cohort_runtime INTERFACE ${COHORT_FLOATING_POINT_OPTIONS})
 cohort_set_warnings(cohort_runtime)
 
 # cohort::runtime_lcm: hosting a controller as a robot process on LCM (what robot
@@ -78,7 +81,8 @@ add_library(cohort_runtime_lcm STATIC
   src/lcm/robot_main.cpp
 )
 add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
-target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes)
+target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes
+                                         PRIVATE $<BUILD_INTERFACE:cohort::command_line>)
 cohort_set_warnings(cohort_runtime_lcm)
 
 set_target_properties(cohort_runtime PROPERTIES EXPORT_NAME runtime)

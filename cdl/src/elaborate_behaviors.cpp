@@ -120,7 +120,7 @@ Compiled Elaborator::primitive_call(const Call& c, const Primitive& prim, const 
     const auto& part = prim.parts[k];
     NodeText n{fresh(prim.name + (prim.parts.size() > 1 ? "_" + part.channel : "")), part.procedure, {}, false};
     for (const auto& in : part.inputs) n.inputs.emplace_back(in.name, part_input(in, &args, gain, c.where));
-    out.parts.push_back({part.channel, n.name, gain});
+    out.parts.push_back({part.channel, n.name, gain, c.name});
     nodes_.push_back(std::move(n));
   }
   return out;
@@ -289,7 +289,7 @@ Compiled Elaborator::compete(const Expression& e, const Scope& scope, const Src&
   if (!winners.empty()) {
     const std::string winner = fresh("compete");
     nodes_.push_back({winner, "strongest", {{"vectors", join(winners)}}, false});
-    out.parts.push_back({"vector", winner, gain});
+    out.parts.push_back({"vector", winner, gain, "compete"});
   }
   return out;
 }

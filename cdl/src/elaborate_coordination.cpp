@@ -1,10 +1,33 @@
 // The architecture's coordination: every contribution of a robot's behaviors (or of
 // one fsa state's) into one Command node. AuRA sums the vectors by gain; UGV's turn
-// and speed arbiters weigh the steering and speed votes; actions go on either.
+// and speed arbiters weigh the steering and speed votes; actions go on either, and the
+// command reports the behaviors it comes from with their gains.
 
 #include "elaborator.hpp"
 
+#include "cohort/support/quote.hpp"
+
 namespace cohort::cdl::elaboration {
+
+// The behaviors of `parts` and their gains, for the command to report (a UGV
+// behavior's steer and speed votes are one behavior); "" when there is none.
+std::string Elaborator::behaviors_node(const std::vector<Contribution>& parts) {
+  std::vector<std::string> names, gains;
+  const Contribution* previous = nullptr;
+  for (const auto& c : parts) {
+    if (c.channel == "action" || c.behavior.empty()) continue;
+    const bool same = previous != nullptr && previous->behavior == c.behavior && previous->gain.cnl == c.gain.cnl &&
+                      previous->channel != c.channel;
+    previous = &c;
+    if (same) continue;
+    names.push_back("{" + support::double_quoted(c.behavior) + "}");
+    gains.push_back(c.gain.cnl);
+  }
+  if (names.empty()) return "";
+  const std::string node = fresh("behaviors");
+  nodes_.push_back({node, "active_behaviors", {{"names", join(names)}, {"gains", join(gains)}}, false});
+  return node;
+}
 
 // Contributions into one Command node: the architecture's coordination.
 std::string Elaborator::finish(const std::vector<Contribution>& parts) {
@@ -43,7 +66,9 @@ std::string Elaborator::finish(const std::vector<Contribution>& parts) {
     if (speed.empty()) nodes_.push_back({pace, "no_speed", {}, false});
     else nodes_.push_back({pace, "speed_arbiter", {{"votes", join(speed)}}, false});
     command = fresh("command");
-    nodes_.push_back({command, "steer_speed_command", {{"turn", turn}, {"speed", pace}}, false});
+    std::vector<std::pair<std::string, std::string>> inputs{{"turn", turn}, {"speed", pace}};
+    if (const std::string behaviors = behaviors_node(parts); !behaviors.empty()) inputs.emplace_back("behaviors", behaviors);
+    nodes_.push_back({command, "steer_speed_command", std::move(inputs), false});
   } else {
     std::string velocity = "{0, 0}";
     if (!vectors.empty()) {
@@ -56,7 +81,9 @@ std::string Elaborator::finish(const std::vector<Contribution>& parts) {
                         false});
     }
     command = fresh("command");
-    nodes_.push_back({command, "velocity_command", {{"velocity", velocity}}, false});
+    std::vector<std::pair<std::string, std::string>> inputs{{"velocity", velocity}};
+    if (const std::string behaviors = behaviors_node(parts); !behaviors.empty()) inputs.emplace_back("behaviors", behaviors);
+    nodes_.push_back({command, "velocity_command", std::move(inputs), false});
   }
   if (!actions.empty()) {
     const std::string action = fresh("action");

@@ -32,6 +32,7 @@ struct Contribution {
   std::string channel;  // vector, steer, speed, action
   std::string node;
   Src gain;
+  std::string behavior;  // the behavior's name in the configuration, for the status
 };
 
 // What an expression compiles to: contributions to coordinate, or (an FSA) a
@@ -136,6 +137,7 @@ class Elaborator {
   Compiled compete(const Expression& e, const Scope& scope, const Src& gain);
 
   // elaborate_coordination.cpp: contributions into one Command node.
+  std::string behaviors_node(const std::vector<Contribution>& parts);
   std::string finish(const std::vector<Contribution>& parts);
 
   // elaborate_fsa.cpp: FSAs, their states, transitions and triggers.

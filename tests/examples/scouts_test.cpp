@@ -4,9 +4,10 @@
 // space under a step's SPEED; a scout hosted on LCM reporting its state and step.
 
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/odl/find_point.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
-#include "cohort/sim/odl/parser.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/scenario.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -31,7 +32,7 @@ using cohort::sim::Vec2;
 using Scout = cohort::generated::scout::Scout;
 
 struct Team {
-  cohort::sim::odl::Overlay overlay;
+  cohort::odl::Overlay overlay;
   std::unique_ptr<cohort::sim::Simulation> simulation;
   std::unique_ptr<cohort::sim::InProcessTeam> team;
   std::vector<Scout*> scouts;
@@ -39,7 +40,7 @@ struct Team {
 
   Team() {
     cohort::support::Diagnostics diagnostics;
-    REQUIRE(cohort::sim::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/scouts_course.ovl", &overlay,
+    REQUIRE(cohort::odl::load_overlay(std::string(COHORT_EXAMPLES_TESTDATA) + "/scouts_course.ovl", &overlay,
                                            diagnostics));
     cohort::sim::ScenarioOptions options;
     options.start = "PP-Start";
@@ -61,7 +62,7 @@ struct Team {
     team = std::make_unique<cohort::sim::InProcessTeam>(*simulation, std::move(controllers));
   }
 
-  Vec2 point(const char* name) const { return *cohort::sim::find_point(overlay, name); }
+  Vec2 point(const char* name) const { return *cohort::odl::find_point(overlay, name); }
 
   void command(MissionCommand c, const char* goal = nullptr, FormationShape shape = FormationShape::wedge,
                double speed_mps = 0) {
@@ -174,14 +175,14 @@ namespace {
 // and the robot's speed is the drive's speed itself. Returns the mean speed over 20 s,
 // after 5 s to get going.
 double open_space_speed_mps(double step_speed_mps, bool unit_sum) {
-  cohort::sim::odl::Overlay overlay;
+  cohort::odl::Overlay overlay;
   overlay.file = "open.ovl";
   overlay.mission_area = Vec2(1000, 1000);
-  cohort::sim::odl::Measure a;
-  a.kind = cohort::sim::odl::MeasureKind::pp;
+  cohort::odl::Measure a;
+  a.kind = cohort::odl::MeasureKind::pp;
   a.name = "West";
   a.points = {Vec2(100, 500)};
-  cohort::sim::odl::Measure b = a;
+  cohort::odl::Measure b = a;
   b.name = "East";
   b.points = {Vec2(900, 500)};
   overlay.measures = {a, b};
@@ -286,4 +287,21 @@ TEST_CASE("a scout hosted on LCM reports its position, its mission step and its 
   CHECK(s.pose.position_m.x == 40.0);
   CHECK(s.pose.position_m.y == 60.0);
   CHECK(s.perception_time_s == 12.5);
+  // The behaviors Move runs, with their gains: what the console shows.
+  const std::vector<std::string> move{"move_to_goal", "avoid_obstacles", "avoid_robots", "maintain_formation",
+                                      "noise",        "avoid_past",      "teleautonomy"};
+  CHECK(s.active_behaviors == move);
+  CHECK(s.active_gains == std::vector<double>{0.8, 1.5, 2.0, 1.0, 0.1, 3.0, 1.0});
+  CHECK(s.num_active_behaviors == 7);
+  // A gain moved by a slider is the one reported at the next step.
+  REQUIRE(scout->parameters().set("navigation_move_to_goal_gain", 0.25, &error));
+  p.time_s = 12.6;
+  cohort::runtime::lcm::to_message(p, message);
+  bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::perception), &message);
+  host->spin_once(0);
+  host->publish_status();
+  while (bus.handleTimeout(0) > 0) {
+  }
+  REQUIRE(watch.statuses.size() == 2);
+  CHECK(watch.statuses[1].active_gains[0] == 0.25);
 }

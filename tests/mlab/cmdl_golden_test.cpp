@@ -9,7 +9,7 @@
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
-#include "cohort/sim/odl/diagnostic_kinds.hpp"
+#include "cohort/odl/diagnostic_kinds.hpp"
 #include "cohort/support/diagnostic.hpp"
 
 #include "golden_files.hpp"
@@ -86,7 +86,7 @@ TEST_CASE("every CMDL diagnostic kind has a failing example, and every example's
   for (const auto& name : files("fail_")) {
     for (const auto& d : diagnostics_of(name)) {
       INFO(name << ": " << d.message);
-      CHECK((cmdl::kind_of(d) != nullptr || cohort::sim::odl::kind_of(d) != nullptr));
+      CHECK((cmdl::kind_of(d) != nullptr || cohort::odl::kind_of(d) != nullptr));
     }
   }
 }

@@ -1,8 +1,7 @@
 #include "cohort/mlab/cmdl/parser.hpp"
 
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
-
-#include "cohort/sim/odl/parser.hpp"
+#include "cohort/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "cohort/support/quote.hpp"
@@ -491,7 +490,7 @@ class Parser {
     s.where = place(keyword);
     const std::size_t before = diags_.error_count();
     bool stopped = false;
-    sim::odl::parse_measures(text_.substr(keyword.offset, end - keyword.offset),
+    odl::parse_measures(text_.substr(keyword.offset, end - keyword.offset),
                              {out_.file, keyword.line, keyword.column}, kMaxErrors - errors_, &s.measures, diags_,
                              &stopped);
     errors_ += static_cast<int>(diags_.error_count() - before);

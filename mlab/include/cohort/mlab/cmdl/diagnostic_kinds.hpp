@@ -5,7 +5,7 @@
 /// (tests/mlab/testdata/cmdl/fail_<name>.cmdl; a script that cannot be read has no text, and
 /// is shown by the check_mission test instead) and that every diagnostic the examples
 /// produce carries a kind of this catalogue or, for control measures (in the overlay or in
-/// the script), of ODL's (cohort/sim/odl/diagnostic_kinds.hpp).
+/// the script), of ODL's (cohort/odl/diagnostic_kinds.hpp).
 
 #include "cohort/support/diagnostic.hpp"
 
