@@ -34,6 +34,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(CLI11 2 REQUIRED CONFIG)
 
 add_subdirectory(support)
+add_subdirectory(mission)
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
 add_subdirectory(cnl)

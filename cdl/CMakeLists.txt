@@ -18,7 +18,7 @@ add_library(cohort_cdl STATIC
 )
 add_library(cohort::cdl ALIAS cohort_cdl)
 target_include_directories(cohort_cdl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(cohort_cdl PUBLIC cohort::cnl cohort::support)
+target_link_libraries(cohort_cdl PUBLIC cohort::cnl cohort::mission cohort::support)
 cohort_set_warnings(cohort_cdl)
 
 add_executable(cdlc tools/cdlc_main.cpp)

@@ -66,7 +66,7 @@ target_sources(cohort_runtime PRIVATE
 target_include_directories(cohort_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(cohort_runtime PUBLIC cohort::support Eigen3::Eigen)
+target_link_libraries(cohort_runtime PUBLIC cohort::support cohort::mission Eigen3::Eigen)
 target_compile_features(cohort_runtime PUBLIC cxx_std_20)
 # Whatever links the runtime (robots, generated controllers, outside projects) computes
 # as it does: no fused multiply-add (cmake/CohortFloatingPoint.cmake).

@@ -1,5 +1,6 @@
 # cohort::support: what every Cohort tool and library shares: diagnostics and their
 # kinds, reading files and sources, numbers read and written, text quoted for messages,
+# words compared in any case and listed,
 # the project's version; and cohort::command_line, the tools' command lines on CLI11.
 add_library(cohort_support STATIC
   src/diagnostic.cpp
@@ -9,6 +10,7 @@ add_library(cohort_support STATIC
   src/parse_number.cpp
   src/format_number.cpp
   src/quote.cpp
+  src/text.cpp
 )
 add_library(cohort::support ALIAS cohort_support)
 # cohort/support/version.hpp: the project's version, in one place for every tool.

@@ -1,6 +1,6 @@
 #include "cohort/body/pose_script_kinds.hpp"
 
-#include <iterator>
+#include "cohort/support/diagnostic_catalogue.hpp"
 
 namespace cohort::body {
 namespace {
@@ -16,10 +16,7 @@ constexpr PoseScriptKind kKinds[] = {
 std::span<const PoseScriptKind> pose_script_diagnostic_kinds() { return kKinds; }
 
 const PoseScriptKind* pose_script_kind_of(const support::Diagnostic& diagnostic) {
-  const support::DiagnosticKindId& id = diagnostic.kind;
-  if (id.catalogue != kPoseScriptCatalogue || id.index < 0 || id.index >= static_cast<int>(std::size(kKinds)))
-    return nullptr;
-  return &kKinds[id.index];
+  return support::find_kind<PoseScriptKind>(kKinds, kPoseScriptCatalogue, diagnostic.kind);
 }
 
 }  // namespace cohort::body

@@ -15,8 +15,6 @@ namespace cohort::cdl {
 namespace elaboration {
 namespace {
 
-const char* kMissionCommands[] = {"none", "start", "moveto", "sweepto", "follow", "occupy", "telop", "stop", "quit"};
-
 std::string snake(const std::string& name) {
   std::string out;
   for (std::size_t i = 0; i < name.size(); ++i) {
@@ -32,11 +30,6 @@ std::string snake(const std::string& name) {
 }
 
 }  // namespace
-
-bool is_mission_command(const std::string& word) {
-  return std::any_of(std::begin(kMissionCommands), std::end(kMissionCommands),
-                     [&](const char* c) { return word == c; });
-}
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;

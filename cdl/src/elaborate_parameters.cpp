@@ -5,6 +5,7 @@
 #include "elaborator.hpp"
 
 #include "cohort/cdl/diagnostic_kinds.hpp"
+#include "cohort/mission/mission_command.hpp"
 #include "cohort/support/format_number.hpp"
 #include "cohort/support/quote.hpp"
 
@@ -202,9 +203,11 @@ Src Elaborator::literal(const Value& v, Type type, const Scope& scope, const std
         return it->second;
       }
       if (type == Type::command) {
-        if (is_mission_command(v.text)) return {"{cohort::runtime::MissionCommand::" + v.text + "}", Type::command};
+        if (const auto command = mission::command_by_name(v.text))
+          return {"{cohort::runtime::MissionCommand::" + std::string(mission::semantics(*command).name) + "}",
+                  Type::command};
         report(kinds::unknown_mission_command, v.where,
-               "unknown mission command '" + v.text + "' (start, moveto, sweepto, follow, occupy, telop, stop, quit)");
+               "unknown mission command '" + v.text + "' (" + mission::name_list() + ")");
         return {"{}", Type::unknown};
       }
       report(kinds::unknown_name, v.where,

@@ -80,9 +80,6 @@ using OpenParams = std::map<std::string, OpenParam>;
 // What a part's `@turn_steer` input holds until finish() makes the turn arbiter.
 inline constexpr const char* kTurnSteerPending = "<turn_steer>";
 
-// Whether `word` is a mission command (start, moveto, ...; none for no step).
-bool is_mission_command(const std::string& word);
-
 // "a, b, c": the sources of a list input.
 std::string join(const std::vector<std::string>& items);
 

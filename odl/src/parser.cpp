@@ -4,6 +4,7 @@
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "cohort/support/quote.hpp"
+#include "cohort/support/text.hpp"
 #include "lexer.hpp"
 
 #include <algorithm>
@@ -74,30 +75,16 @@ constexpr std::array<Spec, 19> kSpecs{{
 constexpr std::array<std::string_view, 6> kHeaderKeywords{"SCENARIO", "SITE",     "ORIGIN",
                                                           "MISSION-AREA", "LOAD-MAP", "CONTROL"};
 
-char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c; }
-char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
-
-bool same_text(std::string_view a, std::string_view b) {
-  return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return upper(x) == upper(y); });
-}
-
 const Spec* find_spec(std::string_view word) {
   for (const auto& s : kSpecs)
-    if (same_text(s.keyword, word)) return &s;
+    if (support::same_text_ignoring_case(s.keyword, word)) return &s;
   return nullptr;
 }
 
 bool is_keyword(std::string_view word) {
   if (find_spec(word) != nullptr) return true;
   return std::any_of(kHeaderKeywords.begin(), kHeaderKeywords.end(),
-                     [&](std::string_view k) { return same_text(k, word); });
-}
-
-std::string to_lower(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = lower(c);
-  return out;
+                     [&](std::string_view k) { return support::same_text_ignoring_case(k, word); });
 }
 
 // A token as written, quoted for a message: 'FOO', '"Robot Lab"', ':'.
@@ -204,18 +191,18 @@ class Parser {
       resync();
       return;
     }
-    if (same_text(t.text, "SCENARIO")) {
+    if (support::same_text_ignoring_case(t.text, "SCENARIO")) {
       header_name(&out_.scenario, &scenario_line_);
-    } else if (same_text(t.text, "SITE")) {
+    } else if (support::same_text_ignoring_case(t.text, "SITE")) {
       header_name(&out_.site, &site_line_);
-    } else if (same_text(t.text, "LOAD-MAP")) {
+    } else if (support::same_text_ignoring_case(t.text, "LOAD-MAP")) {
       std::string map;
       if (header_name(&map, nullptr)) out_.maps.push_back(std::move(map));
-    } else if (same_text(t.text, "ORIGIN")) {
+    } else if (support::same_text_ignoring_case(t.text, "ORIGIN")) {
       header_pair(&out_.origin, &origin_line_, false);
-    } else if (same_text(t.text, "MISSION-AREA")) {
+    } else if (support::same_text_ignoring_case(t.text, "MISSION-AREA")) {
       header_pair(&out_.mission_area, &area_line_, true);
-    } else if (same_text(t.text, "CONTROL")) {
+    } else if (support::same_text_ignoring_case(t.text, "CONTROL")) {
       control_measures();
     } else if (const Spec* spec = find_spec(t.text)) {
       measure(*spec);
@@ -226,11 +213,7 @@ class Parser {
     }
   }
 
-  std::string keyword_of(const Token& t) const {
-    std::string k(t.text);
-    for (auto& c : k) c = upper(c);
-    return k;
-  }
+  std::string keyword_of(const Token& t) const { return support::upper_text(t.text); }
 
   void header_placement(const Token& keyword) {
     if (control_line_ != 0)
@@ -357,7 +340,7 @@ class Parser {
   void control_measures() {
     const Token& keyword = advance();
     bool ok = true;
-    if (in_statement() && peek().type == TokenType::word && same_text(peek().text, "MEASURES")) {
+    if (in_statement() && peek().type == TokenType::word && support::same_text_ignoring_case(peek().text, "MEASURES")) {
       const Token& measures = advance();
       if (in_statement() && peek().type == TokenType::colon) {
         advance();
@@ -467,11 +450,11 @@ class Parser {
         return false;
       }
       const Token& mobility = peek();
-      if (same_text(mobility.text, "FIXED")) {
+      if (support::same_text_ignoring_case(mobility.text, "FIXED")) {
         m->mobility = Mobility::fixed;
-      } else if (same_text(mobility.text, "MOVABLE")) {
+      } else if (support::same_text_ignoring_case(mobility.text, "MOVABLE")) {
         m->mobility = Mobility::movable;
-      } else if (same_text(mobility.text, "CONTAINER")) {
+      } else if (support::same_text_ignoring_case(mobility.text, "CONTAINER")) {
         m->mobility = Mobility::container;
       } else {
         complain_about(kinds::bad_mobility, mobility,
@@ -546,7 +529,7 @@ class Parser {
       if (!finish(spec.keyword, nullptr)) return;
     }
     if (!m.name.empty()) {
-      const auto key = std::make_pair(static_cast<int>(m.kind), to_lower(m.name));
+      const auto key = std::make_pair(static_cast<int>(m.kind), support::lower_text(m.name));
       const auto [first, inserted] = names_.try_emplace(key, std::make_pair(m.line, m.column));
       if (!inserted) {
         report(kinds::duplicate_name, m.line, m.column, what + " is defined again; missions refer to the first");

@@ -12,7 +12,7 @@ add_test(NAME cnl_line_directive::a_cpp_error_in_a_procedure_body_is_reported_at
     -D NETWORK=${CMAKE_CURRENT_SOURCE_DIR}/line_directive/bad_body.cnl
     -D OUT=${CMAKE_CURRENT_BINARY_DIR}
     -D LINE=11
-    "-D INCLUDES=${PROJECT_SOURCE_DIR}/runtime/include|${PROJECT_SOURCE_DIR}/support/include|${COHORT_EIGEN_INCLUDES}"
+    "-D INCLUDES=${PROJECT_SOURCE_DIR}/runtime/include|${PROJECT_SOURCE_DIR}/mission/include|${PROJECT_SOURCE_DIR}/support/include|${COHORT_EIGEN_INCLUDES}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/line_directive/check_line_directive.cmake)
 
 # find_package(Cohort) from an outside project, against this build installed; its

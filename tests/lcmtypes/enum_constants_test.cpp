@@ -37,6 +37,7 @@ TEST_CASE("mission command constants equal runtime::MissionCommand values in ord
       {M::COMMAND_FOLLOW, MissionCommand::follow},   {M::COMMAND_OCCUPY, MissionCommand::occupy},
       {M::COMMAND_TELOP, MissionCommand::telop},     {M::COMMAND_STOP, MissionCommand::stop},
       {M::COMMAND_QUIT, MissionCommand::quit}};
+  CHECK(pairs.size() == mission::kMissionCommands.size());  // a new command needs its constant
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     INFO("command " << i);
     CHECK(pairs[i].first == wire(pairs[i].second));

@@ -9,9 +9,8 @@
 namespace cohort::mlab::cmdl {
 namespace {
 
-char upper(char c) { return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_alnum(char c) { return is_digit(c) || (upper(c) >= 'A' && upper(c) <= 'Z'); }
+bool is_alnum(char c) { return is_digit(c) || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 
 constexpr std::array<std::string_view, 8> kDeclarations{"MISSION", "SCENARIO", "OVERLAY", "SET",
                                                         "CREATE-OBSTACLES", "NEW-ROBOT", "UNIT", "COMMAND"};
@@ -19,7 +18,7 @@ constexpr std::array<std::string_view, 6> kClauses{"FORMATION", "TECHNIQUE", "SP
                                                    "ON-COMPLETION"};
 
 bool any_of(std::string_view word, const auto& keywords) {
-  return std::any_of(keywords.begin(), keywords.end(), [&](std::string_view k) { return same_text(k, word); });
+  return std::any_of(keywords.begin(), keywords.end(), [&](std::string_view k) { return support::same_text_ignoring_case(k, word); });
 }
 
 // Digits first, then letters or digits: the label part of "2a.".
@@ -29,23 +28,12 @@ bool label_part(std::string_view word) {
 
 }  // namespace
 
-bool same_text(std::string_view a, std::string_view b) {
-  return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return upper(x) == upper(y); });
-}
-
-std::string upper_text(std::string_view text) {
-  std::string out(text);
-  for (auto& c : out) c = upper(c);
-  return out;
-}
-
 bool is_declaration_keyword(std::string_view word) { return any_of(word, kDeclarations) || is_overlay_keyword(word); }
 
 bool is_overlay_keyword(std::string_view word) {
   using odl::MeasureKind;
   for (int k = 0; k <= static_cast<int>(MeasureKind::hallway); ++k)
-    if (same_text(odl::keyword(static_cast<MeasureKind>(k)), word)) return true;
+    if (support::same_text_ignoring_case(odl::keyword(static_cast<MeasureKind>(k)), word)) return true;
   return false;
 }
 
@@ -56,22 +44,5 @@ bool is_step_label(std::string_view word) {
 bool is_label_without_dot(std::string_view word) { return label_part(word); }
 
 bool is_clause_keyword(std::string_view word) { return any_of(word, kClauses); }
-
-runtime::MissionCommand verb_named(std::string_view word) {
-  using runtime::MissionCommand;
-  constexpr std::array<std::pair<std::string_view, MissionCommand>, 8> kVerbs{{
-      {"START", MissionCommand::start},
-      {"MOVETO", MissionCommand::moveto},
-      {"SWEEPTO", MissionCommand::sweepto},
-      {"FOLLOW", MissionCommand::follow},
-      {"OCCUPY", MissionCommand::occupy},
-      {"TELOP", MissionCommand::telop},
-      {"STOP", MissionCommand::stop},
-      {"QUIT", MissionCommand::quit},
-  }};
-  for (const auto& [name, command] : kVerbs)
-    if (same_text(name, word)) return command;
-  return MissionCommand::none;
-}
 
 }  // namespace cohort::mlab::cmdl

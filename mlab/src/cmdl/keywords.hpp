@@ -3,16 +3,12 @@
 // overlay statements a script may hold, step labels, commands and their clauses.
 
 #include "cohort/runtime/mission_step.hpp"
+#include "cohort/support/text.hpp"
 
 #include <string>
 #include <string_view>
 
 namespace cohort::mlab::cmdl {
-
-// Case-insensitive equality (ASCII).
-bool same_text(std::string_view a, std::string_view b);
-// `text` in upper case (ASCII).
-std::string upper_text(std::string_view text);
 
 // A word that starts a declaration: MISSION, SCENARIO, OVERLAY, SET, CREATE-OBSTACLES,
 // NEW-ROBOT, UNIT, COMMAND, or an overlay statement's keyword.
@@ -25,7 +21,5 @@ bool is_step_label(std::string_view word);
 bool is_label_without_dot(std::string_view word);
 // FORMATION, TECHNIQUE, SPEED, UNTIL, PHASE-LINE or ON-COMPLETION.
 bool is_clause_keyword(std::string_view word);
-// The command a verb names (START, MOVETO, ..., QUIT); `none` for any other word.
-runtime::MissionCommand verb_named(std::string_view word);
 
 }  // namespace cohort::mlab::cmdl

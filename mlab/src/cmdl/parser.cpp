@@ -1,5 +1,6 @@
 #include "cohort/mlab/cmdl/parser.hpp"
 
+#include "cohort/mission/mission_command.hpp"
 #include "cohort/mlab/cmdl/diagnostic_kinds.hpp"
 #include "cohort/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
@@ -65,7 +66,7 @@ class Parser {
 
   static bool is_word(const Token& t) { return t.type == TokenType::word; }
   static bool is_number(const Token& t) { return is_word(t) && support::looks_numeric(t.text); }
-  static bool is(const Token& t, std::string_view keyword) { return is_word(t) && same_text(t.text, keyword); }
+  static bool is(const Token& t, std::string_view keyword) { return is_word(t) && support::same_text_ignoring_case(t.text, keyword); }
   // A name operand: a bare word that is not a number, or a quoted string.
   static bool is_name(const Token& t) { return t.type == TokenType::quoted || (is_word(t) && !is_number(t)); }
 
@@ -522,7 +523,7 @@ class Parser {
     }
     if (is_word(t) && t.first_on_line && is_declaration_keyword(t.text) && !is(t, "UNIT")) {
       error_at(kinds::after_command_list, t,
-               "'" + upper_text(t.text) + "' must come before 'COMMAND LIST:' (line " +
+               "'" + support::upper_text(t.text) + "' must come before 'COMMAND LIST:' (line " +
                    std::to_string(out_.command_list->line) + ")");
       advance();
       skip_statement();
@@ -575,12 +576,14 @@ class Parser {
     const Token& first = peek();
     Command c;
     c.where = place(first);
-    if (is(first, "QUIT")) {
-      c.verb = MissionCommand::quit;
+    // A command without a unit (QUIT) stands alone.
+    if (const auto bare = mission::command_by_keyword(first.text); bare && !mission::semantics(*bare).takes_unit) {
+      c.verb = *bare;
       c.verb_word = word_of(advance());
       if (!at_command_end()) {
         if (!peek().unterminated)
-          error_at(kinds::quit_operands, peek(), "QUIT takes nothing after it, found " + quoted(peek()));
+          error_at(kinds::quit_operands, peek(),
+                   std::string(mission::to_string(c.verb)) + " takes nothing after it, found " + quoted(peek()));
         skip_command();
       }
       s->commands.push_back(std::move(c));
@@ -607,29 +610,32 @@ class Parser {
     const std::string who = "UNIT " + support::shortened(unit_name.text);
     if (at_command_end() || !is_word(peek())) {
       missing(kinds::missing_verb, unit_name, !at_command_end(),
-              who + " needs a command: START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP or STOP");
+              who + " needs a command: " + mission::keyword_list(true));
       skip_command();
       return;
     }
     const Token& verb = advance();
-    c.verb = verb_named(verb.text);
+    c.verb = mission::command_by_keyword(verb.text).value_or(MissionCommand::none);
     c.verb_word = word_of(verb);
-    if (c.verb == MissionCommand::quit) {
-      error_at(kinds::quit_with_unit, verb, "QUIT ends the mission and takes no unit: write '" + s->label + ". QUIT'");
+    if (c.verb != MissionCommand::none && !mission::semantics(c.verb).takes_unit) {
+      const std::string keyword(mission::to_string(c.verb));
+      error_at(kinds::quit_with_unit, verb,
+               keyword + " ends the mission and takes no unit: write '" + s->label + ". " + keyword + "'");
       skip_command();
       return;
     }
     if (c.verb == MissionCommand::none) {
       error_at(kinds::unknown_verb, verb,
                "unknown command '" + support::shortened(verb.text) +
-                   "': expected START, MOVETO, SWEEPTO, FOLLOW, OCCUPY, TELOP, STOP or QUIT");
+                   "': expected " + mission::keyword_list(std::nullopt));
       skip_command();
       return;
     }
-    const std::string what = upper_text(verb.text);
-    const bool takes_point = c.verb != MissionCommand::telop && c.verb != MissionCommand::stop;
-    if (takes_point) {
-      const std::string syntax = who + " " + what + " point" + (c.verb == MissionCommand::start ? " [dx dy]" : "");
+    const std::string what = support::upper_text(verb.text);
+    const mission::PointUse point_use = mission::semantics(c.verb).point;
+    if (point_use != mission::PointUse::none) {
+      const bool place = point_use == mission::PointUse::place;
+      const std::string syntax = who + " " + what + " point" + (place ? " [dx dy]" : "");
       if (at_command_end() || !is_name(peek()) || is_clause_keyword(peek().text)) {
         missing(kinds::missing_point, verb, !at_command_end(), what + " needs a point: " + syntax);
         skip_command();
@@ -638,7 +644,7 @@ class Parser {
       const Token& point = advance();
       if (point.unterminated) return skip_command();
       c.point = word_of(point);
-      if (c.verb == MissionCommand::start && !at_command_end() && is_number(peek())) {
+      if (place && !at_command_end() && is_number(peek())) {
         const Token& dx = advance();
         c.dx = number(dx);
         if (at_command_end() || !is_number(peek())) {
@@ -668,7 +674,7 @@ class Parser {
         return false;
       }
       const Token& keyword = advance();
-      const std::string k = upper_text(keyword.text);
+      const std::string k = support::upper_text(keyword.text);
       for (const auto& [name, column] : seen) {
         if (name == k) {
           error_at(kinds::repeated_clause, keyword,

@@ -81,14 +81,14 @@ void command(std::ostringstream& out, const Plan& plan, const PlanCommand& c) {
   if (c.unit) out << plan.units[*c.unit].name << " ";
   out << runtime::to_string(c.command);
   if (!c.point.empty()) out << " " << c.point;
-  if (c.command == runtime::MissionCommand::follow && !c.waypoints.empty()) {
+  if (mission::semantics(c.command).point == mission::PointUse::path && !c.waypoints.empty()) {
     out << " along";
     for (const auto& p : c.waypoints) out << " " << point(p);
   } else if (!c.waypoints.empty()) {
     out << " at " << point(c.waypoints.front());
   }
   if (c.point_radius_m > 0.0) out << " radius " << shortest_number(c.point_radius_m);
-  if (c.command == runtime::MissionCommand::start) out << ", spacing " << point(c.start_spacing);
+  if (mission::semantics(c.command).point == mission::PointUse::place) out << ", spacing " << point(c.start_spacing);
   if (c.formation) out << ", formation " << runtime::to_string(*c.formation);
   if (c.speed_mps > 0.0) out << ", speed " << shortest_number(c.speed_mps);
   if (c.timeout_s > 0.0) out << ", until timeout " << shortest_number(c.timeout_s) << " s";

@@ -12,7 +12,7 @@ using odl::MeasureKind;
 
 std::optional<MeasureKind> kind_named(std::string_view text) {
   for (int k = 0; k <= static_cast<int>(MeasureKind::hallway); ++k)
-    if (cmdl::same_text(odl::keyword(static_cast<MeasureKind>(k)), text)) return static_cast<MeasureKind>(k);
+    if (support::same_text_ignoring_case(odl::keyword(static_cast<MeasureKind>(k)), text)) return static_cast<MeasureKind>(k);
   return std::nullopt;
 }
 
@@ -33,10 +33,10 @@ FoundMeasure find_measure(const odl::Overlay& overlay, std::string_view referenc
     if (const auto* m = overlay.find(parts->first, parts->second)) return {m, false};
   }
   for (const auto& m : overlay.measures)
-    if (!m.name.empty() && cmdl::same_text(m.name, reference)) return {&m, false};
+    if (!m.name.empty() && support::same_text_ignoring_case(m.name, reference)) return {&m, false};
   if (parts) {
     for (const auto& m : overlay.measures)
-      if (!m.name.empty() && cmdl::same_text(m.name, parts->second)) return {&m, true};
+      if (!m.name.empty() && support::same_text_ignoring_case(m.name, parts->second)) return {&m, true};
   }
   return {};
 }

@@ -6,7 +6,7 @@ namespace cohort::mlab {
 
 std::optional<std::size_t> Plan::find_unit(std::string_view name) const {
   for (std::size_t i = 0; i < units.size(); ++i)
-    if (cmdl::same_text(units[i].name, name)) return i;
+    if (support::same_text_ignoring_case(units[i].name, name)) return i;
   return std::nullopt;
 }
 

@@ -12,14 +12,19 @@
 namespace cohort::mlab::plan {
 namespace {
 
-using runtime::MissionCommand;
+using mission::DoneRule;
+using mission::MissionCommand;
+using mission::PointUse;
+using mission::semantics;
+
+bool ends_mission(MissionCommand c) { return semantics(c).done == DoneRule::end_of_mission; }
 
 class StepBuilder {
  public:
   explicit StepBuilder(Builder& b) : b_(b), plan_(b.plan), placed_by_(b.plan.robots.size(), 0) {}
 
   void step(const cmdl::Step& s) {
-    const std::string key = cmdl::upper_text(s.label);
+    const std::string key = support::upper_text(s.label);
     const auto [first, inserted] = labels_.try_emplace(key, s.where.line);
     if (!inserted)
       b_.report(kinds::duplicate_label, s.where,
@@ -41,7 +46,7 @@ class StepBuilder {
     for (const auto& [robot, line] : placing_) placed_by_[robot] = line;
     placing_.clear();
     if (quit_line_ == 0 && std::any_of(s.commands.begin(), s.commands.end(),
-                                       [](const cmdl::Command& c) { return c.verb == MissionCommand::quit; }))
+                                       [](const cmdl::Command& c) { return ends_mission(c.verb); }))
       quit_line_ = s.where.line;
     plan_.steps.push_back(std::move(out));
   }
@@ -82,7 +87,7 @@ class StepBuilder {
     PlanCommand out;
     out.command = c.verb;
     out.where = c.where;
-    if (c.verb == MissionCommand::quit) return out;
+    if (!semantics(c.verb).takes_unit) return out;
     const auto unit = plan_.find_unit(c.unit->text);
     if (!unit) {
       std::string names;
@@ -93,15 +98,15 @@ class StepBuilder {
       return std::nullopt;
     }
     out.unit = *unit;
-    const std::string verb = cmdl::upper_text(c.verb_word.text);
-    if (c.verb == MissionCommand::telop) {
+    const std::string verb = support::upper_text(c.verb_word.text);
+    if (semantics(c.verb).done == DoneRule::operator_continue) {
       b_.report(kinds::telop_skipped, c.verb_word.where,
-                "TELOP is skipped: it needs an operator, and mlab runs headless");
+                verb + " is skipped: it needs an operator, and mlab runs headless");
       return std::nullopt;
     }
     const auto& members = plan_.units[*unit].members;
     if (!one_command_each(c, members, label)) return std::nullopt;
-    if (c.verb == MissionCommand::start) {
+    if (semantics(c.verb).point == PointUse::place) {
       for (const auto id : members) {
         if (const int line = placed_by_[static_cast<std::size_t>(id)]; line != 0) {
           b_.report(kinds::start_again, c.verb_word.where,
@@ -163,7 +168,7 @@ class StepBuilder {
                 "point '" + p.text + "' is " + std::string(odl::keyword(m->kind)) + " '" + m->name +
                     "': there is no " + p.text.substr(0, dash) + " named '" + p.text.substr(dash + 1) + "'");
     }
-    if (verb == MissionCommand::follow) {
+    if (semantics(verb).point == PointUse::path) {
       out->waypoints = m->points;
     } else {
       out->waypoints = {goal_of(overlay, p.text, *m)};
@@ -172,8 +177,7 @@ class StepBuilder {
   }
 
   void clauses(const cmdl::Command& c, const std::string& verb, PlanCommand* out) {
-    const bool moves = c.verb == MissionCommand::moveto || c.verb == MissionCommand::sweepto ||
-                       c.verb == MissionCommand::follow || c.verb == MissionCommand::occupy;
+    const bool moves = semantics(c.verb).motion != mission::UnitMotion::still;
     auto no_effect = [&](const SourcePlace& at, std::string_view clause, std::string_view why) {
       b_.report(kinds::clause_no_effect, at,
                 std::string(clause) + " has no effect on " + verb + ": " + std::string(why));
@@ -190,7 +194,8 @@ class StepBuilder {
                       "Wedge-Left, Wedge-Right, Sweep or No-Formation");
       }
     }
-    if (c.verb == MissionCommand::sweepto && !out->formation && !c.formation) out->formation = runtime::FormationShape::sweep;
+    if (const auto fallback = semantics(c.verb).default_formation; !fallback.empty() && !out->formation && !c.formation)
+      out->formation = runtime::parse_formation_shape(fallback);
     if (c.speed) {
       if (c.speed->value <= 0.0) {
         b_.report(kinds::bad_value, c.speed->where, "SPEED must be positive, found " + c.speed->text);
@@ -203,7 +208,7 @@ class StepBuilder {
     if (c.timeout) {
       if (c.timeout->value <= 0.0) {
         b_.report(kinds::bad_value, c.timeout->where, "UNTIL TIMEOUT must be positive, found " + c.timeout->text);
-      } else if (c.verb != MissionCommand::occupy) {
+      } else if (semantics(c.verb).done != DoneRule::arrival_or_timeout) {
         no_effect(c.timeout->where, "UNTIL TIMEOUT", "only OCCUPY waits for a timeout");
       } else {
         out->timeout_s = c.timeout->value;

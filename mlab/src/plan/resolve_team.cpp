@@ -13,8 +13,8 @@ namespace {
 // Parameters that tell the original console how to reach a real robot, which mlab
 // does not need: kept as settings, with a warning.
 std::optional<std::string_view> not_carried_out(std::string_view key) {
-  if (cmdl::same_text(key, "tty_num")) return "mlab does not drive robots over a serial port";
-  if (cmdl::same_text(key, "run_type")) return "mlab runs robots simulated ('mlab run') or real ('mlab run --robots')";
+  if (support::same_text_ignoring_case(key, "tty_num")) return "mlab does not drive robots over a serial port";
+  if (support::same_text_ignoring_case(key, "run_type")) return "mlab runs robots simulated ('mlab run') or real ('mlab run --robots')";
   return std::nullopt;
 }
 
@@ -23,13 +23,13 @@ class TeamBuilder {
   explicit TeamBuilder(Builder& b) : b_(b), plan_(b.plan) {}
 
   void kind(const cmdl::NewRobot& r) {
-    if (cmdl::same_text(r.name.text, "ROBOT")) {
+    if (support::same_text_ignoring_case(r.name.text, "ROBOT")) {
       b_.report(kinds::robot_named_robot, r.name.where,
                 "NEW-ROBOT cannot be named '" + r.name.text + "': ROBOT is the built-in robot");
       return;
     }
     for (std::size_t i = 0; i < plan_.kinds.size(); ++i) {
-      if (cmdl::same_text(plan_.kinds[i].name, r.name.text)) {
+      if (support::same_text_ignoring_case(plan_.kinds[i].name, r.name.text)) {
         b_.report(kinds::duplicate_robot_kind, r.name.where, "NEW-ROBOT '" + r.name.text + "' is declared again");
         b_.report(kinds::first_declared, plan_.kinds[i].where, "first declared here");
         return;
@@ -49,7 +49,7 @@ class TeamBuilder {
     std::vector<const cmdl::RobotParameter*> seen;
     for (const auto& p : r.parameters) {
       const auto first = std::find_if(seen.begin(), seen.end(),
-                                      [&](const cmdl::RobotParameter* q) { return cmdl::same_text(q->key.text, p.key.text); });
+                                      [&](const cmdl::RobotParameter* q) { return support::same_text_ignoring_case(q->key.text, p.key.text); });
       if (first != seen.end()) {
         b_.report(kinds::duplicate_parameter, p.key.where, "parameter '" + p.key.text + "' is given twice");
         b_.report(kinds::first_declared, (*first)->key.where, "first declared here");
@@ -77,7 +77,7 @@ class TeamBuilder {
   // Adds `u` (and, after it, its sub-units) to the plan; returns its index.
   std::size_t unit(const cmdl::UnitGroup& u, std::optional<std::size_t> parent) {
     for (const auto& existing : plan_.units) {
-      if (cmdl::same_text(existing.name, u.name.text)) {
+      if (support::same_text_ignoring_case(existing.name, u.name.text)) {
         b_.report(kinds::duplicate_unit, u.name.where, "unit '" + u.name.text + "' is declared again");
         b_.report(kinds::first_declared, existing.where, "first declared here");
         break;
@@ -126,12 +126,12 @@ class TeamBuilder {
   // The kind a member names: a NEW-ROBOT, or ROBOT (added after the NEW-ROBOTs when first used).
   std::optional<std::size_t> kind_of(const cmdl::Word& member, const std::string& unit) {
     for (std::size_t i = 0; i < used_.size(); ++i) {
-      if (cmdl::same_text(plan_.kinds[i].name, member.text)) {
+      if (support::same_text_ignoring_case(plan_.kinds[i].name, member.text)) {
         used_[i] = true;
         return i;
       }
     }
-    if (cmdl::same_text(member.text, "ROBOT")) {
+    if (support::same_text_ignoring_case(member.text, "ROBOT")) {
       if (!robot_kind_) {
         robot_kind_ = plan_.kinds.size();
         RobotKind& k = plan_.kinds.emplace_back();
@@ -142,7 +142,7 @@ class TeamBuilder {
       return robot_kind_;
     }
     const bool is_unit = std::any_of(unit_names_.begin(), unit_names_.end(),
-                                     [&](const cmdl::Word* w) { return cmdl::same_text(w->text, member.text); });
+                                     [&](const cmdl::Word* w) { return support::same_text_ignoring_case(w->text, member.text); });
     if (is_unit) {
       b_.report(kinds::unit_as_member, member.where,
                 "'" + member.text + "' is a unit, not a robot: a robot belongs to one unit; nest units " +

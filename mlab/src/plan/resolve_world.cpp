@@ -24,7 +24,7 @@ class WorldReader {
   explicit WorldReader(Builder& b) : b_(b), world_(b.plan.world) {}
 
   void set(const cmdl::Set& s) {
-    const std::string name = cmdl::upper_text(s.name.text);
+    const std::string name = support::upper_text(s.name.text);
     const auto [first, inserted] = lines_.try_emplace(name, s.where.line);
     if (!inserted)
       b_.report(
@@ -114,7 +114,7 @@ class WorldReader {
       *target = true;
       return;
     }
-    const std::string v = cmdl::upper_text(s.value->word.text);
+    const std::string v = support::upper_text(s.value->word.text);
     if (v != "ON" && v != "OFF") {
       b_.report(kinds::bad_switch, s.value->word.where,
                 "SET " + name + " takes ON or OFF, found '" + s.value->word.text + "'");

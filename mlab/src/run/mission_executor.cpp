@@ -10,13 +10,14 @@
 namespace cohort::mlab {
 namespace {
 
+using mission::DoneRule;
+using mission::MissionCommand;
+using mission::PointUse;
+using mission::semantics;
 using runtime::FormationShape;
-using runtime::MissionCommand;
 using runtime::Vec2;
 
-bool moves(MissionCommand c) {
-  return c == MissionCommand::moveto || c == MissionCommand::sweepto || c == MissionCommand::follow;
-}
+bool places(MissionCommand c) { return semantics(c).point == PointUse::place; }
 
 const RobotView* find_robot(const TeamView& view, std::int32_t id) {
   for (const auto& r : view.robots)
@@ -73,7 +74,7 @@ std::vector<MissionExecutor::StartPose> MissionExecutor::start_poses() const {
   auto first_goal = [&](std::size_t unit) -> const Vec2* {
     for (const auto& step : plan_.steps)
       for (const auto& c : step.commands)
-        if (c.unit && c.command != MissionCommand::start && !c.waypoints.empty()) {
+        if (c.unit && !places(c.command) && !c.waypoints.empty()) {
           const auto& members = plan_.units[*c.unit].members;
           const auto& mine = plan_.units[unit].members;
           if (std::find(members.begin(), members.end(), mine.front()) != members.end()) return &c.waypoints.front();
@@ -82,7 +83,7 @@ std::vector<MissionExecutor::StartPose> MissionExecutor::start_poses() const {
   };
   for (const auto& step : plan_.steps)
     for (const auto& c : step.commands) {
-      if (c.command != MissionCommand::start || !c.unit || c.waypoints.empty()) continue;
+      if (!places(c.command) || !c.unit || c.waypoints.empty()) continue;
       const auto& members = plan_.units[*c.unit].members;
       if (members.empty()) continue;
       const Vec2 centre = c.waypoints.front();
@@ -132,11 +133,12 @@ void MissionExecutor::send(const PlanCommand& c, std::size_t waypoint, const Tea
     step.has_goal = true;
     step.goal_m = c.waypoints[waypoint];
   }
-  // FORMATION holds until the next one names another; SWEEPTO sweeps unless told.
+  // FORMATION holds until the next one names another; a command with a default
+  // formation (SWEEPTO's sweep) takes it unless told.
   FormationShape formation = members.empty() ? FormationShape::none
                                              : formation_of_robot_[static_cast<std::size_t>(members.front())];
   if (c.formation) formation = *c.formation;
-  else if (c.command == MissionCommand::sweepto) formation = FormationShape::sweep;
+  else if (const auto fallback = runtime::parse_formation_shape(semantics(c.command).default_formation)) formation = *fallback;
   step.formation = formation;
   step.technique.assign(c.technique);
   step.speed_mps = c.speed_mps;
@@ -238,16 +240,14 @@ void MissionExecutor::update(const TeamView& view, std::vector<RobotOrder>* orde
     for (std::size_t i = 0; i < step.commands.size(); ++i) {
       const auto& c = step.commands[i];
       auto& state = commands_[i];
-      if (c.command == MissionCommand::quit) quit = true;
+      if (semantics(c.command).done == DoneRule::end_of_mission) quit = true;
       if (state.done || !c.unit) {
         state.done = true;
         continue;
       }
       int arrived = 0, members = 0;
-      switch (c.command) {
-        case MissionCommand::moveto:
-        case MissionCommand::sweepto:
-        case MissionCommand::follow: {
+      switch (semantics(c.command).done) {
+        case DoneRule::arrival: {
           if (c.waypoints.empty()) {
             state.done = true;
             break;
@@ -261,7 +261,7 @@ void MissionExecutor::update(const TeamView& view, std::vector<RobotOrder>* orde
           state.done = at;
           break;
         }
-        case MissionCommand::occupy:
+        case DoneRule::arrival_or_timeout:
           if (c.timeout_s > 0) {
             if (!c.waypoints.empty()) reached(c, c.waypoints.front(), view, &arrived, &members);
             else members = static_cast<int>(live_members(*c.unit, view).size());
@@ -270,13 +270,15 @@ void MissionExecutor::update(const TeamView& view, std::vector<RobotOrder>* orde
             state.done = c.waypoints.empty() || reached(c, c.waypoints.front(), view, &arrived, &members);
           }
           break;
-        default:  // START, STOP, TELOP, NONE
+        case DoneRule::operator_continue:  // Headless, no operator: the plan skips TELOP.
+        case DoneRule::at_once:
+        case DoneRule::end_of_mission:
           members = static_cast<int>(live_members(*c.unit, view).size());
           arrived = members;
           state.done = true;
           break;
       }
-      if (moves(c.command) || c.command == MissionCommand::occupy) {
+      if (semantics(c.command).motion != mission::UnitMotion::still) {
         if (live_members(*c.unit, view).empty()) {
           unit_gone = true;
           state.done = !config_.stop_on_loss;

@@ -76,7 +76,7 @@ struct Listener final : body::PresenceListener {
 void note_start(const Plan& plan, std::ostream& out) {
   for (const auto& step : plan.steps) {
     const auto c = std::find_if(step.commands.begin(), step.commands.end(),
-                                [](const PlanCommand& pc) { return pc.command == runtime::MissionCommand::start; });
+                                [](const PlanCommand& pc) { return mission::semantics(pc.command).point == mission::PointUse::place; });
     if (c == step.commands.end()) continue;
     out << "mlab: " << c->where.file << ":" << c->where.line
         << ": START places simulated robots only; robots start where they stand\n";

@@ -73,7 +73,7 @@ std::optional<sim::SimulationConfig> make_world_config(const Plan& plan,
     const double goal_clear = defaults.success_radius_m + defaults.formation_slop_m + 5.0;
     for (const auto& step : plan.steps)
       for (const auto& cmd : step.commands)
-        if (cmd.command != runtime::MissionCommand::start)
+        if (mission::semantics(cmd.command).point != mission::PointUse::place)
           for (const auto& p : cmd.waypoints) field.keep_clear.push_back({p, goal_clear});
     std::string why;
     if (!sim::validate(field, &why)) return fail("the obstacle field of the SET lines: " + why);

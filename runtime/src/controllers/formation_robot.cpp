@@ -95,9 +95,8 @@ void FormationRobot::step(const Perception& p, Command& command) {
   command.mode = CommandMode::velocity;
   sum_.clear();
   const MissionStep& m = p.mission;
-  const bool moving = m.command == MissionCommand::moveto || m.command == MissionCommand::sweepto ||
-                      m.command == MissionCommand::follow || m.command == MissionCommand::telop;
-  const bool occupying = m.command == MissionCommand::occupy;
+  const bool moving = mission::moves_unit(m.command);
+  const bool occupying = mission::occupies(m.command);
   if (!moving && !occupying) {
     // STOP, START, QUIT and no step at all: hold still.
     position_ = FormationPosition{};
@@ -128,7 +127,7 @@ void FormationRobot::step(const Perception& p, Command& command) {
 
   MoveToGoalConfig goal = config_.move_to_goal;
   if (m.success_radius_m > 0.0) goal.success_radius_m = m.success_radius_m;
-  if (m.has_goal && m.command != MissionCommand::telop) sum_.add(move_to_goal(goal, m.goal_m - here), gains.move_to_goal);
+  if (m.has_goal) sum_.add(move_to_goal(goal, m.goal_m - here), gains.move_to_goal);
   sum_.add(avoid_static_obstacle(config_.avoid_obstacle, {near_obstacles.begin(), near_obstacles.size()}),
            gains.avoid_obstacle);
   const AvoidRobotConfig& robots = occupying ? config_.occupy_avoid_robot : config_.navigation_avoid_robot;

@@ -2,6 +2,7 @@
 
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,13 +10,6 @@
 
 namespace cohort::runtime {
 namespace {
-
-bool same_text(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
-           return lower(x) == lower(y);
-         });
-}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
@@ -94,7 +88,7 @@ std::optional<Field> expect(Reader& r, std::string_view name, std::string_view c
     if (!r.failed()) r.fail_at_end("file ends where '" + std::string(name) + ":' was expected " + std::string(context));
     return std::nullopt;
   }
-  if (!same_text(f->name, name)) {
+  if (!support::same_text_ignoring_case(f->name, name)) {
     r.fail(f->line, f->name_column,
            "expected '" + std::string(name) + ":' " + std::string(context) + ", found '" + std::string(f->name) + "'");
     return std::nullopt;
@@ -130,7 +124,7 @@ std::optional<int> count(Reader& r, const Field& f) {
 
 const Slider* Personality::find(std::string_view title) const {
   for (const auto& s : sliders)
-    if (same_text(s.title, title)) return &s;
+    if (support::same_text_ignoring_case(s.title, title)) return &s;
   return nullptr;
 }
 

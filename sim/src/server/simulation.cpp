@@ -20,11 +20,6 @@ std::uint64_t fnv_mix(std::uint64_t h, std::uint64_t value) {
   return h;
 }
 
-bool moving(runtime::MissionCommand c) {
-  return c == runtime::MissionCommand::moveto || c == runtime::MissionCommand::sweepto ||
-         c == runtime::MissionCommand::follow;
-}
-
 }  // namespace
 
 Simulation::~Simulation() = default;
@@ -161,7 +156,7 @@ void Simulation::measure() {
     const bool arrived = step.has_goal && (r->pose.position_m - step.goal_m).norm() <= arrival;
     if (arrived) ++metrics_.robots_arrived;
     all_arrived = all_arrived && arrived;
-    if (!moving(step.command) || step.formation == runtime::FormationShape::none || arrived || !step.has_goal)
+    if (!mission::moves_unit(step.command) || step.formation == runtime::FormationShape::none || arrived || !step.has_goal)
       continue;
     truth_.robot_id = r->id;
     truth_.pose = r->pose;

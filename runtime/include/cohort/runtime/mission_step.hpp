@@ -1,6 +1,7 @@
 #pragma once
 /// The current mission step for a robot's unit, as the console sends it.
 
+#include "cohort/mission/mission_command.hpp"
 #include "cohort/runtime/bounded_list.hpp"
 #include "cohort/runtime/formation/shape.hpp"
 #include "cohort/runtime/geometry.hpp"
@@ -11,24 +12,9 @@
 
 namespace cohort::runtime {
 
-/// CMDL's commands.
-enum class MissionCommand : std::uint8_t { none, start, moveto, sweepto, follow, occupy, telop, stop, quit };
-
-/// The command's CMDL keyword ("MOVETO"); "NONE" for none.
-constexpr std::string_view to_string(MissionCommand command) {
-  switch (command) {
-    case MissionCommand::none: return "NONE";
-    case MissionCommand::start: return "START";
-    case MissionCommand::moveto: return "MOVETO";
-    case MissionCommand::sweepto: return "SWEEPTO";
-    case MissionCommand::follow: return "FOLLOW";
-    case MissionCommand::occupy: return "OCCUPY";
-    case MissionCommand::telop: return "TELOP";
-    case MissionCommand::stop: return "STOP";
-    case MissionCommand::quit: return "QUIT";
-  }
-  return "?";
-}
+/// CMDL's commands; what each one means is cohort/mission's table.
+using mission::MissionCommand;
+using mission::to_string;
 
 /// The most members a unit may have in one mission step.
 inline constexpr std::size_t kMaxUnitMembers = 64;
