@@ -43,6 +43,7 @@ add_subdirectory(robots)
 add_subdirectory(body)
 add_subdirectory(odl)
 add_subdirectory(render)
+add_subdirectory(hw)
 add_subdirectory(sim)
 add_subdirectory(mlab)
 

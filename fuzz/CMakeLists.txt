@@ -88,3 +88,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 target_link_options(cmdl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 cohort_set_warnings(cmdl_fuzz)
+
+# The Nomad codec: the packet decoder, requests and the State on any line, and the
+# host's client given the bytes as a reply. Built from cohort_hw's codec sources.
+set(nomad_codec_sources src/nomad/protocol.cpp src/nomad/packet.cpp src/nomad/state.cpp src/nomad/request.cpp
+  src/nomad/client.cpp)
+list(TRANSFORM nomad_codec_sources PREPEND "${PROJECT_SOURCE_DIR}/hw/")
+add_executable(nomad_fuzz nomad_fuzz.cpp ${nomad_codec_sources})
+target_include_directories(nomad_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/hw/include)
+target_compile_options(nomad_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(nomad_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(nomad_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(nomad_fuzz)

@@ -2,12 +2,13 @@
 add_library(cohort_catch_main OBJECT common/catch_main.cpp)
 target_link_libraries(cohort_catch_main PUBLIC Catch2::Catch2)
 
-# cohort_add_test(<name> [CORPUS] SOURCES <files...> LIBS <targets...>): one test
-# binary, each of its TEST_CASEs a ctest test. CORPUS: some of its tests read the
-# MissionLab corpus through common/corpus.hpp; they get COHORT_CORPUS_DIR, and ctest
+# cohort_add_test(<name> [CORPUS] SOURCES <files...> LIBS <targets...> [LABELS <label>]):
+# one test binary, each of its TEST_CASEs a ctest test. CORPUS: some of its tests read
+# the MissionLab corpus through common/corpus.hpp; they get COHORT_CORPUS_DIR, and ctest
 # counts one that printed corpus.hpp's kCorpusSkipped (no corpus, not in CI) as skipped.
+# LABELS: the ctest label of every test of the binary (`ctest -L hw`).
 function(cohort_add_test name)
-  cmake_parse_arguments(ARG "CORPUS" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "CORPUS" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE cohort_catch_main Catch2::Catch2 ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
@@ -15,9 +16,16 @@ function(cohort_add_test name)
   set(properties "")
   if(ARG_CORPUS)
     target_compile_definitions(${name} PRIVATE COHORT_CORPUS_DIR="${COHORT_CORPUS_DIR}")
-    set(properties PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: the MissionLab corpus is not at ")
+    list(APPEND properties SKIP_REGULAR_EXPRESSION "skipped: the MissionLab corpus is not at ")
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}::" ${properties})
+  if(ARG_LABELS)
+    list(APPEND properties LABELS ${ARG_LABELS})
+  endif()
+  if(properties)
+    catch_discover_tests(${name} TEST_PREFIX "${name}::" PROPERTIES ${properties})
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}::")
+  endif()
 endfunction()
 
 add_subdirectory(architecture)
@@ -31,6 +39,7 @@ add_subdirectory(cdl)
 add_subdirectory(body)
 add_subdirectory(odl)
 add_subdirectory(render)
+add_subdirectory(hw)
 add_subdirectory(sim)
 add_subdirectory(mlab)
 add_subdirectory(tools)

@@ -28,6 +28,17 @@ cohort_add_boundary_test("mlab's --robots and replay code include no Box2D (nor 
   OBJECTS ${mlab_run_dir}/robots_run.cpp.o ${mlab_run_dir}/replay.cpp.o ${mlab_run_dir}/run_loop.cpp.o
           ${mlab_run_dir}/run_pictures.cpp.o ${mlab_run_dir}/run_result.cpp.o ${mlab_run_dir}/run_info.cpp.o)
 
+# The hardware drivers stand on the body and the runtime: no simulator, no Box2D, no
+# overlays (the emulators may read overlays, never the simulator). And the runtime,
+# which every robot executable links, knows no driver and no serial library: the
+# drivers are linked into the robot executables (cmake/CohortCnl.cmake), not into it.
+cohort_add_boundary_test("the hardware drivers include and link no simulator, Box2D or overlay"
+  FORBIDDEN "box2d|cohort/sim/|cohort_sim|cohort::sim|cohort/odl/|cohort_odl|cohort::odl" TARGETS cohort_hw)
+cohort_add_boundary_test("the hardware emulators include and link no simulator nor Box2D"
+  FORBIDDEN "box2d|cohort/sim/|cohort_sim|cohort::sim" TARGETS cohort_hw_emulators)
+cohort_add_boundary_test("the runtime includes and links no driver and no serial library"
+  FORBIDDEN "libserial|LIBSERIAL|cohort/hw/|cohort_hw|cohort::hw" TARGETS cohort_runtime cohort_runtime_lcm)
+
 # The compilers stand on cohort::support alone: what cnl's and cdl's objects include
 # and what the compilers link, no file under cnl/ or cdl/ that names a runtime header
 # (the CNL library's .cnl files aside), and no runtime in what they link, however deep.

@@ -1,0 +1,29 @@
+# cohort::hw: the hardware drivers (docs/hardware.md). The Nomad 150's serial protocol
+# (its codec, the host's side of the line, the Body that drives a base) and the
+# Cognachrome vision board's, over a byte stream: a serial port (libserial) or any file
+# descriptor (a pty). The drivers never depend on the simulator; the emulators
+# (cohort::hw_emulators) use the overlay's scene and the runtime's geometry.
+pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
+
+add_library(cohort_hw STATIC
+  src/fd_stream.cpp
+  src/serial_port_stream.cpp
+  src/nomad/protocol.cpp
+  src/nomad/packet.cpp
+  src/nomad/state.cpp
+  src/nomad/request.cpp
+  src/nomad/client.cpp
+)
+add_library(cohort::hw ALIAS cohort_hw)
+target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(cohort_hw PUBLIC cohort::support cohort::runtime PRIVATE PkgConfig::LIBSERIAL)
+cohort_set_warnings(cohort_hw)
+
+# The emulators' library: a Nomad base and a Cognachrome board that answer their
+# protocols from an overlay's scene, on ptys.
+add_library(cohort_hw_emulators STATIC
+  src/pty.cpp
+)
+add_library(cohort::hw_emulators ALIAS cohort_hw_emulators)
+target_link_libraries(cohort_hw_emulators PUBLIC cohort::hw cohort::odl util)
+cohort_set_warnings(cohort_hw_emulators)

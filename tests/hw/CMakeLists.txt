@@ -1,0 +1,5 @@
+# The hardware drivers: the Nomad codec against the reference's example packets,
+# the byte streams over real ptys, the host's side of the line and the driver against
+# the emulators over real ptys. Every test is labelled hw (`ctest -L hw`).
+cohort_add_test(hw_codec_tests SOURCES nomad_codec_test.cpp LIBS cohort::hw LABELS hw)
+cohort_add_test(hw_stream_tests SOURCES stream_test.cpp LIBS cohort::hw_emulators LABELS hw)
