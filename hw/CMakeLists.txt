@@ -23,6 +23,10 @@ cohort_set_warnings(cohort_hw)
 # protocols from an overlay's scene, on ptys.
 add_library(cohort_hw_emulators STATIC
   src/pty.cpp
+  src/emulator/world_geometry.cpp
+  src/emulator/nomad_base.cpp
+  src/emulator/emulated_line.cpp
+  src/emulator/emulator.cpp
 )
 add_library(cohort::hw_emulators ALIAS cohort_hw_emulators)
 target_link_libraries(cohort_hw_emulators PUBLIC cohort::hw cohort::odl util)

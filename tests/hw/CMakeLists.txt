@@ -3,3 +3,4 @@
 # the emulators over real ptys. Every test is labelled hw (`ctest -L hw`).
 cohort_add_test(hw_codec_tests SOURCES nomad_codec_test.cpp LIBS cohort::hw LABELS hw)
 cohort_add_test(hw_stream_tests SOURCES stream_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_line_tests SOURCES nomad_line_test.cpp LIBS cohort::hw_emulators LABELS hw)

@@ -39,7 +39,7 @@ enum class Code : std::uint8_t {
   lp = 10,        ///< Limp: motors off.
   tk = 11,        ///< Talk (text to the speech board).
   dp = 12,        ///< Define position: x, y (1/10 in).
-  zr = 13,        ///< Zero: steering and turret to 0, position to (0, 0).
+  zr = 13,        ///< Zero: the odometry (position, steering and turret angles) to 0 where the base stands.
   conf_ir = 14,   ///< Infrared: history byte, 16 firing-order bytes.
   conf_sn = 15,   ///< Sonars: rate (4 ms units), 16 firing-order bytes (255 ends the order).
   conf_cp = 16,   ///< Compass: mode byte (0 off, 1 on, 2 calibrate).
