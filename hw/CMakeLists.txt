@@ -13,6 +13,7 @@ add_library(cohort_hw STATIC
   src/nomad/state.cpp
   src/nomad/request.cpp
   src/nomad/client.cpp
+  src/nomad/describe.cpp
 )
 add_library(cohort::hw ALIAS cohort_hw)
 target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -31,3 +32,13 @@ add_library(cohort_hw_emulators STATIC
 add_library(cohort::hw_emulators ALIAS cohort_hw_emulators)
 target_link_libraries(cohort_hw_emulators PUBLIC cohort::hw cohort::odl util)
 cohort_set_warnings(cohort_hw_emulators)
+
+# nomadctl: one command to a base, its State printed (the actuator test program).
+add_executable(nomadctl tools/nomadctl_main.cpp)
+target_link_libraries(nomadctl PRIVATE cohort::hw cohort::command_line)
+cohort_set_warnings(nomadctl)
+
+# nomad-emulator: bases on ptys in an overlay's scene.
+add_executable(nomad-emulator tools/nomad_emulator_main.cpp)
+target_link_libraries(nomad-emulator PRIVATE cohort::hw_emulators cohort::command_line)
+cohort_set_warnings(nomad-emulator)

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 namespace cohort::hw {
@@ -85,6 +87,11 @@ std::unique_ptr<SerialPortStream> SerialPortStream::open(const std::string& devi
     if (error) *error = device + ": baud rate " + std::to_string(baud) + " is not one a serial line takes";
     return nullptr;
   }
+  // libserial words a missing device as its own close(-1)'s "Bad file descriptor".
+  if (::access(device.c_str(), R_OK | W_OK) != 0) {
+    if (error) *error = device + ": cannot open: " + std::strerror(errno);
+    return nullptr;
+  }
   auto port = std::make_unique<Port>();
   try {
     port->serial->Open(device);
@@ -96,7 +103,9 @@ std::unique_ptr<SerialPortStream> SerialPortStream::open(const std::string& devi
     port->serial->SetFlowControl(LibSerial::FlowControl::FLOW_CONTROL_NONE);
   } catch (const std::exception& e) {
     if (error) *error = device + ": cannot open: " + e.what();
-    if (port->open) port->fail();
+    // Open may have failed after opening the descriptor (a file that is no terminal).
+    port->open = port->serial->IsOpen();
+    port->fail();
     return nullptr;
   }
   // Raising DTR tells a modem-controlled line the host is there; a pty has no modem

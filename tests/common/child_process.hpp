@@ -21,13 +21,16 @@ namespace cohort::test {
 
 class ChildProcess {
  public:
-  // Starts `argv` with stdout and stderr to `log_path`. pid() < 0 when it failed.
-  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path) : log_(log_path) {
+  // Starts `argv` with stdout and stderr to `log_path` (and stdin from `stdin_path`,
+  // a file or a FIFO, when one is given). pid() < 0 when it failed.
+  ChildProcess(const std::vector<std::string>& argv, const std::string& log_path, const std::string& stdin_path = "")
+      : log_(log_path) {
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
+    if (!stdin_path.empty()) posix_spawn_file_actions_addopen(&actions, 0, stdin_path.c_str(), O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
     if (posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ) != 0) pid_ = -1;

@@ -4,3 +4,7 @@
 cohort_add_test(hw_codec_tests SOURCES nomad_codec_test.cpp LIBS cohort::hw LABELS hw)
 cohort_add_test(hw_stream_tests SOURCES stream_test.cpp LIBS cohort::hw_emulators LABELS hw)
 cohort_add_test(hw_line_tests SOURCES nomad_line_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_tools_tests SOURCES tools_test.cpp LIBS LABELS hw)
+target_compile_definitions(hw_tools_tests PRIVATE NOMADCTL_PATH="$<TARGET_FILE:nomadctl>"
+                           NOMAD_EMULATOR_PATH="$<TARGET_FILE:nomad-emulator>")
+add_dependencies(hw_tools_tests nomadctl nomad-emulator)

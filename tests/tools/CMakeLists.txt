@@ -38,3 +38,6 @@ cohort_add_cli_tests(formation_robot formation_robot ARGS --id 0)
 cohort_add_cli_tests(scouts scouts ARGS --id 0)
 # The test body (a driver's pattern).
 cohort_add_cli_tests(scripted_body scripted_body ARGS --id 0)
+# The Nomad's tools: the actuator test program and the emulator.
+cohort_add_cli_tests(nomadctl nomadctl ARGS --port /dev/null gs)
+cohort_add_cli_tests(nomad-emulator nomad-emulator ARGS --start 0,0,0)
