@@ -3,12 +3,15 @@
 # every perception producer shares with the simulator's server: the console's
 # mission steps and joystick (TeamInbox), who is alive (PresenceWatch), the
 # perception and command link, and the BodyServer that runs bodies in real time.
+# HostedBody: a body served from a robot executable's own thread (--hw).
 # scripted_body: a test body with a scripted pose and no simulator.
 add_library(cohort_body STATIC
   src/team_inbox.cpp
   src/presence_watch.cpp
   src/perception_link.cpp
   src/body_server.cpp
+  src/teammate_reports.cpp
+  src/hosted_body.cpp
   src/scripted_body.cpp
   src/pose_script.cpp
   src/pose_script_kinds.cpp

@@ -2,7 +2,8 @@
 #                           [INCLUDE_DIRS <dirs...>] [NAMESPACE <c++ namespace>])
 #
 # Compiles a CNL network with cnlc and builds it into a robot executable <name>
-# (runtime + LCM host), plus a static library <name>_controller holding the
+# (runtime + LCM host, and the hardware drivers of `--hw` in Cohort's own build), plus
+# a static library <name>_controller holding the
 # controller class alone, for tests, benchmarks and the simulator's in-process
 # mode (its header is <name>.hpp). cnlc reruns when the .cnl file, any file it
 # uses (from cnlc's depfile), the behavior library or cnlc itself changes.
@@ -36,5 +37,7 @@ function(cohort_add_cnl_executable name network)
   target_include_directories(${name}_controller PUBLIC "${out_dir}")
   target_link_libraries(${name}_controller PUBLIC cohort::runtime)
   add_executable(${name} "${base}_main.cpp")
-  target_link_libraries(${name} PRIVATE ${name}_controller cohort::runtime_lcm)
+  # The hardware drivers --hw offers, where this build has them (Cohort's own build;
+  # an installed Cohort's robots run against simulators only).
+  target_link_libraries(${name} PRIVATE ${name}_controller cohort::runtime_lcm $<TARGET_NAME_IF_EXISTS:cohort_hw_robot>)
 endfunction()

@@ -14,11 +14,21 @@ add_library(cohort_hw STATIC
   src/nomad/request.cpp
   src/nomad/client.cpp
   src/nomad/describe.cpp
+  src/nomad/nomad_body.cpp
+  src/nomad/nomad_spec.cpp
 )
 add_library(cohort::hw ALIAS cohort_hw)
 target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(cohort_hw PUBLIC cohort::support cohort::runtime PRIVATE PkgConfig::LIBSERIAL)
+target_link_libraries(cohort_hw PUBLIC cohort::support cohort::runtime cohort::body PRIVATE PkgConfig::LIBSERIAL)
 cohort_set_warnings(cohort_hw)
+
+# What a robot executable links to drive hardware with --hw (registered with the
+# runtime as the program starts: runtime/lcm/robot_hardware.hpp). An object library,
+# so that its registration is linked whether or not anything names it;
+# cohort_add_cnl_executable links it into every robot executable.
+add_library(cohort_hw_robot OBJECT src/robot/register_kinds.cpp)
+target_link_libraries(cohort_hw_robot PUBLIC cohort::hw cohort::body)
+cohort_set_warnings(cohort_hw_robot)
 
 # The emulators' library: a Nomad base and a Cognachrome board that answer their
 # protocols from an overlay's scene, on ptys.

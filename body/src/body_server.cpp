@@ -2,6 +2,7 @@
 
 #include "cohort/body/perception_link.hpp"
 #include "cohort/body/presence_watch.hpp"
+#include "cohort/body/teammate_reports.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/exec/executive.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
@@ -38,6 +39,7 @@ struct BodyServer::Impl final : PresenceListener {
   std::vector<std::int32_t> slot_of_id;  // robot id -> index in served, -1 if none
   std::unique_ptr<TeamInbox> inbox;
   std::unique_ptr<PresenceWatch> presence;
+  std::unique_ptr<TeammateReports> teammates;
   std::int64_t start_ns = 0;
   lcmt_perception perception_message;
   lcmt_command command_message;
@@ -75,6 +77,7 @@ struct BodyServer::Impl final : PresenceListener {
   void on_birth(const lcmt_robot_birth&) override {}
   void on_heartbeat(const lcmt_robot_heartbeat&) override {}
   void on_death(const lcmt_robot_death& death) override {
+    if (teammates) teammates->forget(death.robot_id);
     if (Served* s = find(death.robot_id)) make_safe(*s);
   }
 
@@ -92,6 +95,7 @@ struct BodyServer::Impl final : PresenceListener {
       perception.time_s = t;
       perception.robot_id = s.id;
       inbox->fill(s.id, perception);
+      if (teammates) teammates->fill(s.id, config.teammate_max_age_s, perception);
       if (!encode_perception(perception, perception_message, encoded)) continue;
       bus.publish(s.perception_channel, encoded.data(), static_cast<unsigned>(encoded.size()));
       ++stats.perceptions_sent;
@@ -117,6 +121,8 @@ std::unique_ptr<BodyServer> BodyServer::create(const std::vector<BoundBody>& bod
     return fail("body_server.rate_hz = " + std::to_string(config.rate_hz) + ": must be > 0");
   if (!(config.command_timeout_s > 0.0) || !std::isfinite(config.command_timeout_s))
     return fail("body_server.command_timeout_s = " + std::to_string(config.command_timeout_s) + ": must be > 0");
+  if (!(config.teammate_max_age_s > 0.0) || !std::isfinite(config.teammate_max_age_s))
+    return fail("body_server.teammate_max_age_s = " + std::to_string(config.teammate_max_age_s) + ": must be > 0");
   auto impl = std::make_unique<Impl>(config, clock);
   if (!impl->bus.good()) return fail("cannot open LCM at '" + config.lcm_url + "'");
   std::vector<std::int32_t> ids;
@@ -140,6 +146,7 @@ std::unique_ptr<BodyServer> BodyServer::create(const std::vector<BoundBody>& bod
     return nullptr;
   p->inbox = std::make_unique<TeamInbox>(p->bus, ids);
   p->presence = std::make_unique<PresenceWatch>(p->bus, *p);
+  if (config.teammates_from_status) p->teammates = std::make_unique<TeammateReports>(p->bus, clock);
   p->bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
                    p);
   p->start_ns = clock.now_ns();

@@ -1,5 +1,6 @@
 #include "cohort/hw/pty.hpp"
 
+#include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
 #include <unistd.h>
@@ -20,6 +21,10 @@ bool open_pty(PtyPair* out, std::string* error) {
     if (error) *error = std::string("openpty: ") + std::strerror(errno);
     return false;
   }
+  // Not handed down to programs the emulator (or a test) starts: a child holding the
+  // master open would keep the device there after it is unplugged.
+  fcntl(master, F_SETFD, FD_CLOEXEC);
+  fcntl(slave, F_SETFD, FD_CLOEXEC);
   out->master_fd = master;
   out->slave_fd = slave;
   out->slave_path = name;

@@ -11,6 +11,7 @@
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_robot_death.hpp"
+#include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmt_teleautonomy.hpp"
 
 #include <catch2/catch.hpp>
@@ -197,4 +198,70 @@ TEST_CASE("the body server refuses what cannot be served") {
   config.rate_hz = 0;
   CHECK_FALSE(body::BodyServer::create({{1, &a}}, config, clock, &error));
   CHECK(error == "body_server.rate_hz = 0.000000: must be > 0");
+}
+
+namespace {
+
+void publish_status(::lcm::LCM& bus, std::int32_t id, runtime::Vec2 position_m, std::int64_t cycles = 5) {
+  lcmt_robot_status m{};
+  m.robot_id = id;
+  m.pose.position_m.x = position_m.x();
+  m.pose.position_m.y = position_m.y();
+  m.pose.heading_rad = 0.5;
+  m.speed_mps = 1.5;
+  m.loop.cycles = cycles;
+  m.num_active_behaviors = 0;
+  bus.publish(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::status), &m);
+}
+
+}  // namespace
+
+TEST_CASE("the body server gives each perception the other robots where their status reports place them") {
+  Fixture f;
+  publish_status(f.bus, 7, {13, 24});
+  publish_status(f.bus, 3, {99, 99});     // itself: not a teammate
+  publish_status(f.bus, 8, {0, 0}, 0);    // no step yet: no pose to go by
+  f.run_for(0.3);
+  const auto& p = f.perceptions.got.back();
+  REQUIRE(p.num_teammates == 1);
+  CHECK(p.teammates[0].id == 7);
+  CHECK(p.teammates[0].offset_m.x == Approx(3.0));
+  CHECK(p.teammates[0].offset_m.y == Approx(4.0));
+  CHECK(p.teammates[0].heading_rad == 0.5);
+  CHECK(p.teammates[0].speed_mps == 1.5);
+  // A report goes stale after teammate_max_age_s (10 s), and a death forgets it at once.
+  f.run_for(10.5);
+  CHECK(f.perceptions.got.back().num_teammates == 0);
+  publish_status(f.bus, 7, {13, 24});
+  f.run_for(0.3);
+  CHECK(f.perceptions.got.back().num_teammates == 1);
+  lcmt_robot_death death{};
+  death.robot_id = 7;
+  death.reason = "fault";
+  f.bus.publish(std::string(lcmtypes::kDeathChannel), &death);
+  f.run_for(0.3);
+  CHECK(f.perceptions.got.back().num_teammates == 0);
+}
+
+TEST_CASE("a body server told not to take teammates from status reports gives only the body's own") {
+  ::lcm::LCM bus{"memq://"};
+  runtime::exec::ManualClock clock{1'000'000'000};
+  body::ScriptedBody scripted{{runtime::Pose2{{10, 20}, 0.0}, {}, 2.0}};
+  body::BodyServerConfig config;
+  config.shared_lcm = &bus;
+  config.teammates_from_status = false;
+  std::string error;
+  auto server = body::BodyServer::create({{3, &scripted}}, config, clock, &error);
+  REQUIRE(server);
+  Perceptions perceptions;
+  bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::perception), &Perceptions::on, &perceptions);
+  publish_status(bus, 7, {13, 24});
+  for (int i = 0; i < 30; ++i) {
+    clock.advance(10'000'000);
+    server->spin_once(0);
+    while (bus.handleTimeout(0) > 0) {
+    }
+  }
+  REQUIRE_FALSE(perceptions.got.empty());
+  CHECK(perceptions.got.back().num_teammates == 0);
 }

@@ -8,3 +8,7 @@ cohort_add_test(hw_tools_tests SOURCES tools_test.cpp LIBS LABELS hw)
 target_compile_definitions(hw_tools_tests PRIVATE NOMADCTL_PATH="$<TARGET_FILE:nomadctl>"
                            NOMAD_EMULATOR_PATH="$<TARGET_FILE:nomad-emulator>")
 add_dependencies(hw_tools_tests nomadctl nomad-emulator)
+cohort_add_test(hw_body_tests SOURCES nomad_body_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_robot_tests SOURCES robot_hw_test.cpp LIBS cohort::hw_emulators cohort::runtime_lcm LABELS hw)
+target_compile_definitions(hw_robot_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
+add_dependencies(hw_robot_tests scouts)

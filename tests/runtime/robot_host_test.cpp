@@ -369,3 +369,68 @@ TEST_CASE("a heartbeat period that is not a whole multiple of the status period 
   CHECK_FALSE(rl::RobotHost::create(*robot, config, &error));
   CHECK(error == "robot.heartbeat_period_s = 0.300000: must be a whole multiple of robot.status_period_s = 0.200000");
 }
+
+namespace {
+
+// A device a test faults and clears by hand.
+struct FakeHardware final : rl::RobotHardware {
+  bool fault = false;
+  bool faulted(std::string* why) const override {
+    if (fault && why) *why = "base on /dev/ttyS0: the line is gone";
+    return fault;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a robot whose device faults announces its death and keeps silent, and is born again when it clears") {
+  ::lcm::LCM bus("memq://");
+  std::string error;
+  auto robot = FormationRobot::create({}, &error);
+  exec::ManualClock wall(1'000'000'000);
+  FakeHardware device;
+  rl::RobotHostConfig config;
+  config.id = 3;
+  config.shared_lcm = &bus;
+  config.lockstep = false;
+  config.heartbeat_period_s = 1.0;
+  config.status_period_s = 0.5;
+  config.wall_clock = &wall;
+  config.hardware = &device;
+  auto host = rl::RobotHost::create(*robot, config, &error);
+  REQUIRE(host);
+  Peer peer;
+  bus.subscribe(std::string(lcmtypes::kBirthChannel), &Peer::on_birth, &peer);
+  bus.subscribe(std::string(lcmtypes::kDeathChannel), &Peer::on_death, &peer);
+  bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::status), &Peer::on_status, &peer);
+  auto spin_for = [&](int steps) {
+    for (int i = 0; i < steps; ++i) {
+      wall.advance(100'000'000);
+      host->spin_once(0);
+      while (bus.handleTimeout(0) > 0) {
+      }
+    }
+  };
+  host->announce_birth();
+  spin_for(10);
+  const auto statuses = peer.statuses.size();
+  CHECK(statuses > 0);
+  CHECK_FALSE(host->suspended());
+
+  device.fault = true;
+  spin_for(20);
+  REQUIRE(peer.deaths.size() == 1);
+  CHECK(peer.deaths[0].reason == "fault: base on /dev/ttyS0: the line is gone");
+  CHECK(host->suspended());
+  CHECK(host->stats().hardware_faults == 1);
+  CHECK(peer.statuses.size() == statuses);  // silent
+  const auto heartbeats = host->stats().heartbeats;
+
+  device.fault = false;
+  spin_for(10);
+  CHECK_FALSE(host->suspended());
+  CHECK(peer.births.size() == 2);
+  CHECK(peer.statuses.size() > statuses);
+  CHECK(host->stats().heartbeats > heartbeats);
+  CHECK(peer.deaths.size() == 1);
+}

@@ -81,6 +81,7 @@ struct RobotHost::Impl {
   bool stepped_once = false;  // the controller has stepped (since the start or a reset)
   bool fresh_perception = false;
   bool quit = false;
+  bool suspended = false;  // the device is faulted: silent, no steps
   RobotHostStats stats;
   std::int64_t heartbeat_sequence = 0;
 
@@ -126,7 +127,7 @@ struct RobotHost::Impl {
 
   // The executive's one task: step the controller on the latest perception.
   void control_step() {
-    if (!have_perception) return;
+    if (!have_perception || suspended) return;
     controller.step(perception, command);
     stepped_once = true;
     stepped.pose = perception.pose;
@@ -208,8 +209,47 @@ struct RobotHost::Impl {
       after_message();
       while (lcm.handleTimeout(0) > 0) after_message();
     }
+    check_hardware();
+    if (suspended) return;
     if (!config.lockstep) executive.poll(steady_clock.now_ns());
     housekeeping.poll(wall.now_ns());
+  }
+
+  // The device's fault, as it comes and goes: a death, then a birth again.
+  void check_hardware() {
+    if (config.hardware == nullptr) return;
+    const bool faulted = config.hardware->faulted(nullptr);
+    if (faulted == suspended) return;
+    suspended = faulted;
+    if (faulted) {
+      std::string why;
+      config.hardware->faulted(&why);
+      ++stats.hardware_faults;
+      have_perception = false;  // what came before the fault is stale once it clears
+      announce_death("fault: " + why);
+    } else {
+      announce_birth();
+    }
+  }
+
+  void announce_birth() {
+    lcmt_robot_birth birth;
+    birth.utime = wall_utime();
+    birth.robot_id = config.id;
+    birth.name = config.name;
+    birth.executable = config.name;
+    birth.host = host_name();
+    birth.robot_type = config.robot_type;
+    birth.pid = static_cast<std::int32_t>(getpid());
+    lcm.publish(std::string(lcmtypes::kBirthChannel), &birth);
+  }
+
+  void announce_death(const std::string& reason) {
+    lcmt_robot_death death;
+    death.utime = wall_utime();
+    death.robot_id = config.id;
+    death.reason = reason;
+    lcm.publish(std::string(lcmtypes::kDeathChannel), &death);
   }
 
   void after_message() {
@@ -302,38 +342,25 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
 RobotHost::RobotHost(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 RobotHost::~RobotHost() = default;
 
-void RobotHost::announce_birth() {
-  lcmt_robot_birth birth;
-  birth.utime = wall_utime();
-  birth.robot_id = impl_->config.id;
-  birth.name = impl_->config.name;
-  birth.executable = impl_->config.name;
-  birth.host = host_name();
-  birth.robot_type = impl_->config.robot_type;
-  birth.pid = static_cast<std::int32_t>(getpid());
-  impl_->lcm.publish(std::string(lcmtypes::kBirthChannel), &birth);
-}
-
-void RobotHost::announce_death(const std::string& reason) {
-  lcmt_robot_death death;
-  death.utime = wall_utime();
-  death.robot_id = impl_->config.id;
-  death.reason = reason;
-  impl_->lcm.publish(std::string(lcmtypes::kDeathChannel), &death);
-}
+void RobotHost::announce_birth() { impl_->announce_birth(); }
+void RobotHost::announce_death(const std::string& reason) { impl_->announce_death(reason); }
 
 void RobotHost::spin_once(int timeout_ms) { impl_->spin(timeout_ms); }
 void RobotHost::publish_status() { impl_->publish_status(); }
 
 int RobotHost::run(const std::atomic<bool>& stop) {
-  announce_birth();
-  const int timeout_ms = std::max(1, static_cast<int>(500.0 / impl_->config.rate_hz));
-  while (!stop.load() && !impl_->quit) impl_->spin(timeout_ms);
-  announce_death(impl_->quit ? "quit" : "stopped");
+  Impl& m = *impl_;
+  // A device faulted from the start: silent until it can be driven (then a birth).
+  if (m.config.hardware != nullptr && m.config.hardware->faulted(nullptr)) m.suspended = true;
+  else announce_birth();
+  const int timeout_ms = std::max(1, static_cast<int>(500.0 / m.config.rate_hz));
+  while (!stop.load() && !m.quit) m.spin(timeout_ms);
+  if (!m.suspended) announce_death(m.quit ? "quit" : "stopped");
   return 0;
 }
 
 const RobotHostStats& RobotHost::stats() const { return impl_->stats; }
 bool RobotHost::quit_requested() const { return impl_->quit; }
+bool RobotHost::suspended() const { return impl_->suspended; }
 
 }  // namespace cohort::runtime::lcm

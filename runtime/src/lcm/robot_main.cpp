@@ -1,6 +1,7 @@
 // The main of every robot executable (cnlc's BASE_main.cpp calls it), compiled once
 // here in cohort_runtime_lcm so that CLI11 is compiled once, not in every robot.
 
+#include "cohort/runtime/lcm/robot_hardware.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
 #include "cohort/support/command_line.hpp"
 #include "cohort/support/parse_number.hpp"
@@ -31,7 +32,17 @@ struct Settings {
   std::uint64_t seed = 1;
   std::string personality_path;
   std::vector<std::pair<std::string, double>> params;
+  const HardwareKind* hardware = nullptr;  // --hw KIND:...
+  std::string hardware_spec;               // what follows "KIND:"
 };
+
+// What --help says of --hw: the kinds this executable was linked with.
+std::string hardware_help() {
+  std::string help = "Drive this hardware instead of a simulator's robot (real time; docs/hardware.md): ";
+  if (hardware_kinds().empty()) return help + "none linked into this executable";
+  for (std::size_t i = 0; i < hardware_kinds().size(); ++i) help += (i ? " | " : "") + hardware_kinds()[i].usage;
+  return help;
+}
 
 // `text` as a whole number in [0, max]; else `why` as a usage error.
 long long whole_number(const std::string& text, long long max, const std::string& why) {
@@ -65,8 +76,20 @@ void add_options(CLI::App& app, Settings* s) {
   }, "Set one of the robot's parameters (repeatable)")->type_name("KEY=NUMBER");
   app.add_option("--name", s->config.name, "The robot's name in its birth message (the controller's)")->type_name("S");
   app.add_option("--robot-type", s->config.robot_type, "The robot's type: holonomic, nomad150, ...")->type_name("S");
-  app.footer("Exit status: 0 stopped by the simulator's QUIT or a signal, 1 the host failed, 2 usage or a refused "
-             "parameter.");
+  app.add_option_function<std::string>("--hw", [s](const std::string& v) {
+    const auto colon = v.find(':');
+    const std::string kind = v.substr(0, colon);
+    s->hardware = find_hardware_kind(kind);
+    if (s->hardware == nullptr) {
+      std::string known;
+      for (const auto& k : hardware_kinds()) known += (known.empty() ? "" : ", ") + k.kind;
+      throw CLI::ValidationError("--hw: no hardware '" + kind + "' in this executable (" +
+                                 (known.empty() ? "it has none" : "it has " + known) + ")");
+    }
+    s->hardware_spec = colon == std::string::npos ? "" : v.substr(colon + 1);
+  }, hardware_help())->type_name("KIND:DEVICE[,KEY=VALUE...]");
+  app.footer("Exit status: 0 stopped by the simulator's QUIT or a signal, 1 the host failed, 2 usage, a refused "
+             "parameter or hardware that cannot be opened.");
 }
 
 // The personality file into `*personality`; false (message printed) when it cannot be.
@@ -112,6 +135,20 @@ int robot_main(int argc, char** argv, ControllerFactory make) {
   if (!s.personality_path.empty()) {
     if (!read_personality(argv[0], s.personality_path, &personality)) return cli::kExitUsage;
     s.config.personality = &personality;
+  }
+  // The hardware serves the robot's perceptions on its LCM, in real time; the host,
+  // made after it, is gone before it.
+  std::unique_ptr<RobotHardware> hardware;
+  if (s.hardware != nullptr) {
+    s.config.lockstep = false;
+    if (s.config.robot_type.empty()) s.config.robot_type = s.hardware->kind;
+    const HardwareRequest request{s.config.id, s.config.lcm_url, s.config.rate_hz, s.hardware_spec};
+    hardware = s.hardware->open(request, &error);
+    if (!hardware) {
+      std::fprintf(stderr, "%s: --hw %s: %s\n", argv[0], s.hardware->kind.c_str(), error.c_str());
+      return cli::kExitUsage;
+    }
+    s.config.hardware = hardware.get();
   }
   auto host = RobotHost::create(*controller, s.config, &error);
   if (!host) {

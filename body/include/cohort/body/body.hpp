@@ -8,6 +8,7 @@
 #include "cohort/runtime/command.hpp"
 #include "cohort/runtime/perception.hpp"
 
+#include <string>
 #include <string_view>
 
 namespace cohort::body {
@@ -28,6 +29,14 @@ class Body {
   /// The safe state: stop and hold. Called when the robot's controller is lost or
   /// dies, when sensing fails, and when the server stops. Idempotent.
   virtual void safe_stop(double time_s) = 0;
+  /// True while the device cannot be driven (its line is gone, it does not answer);
+  /// then `why` (when not null) says so, for the robot to report ("nomad150 on
+  /// /dev/ttyS0: no reply for 1.0 s"). Called from any thread: an implementation that
+  /// can fault makes it thread-safe. A body that cannot fault keeps this default.
+  virtual bool faulted(std::string* why) const {
+    static_cast<void>(why);
+    return false;
+  }
 };
 
 }  // namespace cohort::body

@@ -4,7 +4,9 @@
 /// adds the robot's mission step and its unit's joystick (TeamInbox), and publishes
 /// the perception; each command that comes back goes to its body. A robot whose
 /// controller goes quiet for `command_timeout_s`, or dies, has its body put in the
-/// safe state until its next command; so does a body whose sensors fail.
+/// safe state until its next command; so does a body whose sensors fail. Teammates
+/// come as they would over a radio: every other robot's own report of where it is
+/// (its status, TeammateReports), unless a body sees them itself.
 ///
 /// The robots run as usual with `--realtime`: they step at their own rate on the
 /// latest perception. Time runs on an injected clock (a steady clock on a robot, a
@@ -33,6 +35,11 @@ struct BodyServerConfig {
   /// A body whose robot has sent no command for this long is put in the safe state,
   /// s; > 0. (The first command is waited for as long as it takes.)
   double command_timeout_s = 1.0;
+  /// Each perception gets the other robots as their status reports place them (after
+  /// whatever teammates the body's own sensors saw). False: the body's own alone.
+  bool teammates_from_status = true;
+  /// A status report older than this gives no teammate, s; > 0.
+  double teammate_max_age_s = 10.0;
 };
 
 /// A body and the robot id whose executable drives it.

@@ -7,6 +7,7 @@
 
 #include "cohort/runtime/controller.hpp"
 #include "cohort/runtime/exec/clock.hpp"
+#include "cohort/runtime/lcm/robot_hardware.hpp"
 #include "cohort/runtime/params/personality.hpp"
 
 #include <atomic>
@@ -41,6 +42,12 @@ struct RobotHostConfig {
   /// whatever clock the controller steps on); null: a steady clock. Tests pass a
   /// ManualClock and step it by hand. Must outlive the host.
   exec::Clock* wall_clock = nullptr;
+  /// The device the robot drives itself (`--hw`), if any; must outlive the host. While
+  /// it is faulted the robot announces its death ("fault: <why>"), steps nothing and
+  /// sends no heartbeat or status; once it is not, the robot is born again and steps
+  /// on the next perception. A robot whose device is faulted at the start keeps silent
+  /// until it is not.
+  const RobotHardware* hardware = nullptr;
 };
 
 /// Counters a test or the heartbeat can read.
@@ -56,6 +63,7 @@ struct RobotHostStats {
   std::uint64_t refused_parameter_changes = 0;
   std::uint64_t heartbeats = 0;
   std::uint64_t statuses = 0;      ///< Status messages published.
+  std::uint64_t hardware_faults = 0;  ///< Times the robot's device became faulted (each announced as a death).
 };
 
 class RobotHost {
@@ -83,6 +91,8 @@ class RobotHost {
 
   const RobotHostStats& stats() const;
   bool quit_requested() const;
+  /// Whether the robot is silent because its device is faulted.
+  bool suspended() const;
 
  private:
   struct Impl;
@@ -92,10 +102,13 @@ class RobotHost {
 
 /// The whole main of a robot executable: parses `--id N --lcm-url URL --rate HZ
 /// [--realtime] [--seed N] [--personality FILE] [--param key=value ...] [--name S]
-/// [--robot-type S]` (also --help, and --version: the executable's name and Cohort's
-/// version), makes the controller with `make(seed, &error)`, applies the parameters,
-/// and runs the host until SIGINT/SIGTERM or QUIT. Exit status: 0 ok, 1 runtime
-/// failure, 2 usage or a refused parameter.
+/// [--robot-type S] [--hw KIND:DEVICE[,...]]` (also --help, and --version: the
+/// executable's name and Cohort's version), makes the controller with
+/// `make(seed, &error)`, applies the parameters, opens the hardware asked for (a kind
+/// registered with register_hardware_kind; it runs in real time, and the robot type
+/// defaults to the kind), and runs the host until SIGINT/SIGTERM or QUIT. Exit status:
+/// 0 ok, 1 runtime failure, 2 usage, a refused parameter or hardware that cannot be
+/// opened.
 using ControllerFactory = std::unique_ptr<Controller> (*)(std::uint64_t seed, std::string* error);
 int robot_main(int argc, char** argv, ControllerFactory make);
 
