@@ -102,3 +102,13 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 target_link_options(nomad_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 cohort_set_warnings(nomad_fuzz)
+
+# The Cognachrome frame decoder on any bytes. Built from its one source.
+add_executable(cognachrome_fuzz cognachrome_fuzz.cpp ${PROJECT_SOURCE_DIR}/hw/src/cognachrome/frame.cpp)
+target_include_directories(cognachrome_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/hw/include)
+target_compile_options(cognachrome_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(cognachrome_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(cognachrome_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(cognachrome_fuzz)

@@ -16,6 +16,9 @@ add_library(cohort_hw STATIC
   src/nomad/describe.cpp
   src/nomad/nomad_body.cpp
   src/nomad/nomad_spec.cpp
+  src/cognachrome/frame.cpp
+  src/cognachrome/calibration.cpp
+  src/cognachrome/vision_board.cpp
 )
 add_library(cohort::hw ALIAS cohort_hw)
 target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -37,6 +40,7 @@ add_library(cohort_hw_emulators STATIC
   src/emulator/world_geometry.cpp
   src/emulator/nomad_base.cpp
   src/emulator/emulated_line.cpp
+  src/emulator/cognachrome_board.cpp
   src/emulator/emulator.cpp
 )
 add_library(cohort::hw_emulators ALIAS cohort_hw_emulators)

@@ -12,3 +12,4 @@ cohort_add_test(hw_body_tests SOURCES nomad_body_test.cpp LIBS cohort::hw_emulat
 cohort_add_test(hw_robot_tests SOURCES robot_hw_test.cpp LIBS cohort::hw_emulators cohort::runtime_lcm LABELS hw)
 target_compile_definitions(hw_robot_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
 add_dependencies(hw_robot_tests scouts)
+cohort_add_test(hw_cognachrome_tests SOURCES cognachrome_test.cpp LIBS cohort::hw_emulators LABELS hw)

@@ -265,7 +265,7 @@ TEST_CASE("the --hw nomad150 spec: the device, then its settings") {
   CHECK(s.body.baud == 38400);
   CHECK_FALSE(s.body.has_start_pose);
   CHECK(s.teammates_from_status);
-  REQUIRE(nomad::parse_nomad_spec("/dev/pts/3,baud=9600,timeout=3,max_speed=0.4,x=3.4,y=1.84,heading=90,teammates=vision",
+  REQUIRE(nomad::parse_nomad_spec("/dev/pts/3,baud=9600,timeout=3,max_speed=0.4,x=3.4,y=1.84,heading=90,teammates=vision,vision=/dev/pts/4",
                                   &s, &error));
   CHECK(s.body.baud == 9600);
   CHECK(s.body.command_timeout_s == 3);
@@ -285,7 +285,20 @@ TEST_CASE("the --hw nomad150 spec: the device, then its settings") {
   CHECK(error == "x= without y=");
   CHECK_FALSE(nomad::parse_nomad_spec("/dev/x,timeout=0", &s, &error));
   CHECK_FALSE(nomad::parse_nomad_spec("/dev/x,frob=1", &s, &error));
-  CHECK(error == "'frob': no such setting (baud, timeout, max_speed, x, y, heading, teammates)");
+  CHECK(error.find("'frob': no such setting (baud, timeout,") == 0);
+  CHECK_FALSE(nomad::parse_nomad_spec("/dev/x,teammates=vision", &s, &error));
+  CHECK(error == "teammates=vision without vision=");
+  REQUIRE(nomad::parse_nomad_spec("/dev/x,vision=/dev/y,fov=90,a=orange,a_robot=0,b_size=40,teammates=vision", &s, &error));
+  CHECK(s.body.has_vision);
+  CHECK(s.body.vision.device == "/dev/y");
+  CHECK(s.body.calibration.fov_rad == Approx(runtime::kPi / 2));
+  CHECK(s.body.calibration.channels[0].colour == runtime::Label("orange"));
+  CHECK(s.body.calibration.channels[0].robot_id == 0);
+  CHECK(s.body.calibration.channels[0].size_at_1m == Approx(cognachrome::blob_size_at_1m(0.4572, runtime::kPi / 2)));
+  CHECK(s.body.calibration.channels[1].size_at_1m == 40.0);
+  CHECK_FALSE(nomad::parse_nomad_spec("/dev/x,vision=/dev/y,d=red", &s, &error));
+  CHECK_FALSE(nomad::parse_nomad_spec("/dev/x,vision=/dev/y,a_frob=1", &s, &error));
+  CHECK(error.find("'a_frob': no such setting") == 0);
   CHECK_FALSE(nomad::parse_nomad_spec("/dev/x,speed", &s, &error));
   CHECK(error == "'speed': needs KEY=VALUE");
 }

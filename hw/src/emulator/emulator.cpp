@@ -14,9 +14,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Robot {
-  Robot(const EmulatedRobotConfig& c, std::uint64_t seed) : base(c.base), line(c.link_path, seed) {}
+  Robot(const EmulatedRobotConfig& c, const CognachromeConfig& camera, std::uint64_t seed)
+      : base(c.base), line(c.link_path, seed), tape(c.tape) {
+    if (c.vision) {
+      board = std::make_unique<CognachromeBoard>(camera);
+      vision_line = std::make_unique<EmulatedLine>(c.vision_link_path, seed ^ 0x5eed);
+    }
+  }
   NomadBase base;
   EmulatedLine line;
+  runtime::Label tape;
+  std::unique_ptr<CognachromeBoard> board;
+  std::unique_ptr<EmulatedLine> vision_line;
   nomad::PacketDecoder decoder;
   double drain_until_s = -1.0;
   std::uint64_t drained_bytes = 0;
@@ -28,6 +37,7 @@ struct Emulator::Impl {
   EmulatorConfig config;
   std::vector<std::unique_ptr<Robot>> robots;
   std::vector<MovingCircle> circles;
+  std::vector<TapedRobot> taped;
   Clock::time_point start = Clock::now();
   std::int64_t steps = 0;  // the bases are at steps * step_s
   mutable std::mutex mutex;
@@ -78,13 +88,36 @@ struct Emulator::Impl {
         nomad::Packet answer;
         if (robots[i]->base.step(stepped_s(), view, &answer)) reply(*robots[i], answer, now);
       }
+      see(now);
     }
+  }
+
+  // Every vision board's frame, where one is due.
+  void see(double now) {
+    taped.clear();
+    for (std::size_t i = 0; i < robots.size(); ++i) taped.push_back({circles[i], robots[i]->tape});
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      Robot& r = *robots[i];
+      if (!r.board || !r.vision_line->plugged()) continue;
+      SceneView view{&config.scene, circles, static_cast<std::int32_t>(i)};
+      cognachrome::Frame frame;
+      if (r.board->frame_due(stepped_s(), r.base.pose().position_m, r.base.turret_heading_rad(), view, taped, &frame))
+        r.vision_line->send(cognachrome::encode_frame(frame), now);
+    }
+  }
+
+  EmulatedLine* line_of(std::size_t i, Line which) {
+    Robot& r = *robots.at(i);
+    return which == Line::base ? &r.line : r.vision_line.get();
   }
 
   // How long the server may wait in poll() before something is due, ms.
   int wait_ms(int timeout_ms) const {
     double due = stepped_s() + config.step_s;
-    for (const auto& r : robots) due = std::min(due, r->line.next_due_s());
+    for (const auto& r : robots) {
+      due = std::min(due, r->line.next_due_s());
+      if (r->vision_line) due = std::min(due, r->vision_line->next_due_s());
+    }
     const double wait = std::max(0.0, due - now_s());
     return std::clamp(static_cast<int>(std::ceil(wait * 1000.0)), 0, timeout_ms);
   }
@@ -102,8 +135,9 @@ std::unique_ptr<Emulator> Emulator::create(EmulatorConfig config, std::string* e
   auto impl = std::make_unique<Impl>();
   impl->config = std::move(config);
   for (std::size_t i = 0; i < impl->config.robots.size(); ++i) {
-    auto r = std::make_unique<Robot>(impl->config.robots[i], impl->config.seed * 1000003u + i);
+    auto r = std::make_unique<Robot>(impl->config.robots[i], impl->config.camera, impl->config.seed * 1000003u + i);
     if (!r->line.plug(error)) return nullptr;
+    if (r->vision_line && !r->vision_line->plug(error)) return nullptr;
     impl->robots.push_back(std::move(r));
   }
   return std::unique_ptr<Emulator>(new Emulator(std::move(impl)));
@@ -118,20 +152,30 @@ void Emulator::serve(int timeout_ms) {
   int wait = 0;
   {
     std::lock_guard lock(m.mutex);
-    for (const auto& r : m.robots)
+    for (const auto& r : m.robots) {
       if (r->line.fd() >= 0) fds.push_back({r->line.fd(), POLLIN, 0});
+      if (r->vision_line && r->vision_line->fd() >= 0) fds.push_back({r->vision_line->fd(), POLLIN, 0});
+    }
     wait = m.wait_ms(timeout_ms);
   }
   ::poll(fds.data(), fds.size(), wait);
   std::lock_guard lock(m.mutex);
   const double now = m.now_s();
   for (auto& r : m.robots) {
-    if (!r->line.plugged()) continue;
-    const auto bytes = r->line.receive(0);
-    if (!bytes.empty()) m.take(*r, bytes, now);
+    if (r->line.plugged()) {
+      const auto bytes = r->line.receive(0);
+      if (!bytes.empty()) m.take(*r, bytes, now);
+    }
+    if (r->vision_line && r->vision_line->plugged()) {
+      const auto bytes = r->vision_line->receive(0);
+      if (!bytes.empty()) r->board->receive(bytes);
+    }
   }
   m.step_to(now);
-  for (auto& r : m.robots) r->line.flush(now);
+  for (auto& r : m.robots) {
+    r->line.flush(now);
+    if (r->vision_line) r->vision_line->flush(now);
+  }
 }
 
 void Emulator::run(const std::atomic<bool>& stop) {
@@ -140,27 +184,31 @@ void Emulator::run(const std::atomic<bool>& stop) {
 
 std::size_t Emulator::size() const { return impl_->robots.size(); }
 
-std::string Emulator::path(std::size_t i) const {
+std::string Emulator::path(std::size_t i, Line which) const {
   std::lock_guard lock(impl_->mutex);
-  const auto& line = impl_->robots.at(i)->line;
-  return line.plugged() ? line.path() : std::string();
+  const EmulatedLine* line = impl_->line_of(i, which);
+  return line != nullptr && line->plugged() ? line->path() : std::string();
 }
 
-void Emulator::set_faults(std::size_t i, const LineFaults& faults) {
+void Emulator::set_faults(std::size_t i, const LineFaults& faults, Line which) {
   std::lock_guard lock(impl_->mutex);
-  impl_->robots.at(i)->line.faults = faults;
+  if (EmulatedLine* line = impl_->line_of(i, which)) line->faults = faults;
 }
 
-void Emulator::unplug(std::size_t i) {
+void Emulator::unplug(std::size_t i, Line which) {
   std::lock_guard lock(impl_->mutex);
-  auto& r = *impl_->robots.at(i);
-  r.line.unplug();
-  r.decoder.reset();
+  if (EmulatedLine* line = impl_->line_of(i, which)) line->unplug();
+  if (which == Line::base) impl_->robots.at(i)->decoder.reset();
 }
 
-bool Emulator::plug(std::size_t i, std::string* error) {
+bool Emulator::plug(std::size_t i, std::string* error, Line which) {
   std::lock_guard lock(impl_->mutex);
-  return impl_->robots.at(i)->line.plug(error);
+  EmulatedLine* line = impl_->line_of(i, which);
+  if (line == nullptr) {
+    if (error) *error = "robot " + std::to_string(i) + " has no vision board";
+    return false;
+  }
+  return line->plug(error);
 }
 
 RobotSnapshot Emulator::snapshot(std::size_t i) const {
@@ -178,6 +226,12 @@ RobotSnapshot Emulator::snapshot(std::size_t i) const {
   s.last_timeout_stop_s = r.base.last_timeout_stop_s();
   s.plugged = r.line.plugged();
   s.path = r.line.plugged() ? r.line.path() : std::string();
+  if (r.board) {
+    s.vision_plugged = r.vision_line->plugged();
+    s.vision_path = s.vision_plugged ? r.vision_line->path() : std::string();
+    s.frames = r.board->frames();
+    s.vision_line = r.vision_line->stats();
+  }
   return s;
 }
 

@@ -54,6 +54,10 @@ std::unique_ptr<NomadBody> NomadBody::connect(const NomadBodyConfig& config, std
   std::unique_ptr<NomadBody> body(new NomadBody(config));
   if (!body->open_line(error)) return nullptr;
   if (!body->set_up(error)) return nullptr;
+  if (config.has_vision) {
+    body->vision_ = cognachrome::VisionBoard::open(config.vision, error);
+    if (!body->vision_) return nullptr;
+  }
   return body;
 }
 
@@ -210,6 +214,14 @@ bool NomadBody::sense(double, runtime::Perception& out) {
     ++stats_.stale_senses;  // not yet a fault: the last State stands in
   }
   fill(out);
+  if (vision_) {
+    vision_->poll();
+    double age_s = 0.0;
+    if (const cognachrome::Frame* frame = vision_->latest(&age_s)) {
+      const double camera = tenth_deg_to_rad(state_.turret_tenth_deg) + frame_rad_;
+      cognachrome::add_blobs(*frame, config_.calibration, camera, age_s, out);
+    }
+  }
   return true;
 }
 

@@ -9,6 +9,12 @@
 /// connection the base gets conf_tm (it stops by itself if the host dies), its
 /// accelerations and the sonars' firing; the safe state is `st`.
 ///
+/// With a Cognachrome board on the turret (a second line), what its camera sees joins
+/// the perception: blobs become objects of their channel's colour, or the teammate a
+/// channel's tape marks, at the bearing and range the calibration gives
+/// (cognachrome/calibration.hpp). The board is no part of the base's fault: without
+/// it the robot sees less, and drives on.
+///
 /// Units are converted here and in the emulator only (nomad/units.hpp). The base's
 /// 16-bit position counters wrap around (every 6553.5 inches); the body follows them
 /// across the wrap. The world pose is the odometry's, or, given a start pose, the
@@ -23,6 +29,8 @@
 
 #include "cohort/body/body.hpp"
 #include "cohort/hw/byte_stream.hpp"
+#include "cohort/hw/cognachrome/calibration.hpp"
+#include "cohort/hw/cognachrome/vision_board.hpp"
 #include "cohort/hw/nomad/client.hpp"
 #include "cohort/hw/nomad/state.hpp"
 #include "cohort/runtime/geometry.hpp"
@@ -57,6 +65,9 @@ struct NomadBodyConfig {
   bool start_heading_from_compass = false;
   double fault_after_s = 1.0;          ///< No good State this long: faulted.
   double reconnect_period_s = 1.0;     ///< A gone line is reopened this often.
+  bool has_vision = false;             ///< A Cognachrome board on `vision.device`.
+  cognachrome::VisionBoardConfig vision;
+  cognachrome::VisionCalibration calibration;
 };
 
 struct NomadBodyStats {
@@ -86,6 +97,8 @@ class NomadBody final : public body::Body {
   const State& last_state() const { return state_; }
   /// The counters so far (the current connection's client included).
   NomadBodyStats stats() const;
+  /// The vision board, or null.
+  const cognachrome::VisionBoard* vision() const { return vision_.get(); }
 
  private:
   explicit NomadBody(const NomadBodyConfig& config);
@@ -101,6 +114,7 @@ class NomadBody final : public body::Body {
   NomadBodyConfig config_;
   std::unique_ptr<ByteStream> line_;
   std::unique_ptr<Client> client_;
+  std::unique_ptr<cognachrome::VisionBoard> vision_;
   State state_;
   bool have_state_ = false;
   Clock::time_point last_state_at_{};

@@ -8,8 +8,12 @@
 ///   heading=DEG      which way it faces; without heading, the compass says
 ///   teammates=status teammates as their status reports place them (the default), or
 ///   teammates=vision as the vision board sees them alone (needs vision=)
-///   vision=DEVICE    a Cognachrome vision board on a second line, and its settings
-///                    (cognachrome_spec.hpp: vision_baud, fov, a, a_size, a_robot, ...)
+///   vision=DEVICE    a Cognachrome vision board on a second line, and its settings:
+///   vision_baud=N    its line's baud rate (38400)
+///   fov=DEG          its camera's horizontal field of view (60)
+///   a=COLOUR         what channel a is trained on (a red, b green, c blue), and so b, c
+///   a_size=PX        its target's blob size at 1 m (a Nomad 150's tape: 87.7)
+///   a_robot=ID       channel a is teammate ID's tape (not an object)
 
 #include "cohort/hw/nomad/nomad_body.hpp"
 
