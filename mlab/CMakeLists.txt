@@ -34,6 +34,8 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/run_pictures.cpp
   src/run/sim_run.cpp
   src/run/robots_run.cpp
+  src/run/robot_arguments.cpp
+  src/run/emulated_run.cpp
   src/run/replay.cpp
 )
 
@@ -49,6 +51,8 @@ cohort_set_warnings(cohort_mlab)
 # its controller for --inproc, its executable for robot processes.
 add_executable(mlab tools/mlab_main.cpp)
 target_link_libraries(mlab PRIVATE cohort::mlab scouts_controller cohort::command_line)
-target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>")
-add_dependencies(mlab scouts)
+# --emulate nomad150 starts the built nomad-emulator (hw/).
+target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>"
+                           COHORT_NOMAD_EMULATOR="$<TARGET_FILE:nomad-emulator>")
+add_dependencies(mlab scouts nomad-emulator)
 cohort_set_warnings(mlab)

@@ -9,6 +9,7 @@
 // I/O errors in every command.
 
 #include "cohort/mlab/load_plan.hpp"
+#include "cohort/mlab/run/emulated_run.hpp"
 #include "cohort/mlab/run/replay.hpp"
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
@@ -54,10 +55,17 @@ std::string default_robot_path() {
   return COHORT_DEFAULT_ROBOT;
 }
 
+std::string nomad_emulator_path() {
+  if (const char* env = std::getenv("COHORT_NOMAD_EMULATOR"); env != nullptr && *env != '\0') return env;
+  return COHORT_NOMAD_EMULATOR;
+}
+
 // `mlab run`'s command line.
 struct RunSettings {
   std::string mission;
   bool robots = false;
+  std::string emulate;   // --emulate KIND: "nomad150"
+  std::string emulator;  // nomad-emulator's path
   mlab::SimRunOptions sim;
   mlab::ExecutableOptions executables;
   std::string picture, svg, log;
@@ -91,6 +99,12 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   run.add_option("MISSION", r->mission, "The CMDL script")->required();
   run.add_flag("--inproc", r->sim.inproc, "Step the robots inside mlab instead of one process each");
   run.add_flag("--robots", r->robots, "No simulator: command robots that announce themselves on LCM");
+  run.add_option("--emulate", r->emulate,
+                 "Each robot an emulated base on a pty, driven by its executable with --hw (nomad150)")
+      ->type_name("KIND")
+      ->check(CLI::IsMember({"nomad150"}));
+  run.add_option("--emulator", r->emulator, "nomad-emulator's path (the built one; also COHORT_NOMAD_EMULATOR)")
+      ->type_name("PATH");
   add_mapping_options(run, r);
   run.add_option("--default-robot", r->executables.default_robot,
                  "The default robot's executable (the built scouts robot)")->type_name("PATH");
@@ -134,6 +148,31 @@ bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::E
   return mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, result, error);
 }
 
+// The mission on emulated bases, each robot's executable driving its own; false when
+// it could not run.
+bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
+                  mlab::RunResult* result, std::string* error) {
+  mlab::EmulatedRunOptions emulated;
+  std::vector<std::string> notes;
+  if (!mlab::resolve_executables(plan, r.executables, &emulated.kinds, &notes, error)) return false;
+  for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
+  emulated.emulator = r.emulator;
+  emulated.seed = static_cast<std::uint64_t>(r.seed);
+  emulated.world = r.sim.world;
+  emulated.world.seed = emulated.seed;
+  mlab::RobotsRunOptions& real = emulated.robots;
+  real.lcm_url = r.lcm_url;
+  real.wait_births_s = r.wait_births_s;
+  real.lost_after_s = r.lost_after_s;
+  real.max_time_s = r.max_time_s;
+  real.executor = executor;
+  real.log_path = r.log;
+  real.picture_png = r.picture;
+  real.picture_svg = r.svg;
+  real.quiet = r.quiet;
+  return mlab::run_emulated(plan, emulated, g_stop, std::cout, std::cerr, result, error);
+}
+
 // The mission in the embedded simulator; false when it could not run.
 bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
                       mlab::RunResult* result, std::string* error) {
@@ -172,8 +211,9 @@ int run_mission(const RunSettings& r) {
   executor.stop_on_loss = r.stop_on_loss;
   std::string error;
   mlab::RunResult result;
-  const bool ran = r.robots ? run_with_robots(plan, r, executor, &result, &error)
-                            : run_in_simulator(plan, r, executor, &result, &error);
+  const bool ran = !r.emulate.empty() ? run_emulated(plan, r, executor, &result, &error)
+                   : r.robots        ? run_with_robots(plan, r, executor, &result, &error)
+                                     : run_in_simulator(plan, r, executor, &result, &error);
   if (!ran) {
     std::cerr << "mlab: " << error << "\n";
     return cli::kExitUsage;
@@ -223,6 +263,7 @@ int main(int argc, char** argv) {
   check->footer("Exit status: 0 the script is valid, 1 it has errors, 2 usage or I/O.");
   RunSettings run_settings;
   run_settings.executables.default_robot = default_robot_path();
+  run_settings.emulator = nomad_emulator_path();
   auto* run = app.add_subcommand("run", "Carry the mission out in the embedded simulator (or with robots: --robots)");
   add_run_options(*run, &run_settings);
   ReplaySettings replay_settings;
@@ -234,6 +275,8 @@ int main(int argc, char** argv) {
   if (run->parsed()) {
     if (run_settings.robots && run_settings.sim.inproc)
       return cli::usage_error(app, "--robots and --inproc exclude each other");
+    if (!run_settings.emulate.empty() && (run_settings.robots || run_settings.sim.inproc))
+      return cli::usage_error(app, "--emulate runs the robots itself: not with --robots or --inproc");
     if (run_settings.robots && !run_settings.overrides.empty())
       return cli::usage_error(app, "--param sets the parameters of robots mlab starts; with --robots give them to "
                                    "the robots");

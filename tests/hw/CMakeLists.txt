@@ -13,3 +13,10 @@ cohort_add_test(hw_robot_tests SOURCES robot_hw_test.cpp LIBS cohort::hw_emulato
 target_compile_definitions(hw_robot_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
 add_dependencies(hw_robot_tests scouts)
 cohort_add_test(hw_cognachrome_tests SOURCES cognachrome_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_vision_formation_tests SOURCES vision_formation_test.cpp
+                LIBS cohort::hw_emulators cohort::runtime_lcm LABELS hw)
+target_compile_definitions(hw_vision_formation_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
+add_dependencies(hw_vision_formation_tests scouts)
+cohort_add_test(hw_emulate_run_tests SOURCES emulate_run_test.cpp LIBS LABELS hw)
+target_compile_definitions(hw_emulate_run_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>")
+add_dependencies(hw_emulate_run_tests mlab scouts nomad-emulator)

@@ -286,7 +286,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   body::PresenceWatch presence(bus, listener);
   bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::status)), &Listener::on_status,
                 &listener);
-  note_start(plan, out);
+  if (!o.placed_at_start) note_start(plan, out);
   if (!wait_for_robots(plan, o, bus, listener, stop, out, error)) return false;
   auto lcm_of = assign_robots(plan, listener, o.quiet, out);
 

@@ -3,6 +3,7 @@
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
+#include "cohort/mlab/run/robot_arguments.hpp"
 #include "cohort/mlab/run/robot_processes.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
 #include "run_pictures.hpp"
@@ -24,18 +25,6 @@ namespace cohort::mlab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::vector<std::string> robot_args(const Plan& plan, const PlanRobot& robot, const SimRunOptions& o) {
-  std::vector<std::string> a{"--id", std::to_string(robot.id), "--seed", std::to_string(o.seed + static_cast<std::uint64_t>(robot.id)),
-                             "--rate", std::to_string(o.world.control_rate_hz), "--name", robot.name};
-  if (!o.lcm_url.empty()) a.insert(a.end(), {"--lcm-url", o.lcm_url});
-  const auto& kind = plan.kinds[robot.kind];
-  for (const auto& [key, value] : kind.parameters)
-    a.insert(a.end(), {"--param", key + "=" + support::exact_number(value)});
-  for (const auto& [key, value] : kind.settings)
-    if (key == "robot_type") a.insert(a.end(), {"--robot-type", value});
-  return a;
-}
 
 // The default robot's controllers, one a robot, with NEW-ROBOT's parameters; null
 // (with `why`) for a robot kind that is not the default robot.
@@ -79,7 +68,8 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   if (!server) return nullptr;
   std::vector<RobotLaunch> launches;
   for (const auto& robot : plan.robots)
-    launches.push_back({robot.id, o.kinds[robot.kind].executable, robot_args(plan, robot, o)});
+    launches.push_back(
+        {robot.id, o.kinds[robot.kind].executable, robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.lcm_url)});
   if (!processes.start(launches, why)) {
     processes.stop(0.5);
     return nullptr;

@@ -28,6 +28,9 @@ struct RobotsRunOptions {
   std::string log_path;
   std::string picture_png, picture_svg;
   bool quiet = false;
+  /// The robots were put at their START places (emulated ones, mlab run --emulate):
+  /// no note that START cannot move them.
+  bool placed_at_start = false;
 };
 
 /// Runs `plan` with the robots out there. Mission time is the robots' own (the

@@ -1,0 +1,40 @@
+#pragma once
+/// `mlab run --emulate nomad150`: the hardware path end to end on one machine. The
+/// world mlab would simulate (the overlay's walls, obstacles and objects, and the SET
+/// lines' random field) is written out as an overlay for nomad-emulator, which puts an
+/// emulated Nomad 150 on a pty for every robot of the plan, at its START place; each
+/// robot's executable then runs with `--hw nomad150:PTY,x=..,y=..,heading=..`, its
+/// real driver on that pty, and mlab carries the mission out with them as `--robots`
+/// does, on the robots' own clock (real time).
+
+#include "cohort/mlab/plan.hpp"
+#include "cohort/mlab/run/robot_executables.hpp"
+#include "cohort/mlab/run/robots_run.hpp"
+#include "cohort/mlab/run/run_result.hpp"
+#include "cohort/mlab/run/world_setup.hpp"
+
+#include <atomic>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace cohort::mlab {
+
+struct EmulatedRunOptions {
+  std::string emulator;            ///< nomad-emulator's path.
+  std::vector<ResolvedKind> kinds; ///< From resolve_executables, one per Plan::kinds.
+  RobotsRunOptions robots;         ///< How the run goes once the robots are up.
+  WorldOptions world;              ///< The world written for the emulator (its obstacle field, boundaries).
+  std::uint64_t seed = 1;          ///< Robot n gets seed + n.
+  /// Where the emulator's links and overlay go (a fresh folder under it is made and
+  /// removed afterwards).
+  std::string scratch_dir = "/tmp";
+};
+
+/// Runs `plan` on emulated Nomads. False (with `error`) when the run could not be set
+/// up: a robot with no START place, the emulator or a robot that cannot be started,
+/// or what run_with_robots refuses.
+bool run_emulated(const Plan& plan, const EmulatedRunOptions& options, const std::atomic<bool>& stop,
+                  std::ostream& out, std::ostream& err, RunResult* result, std::string* error);
+
+}  // namespace cohort::mlab

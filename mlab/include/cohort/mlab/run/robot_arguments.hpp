@@ -1,0 +1,18 @@
+#pragma once
+/// The command line mlab gives a robot executable it starts: its id, seed, rate and
+/// name, the LCM URL, NEW-ROBOT's parameters (`--param key=value`) and robot type.
+
+#include "cohort/mlab/plan.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cohort::mlab {
+
+/// The arguments (after the executable's name) for `robot` of `plan`: seed `seed` + its
+/// id, control rate `rate_hz`, `lcm_url` unless it is "".
+std::vector<std::string> robot_arguments(const Plan& plan, const PlanRobot& robot, std::uint64_t seed, double rate_hz,
+                                         const std::string& lcm_url);
+
+}  // namespace cohort::mlab

@@ -1,0 +1,64 @@
+// mlab run --emulate nomad150: each robot of the mission an emulated base on a pty,
+// driven by the real robot executable with its real driver, carried out as --robots.
+#include "child_process.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+using cohort::test::ChildProcess;
+
+namespace {
+
+std::string temp_dir() {
+  const auto dir = std::filesystem::temp_directory_path() / ("cohort_emulate_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+}  // namespace
+
+TEST_CASE("mlab run --emulate nomad150 carries out a mission on an emulated Nomad, around an obstacle") {
+  const std::string dir = temp_dir();
+  write(dir + "/room.ovl",
+        "scenario \"Emulated\"\nMISSION-AREA 20 20\nControl Measures :\nPP Start 2 10\nPP Goal 12 10\n"
+        "OBSTACLE 7 10 0.6\n");
+  write(dir + "/mission",
+        "MISSION NAME \"Across the room\"\n"
+        "OVERLAY \"" + dir + "/room.ovl\"\n"
+        "NEW-ROBOT nomad \"mlab-2.0-robot\" \"blue\" ( navigation_success_radius = 0.5, move_to_goal_success_radius = 0.5,\n"
+        "  avoid_obstacle_safety_margin = 0.2, avoid_obstacle_sphere = 1.5, navigation_avoid_past_gain = 0,\n"
+        "  navigation_noise_gain = 0 )\n"
+        "UNIT <solo> nomad\n"
+        "COMMAND LIST:\n"
+        " 0. UNIT solo START PP-START 0 5\n"
+        " 1. UNIT solo MOVETO PP-GOAL\n"
+        " 2. Quit\n");
+  ChildProcess console({MLAB_PATH, "run", "--emulate", "nomad150", "--lcm-url", "udpm://239.255.76.67:17744?ttl=0",
+                        "--max-time", "300", "--picture", dir + "/run.png", dir + "/mission"},
+                       dir + "/mlab.txt");
+  const int status = console.wait(std::chrono::seconds(400));
+  const std::string out = console.output();
+  INFO(out);
+  CHECK(status == 0);
+  CHECK(out.find("1 emulated Nomad 150s on ptys") != std::string::npos);
+  CHECK(out.find("START places simulated robots only") == std::string::npos);
+  CHECK(out.find("completed: 3 of 3 steps") != std::string::npos);
+  CHECK(out.find("1 robots, 0 lost") != std::string::npos);
+  CHECK(std::filesystem::file_size(dir + "/run.png") > 1000);
+}
+
+TEST_CASE("mlab run --emulate takes the kinds it knows, and not with --robots or --inproc") {
+  const std::string dir = temp_dir();
+  ChildProcess unknown({MLAB_PATH, "run", "--emulate", "denning", dir + "/mission"}, dir + "/unknown.txt");
+  CHECK(unknown.wait(std::chrono::seconds(10)) == 2);
+  CHECK(unknown.output().find("--emulate") != std::string::npos);
+  ChildProcess both({MLAB_PATH, "run", "--emulate", "nomad150", "--robots", dir + "/mission"}, dir + "/both.txt");
+  CHECK(both.wait(std::chrono::seconds(10)) == 2);
+  CHECK(both.output().find("--emulate runs the robots itself: not with --robots or --inproc") != std::string::npos);
+}
