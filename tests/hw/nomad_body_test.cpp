@@ -275,7 +275,9 @@ TEST_CASE("the --hw nomad150 spec: the device, then its settings") {
   CHECK(s.body.start_pose.heading_rad == Approx(runtime::kPi / 2));
   CHECK_FALSE(s.body.start_heading_from_compass);
   CHECK_FALSE(s.teammates_from_status);
-  REQUIRE(nomad::parse_nomad_spec("/dev/pts/3,x=1,y=2", &s, &error));
+  CHECK(s.body.fault_after_s == 3.0);
+  REQUIRE(nomad::parse_nomad_spec("/dev/pts/3,x=1,y=2,fault_after=1.5", &s, &error));
+  CHECK(s.body.fault_after_s == 1.5);
   CHECK(s.body.start_heading_from_compass);
   CHECK_FALSE(nomad::parse_nomad_spec("", &s, &error));
   CHECK(error == "needs the base's device first (nomad150:DEVICE[,KEY=VALUE...])");

@@ -119,7 +119,8 @@ TEST_CASE("nomadctl drives nomad-emulator's base: exit 0 on a State, 1 on a NAK 
 
   controls.say("quit");
   CHECK(emulator.wait(std::chrono::seconds(10)) == 0);
-  CHECK(emulator.output().find("base 0 unplugged at") == std::string::npos);
+  // Its account at the end: base 0 back on its line, after one unplugging.
+  CHECK(emulator.output().find("nomad-emulator: base 0 on " + port + " at (") != std::string::npos);
   CHECK(emulator.output().find("unplugged 1 times") != std::string::npos);
 }
 

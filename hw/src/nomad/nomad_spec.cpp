@@ -47,6 +47,9 @@ bool parse_nomad_spec(std::string_view spec, NomadSpec* out, std::string* error)
     } else if (key == "max_speed") {
       if (!need(number && x > 0, "needs a speed in m/s > 0")) return false;
       s.body.max_speed_mps = x;
+    } else if (key == "fault_after") {
+      if (!need(number && x > 0, "needs seconds > 0")) return false;
+      s.body.fault_after_s = x;
     } else if (key == "x" || key == "y") {
       if (!need(number, "needs a number (metres)")) return false;
       (key == "x" ? s.body.start_pose.position_m.x() : s.body.start_pose.position_m.y()) = x;
@@ -89,7 +92,8 @@ bool parse_nomad_spec(std::string_view spec, NomadSpec* out, std::string* error)
       }
     } else {
       return fail("'" + key +
-                  "': no such setting (baud, timeout, max_speed, x, y, heading, teammates, vision, vision_baud, fov, "
+                  "': no such setting (baud, timeout, max_speed, fault_after, x, y, heading, teammates, vision, vision_baud, "
+                  "fov, "
                   "a, a_size, a_robot, b..., c...)");
     }
   }

@@ -26,7 +26,8 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_nomad150(const runtime::lcm::H
 
 [[maybe_unused]] const bool registered = runtime::lcm::register_hardware_kind(
     {"nomad150",
-     "nomad150:DEVICE[,baud=N][,timeout=S][,max_speed=M/S][,x=M,y=M[,heading=DEG]][,teammates=status|vision]"
+     "nomad150:DEVICE[,baud=N][,timeout=S][,max_speed=M/S][,fault_after=S][,x=M,y=M[,heading=DEG]]"
+     "[,teammates=status|vision]"
      "[,vision=DEVICE[,vision_baud=N][,fov=DEG][,a=COLOUR][,a_size=PX][,a_robot=ID]...]",
      &open_nomad150});
 

@@ -63,7 +63,9 @@ struct NomadBodyConfig {
   bool has_start_pose = false;
   runtime::Pose2 start_pose;
   bool start_heading_from_compass = false;
-  double fault_after_s = 1.0;          ///< No good State this long: faulted.
+  /// No good State this long: faulted. Three reply timeouts: one missed reply is no
+  /// lost base (which stops by itself after conf_tm's seconds in any case).
+  double fault_after_s = 3.0;
   double reconnect_period_s = 1.0;     ///< A gone line is reopened this often.
   bool has_vision = false;             ///< A Cognachrome board on `vision.device`.
   cognachrome::VisionBoardConfig vision;

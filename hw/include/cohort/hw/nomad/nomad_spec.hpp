@@ -4,6 +4,7 @@
 ///   baud=N           the line's baud rate (38400)
 ///   timeout=S        conf_tm, whole seconds 1..255 (1)
 ///   max_speed=M/S    the fastest translation asked (0.6)
+///   fault_after=S    no good reply this long is a fault (3)
 ///   x=M,y=M          where the robot stands at connection (world frame), and
 ///   heading=DEG      which way it faces; without heading, the compass says
 ///   teammates=status teammates as their status reports place them (the default), or
