@@ -1,6 +1,7 @@
 // mlab run --emulate nomad150: each robot of the mission an emulated base on a pty,
 // driven by the real robot executable with its real driver, carried out as --robots.
 #include "child_process.hpp"
+#include "own_lcm_url.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -39,7 +40,7 @@ TEST_CASE("mlab run --emulate nomad150 carries out a mission on an emulated Noma
         " 0. UNIT solo START PP-START 0 5\n"
         " 1. UNIT solo MOVETO PP-GOAL\n"
         " 2. Quit\n");
-  ChildProcess console({MLAB_PATH, "run", "--emulate", "nomad150", "--lcm-url", "udpm://239.255.76.67:17744?ttl=0",
+  ChildProcess console({MLAB_PATH, "run", "--emulate", "nomad150", "--lcm-url", cohort::hw::test::own_lcm_url(0),
                         "--max-time", "300", "--picture", dir + "/run.png", dir + "/mission"},
                        dir + "/mlab.txt");
   const int status = console.wait(std::chrono::seconds(400));

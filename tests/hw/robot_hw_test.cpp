@@ -3,6 +3,7 @@
 // on the base, and a line pulled out makes it report itself lost (a death with the
 // fault) without a crash; plugged in again, it is born again and goes on.
 #include "child_process.hpp"
+#include "own_lcm_url.hpp"
 #include "emulator_fixture.hpp"
 
 #include "cohort/lcmt_mission_step.hpp"
@@ -97,7 +98,7 @@ TEST_CASE("a robot executable with --hw nomad150 drives the emulated base to its
   const std::string dir = temp_dir();
   RunningEmulator emu(one_base(dir + "/nomad0"));
   REQUIRE(emu.ok());
-  const std::string url = "udpm://239.255.76.67:17741?ttl=0";
+  const std::string url = cohort::hw::test::own_lcm_url(0);
   Bus bus(url);
   REQUIRE(bus.good());
   // The scouts as the original robot (no avoid-past, whose "been here" pushes a base
@@ -138,7 +139,7 @@ TEST_CASE("an unplugged base makes its robot report itself lost, and plugged in 
   const std::string link = dir + "/nomad_unplug";
   RunningEmulator emu(one_base(link));
   REQUIRE(emu.ok());
-  const std::string url = "udpm://239.255.76.67:17742?ttl=0";
+  const std::string url = cohort::hw::test::own_lcm_url(1);
   Bus bus(url);
   REQUIRE(bus.good());
   ChildProcess robot({SCOUTS_PATH, "--id", "0", "--lcm-url", url, "--hw", "nomad150:" + link}, dir + "/robot2.txt");

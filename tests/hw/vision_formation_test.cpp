@@ -3,6 +3,7 @@
 // their Cognachrome boards see of the leader's coloured tape. The robot executables
 // are the scouts, unchanged; the mission step comes over LCM as the console sends it.
 #include "child_process.hpp"
+#include "own_lcm_url.hpp"
 #include "emulator_fixture.hpp"
 
 #include "cohort/lcmt_mission_step.hpp"
@@ -63,7 +64,7 @@ TEST_CASE("a team on emulated Nomads keeps a leader-referenced column from visio
   RunningEmulator emu(c);
   REQUIRE(emu.ok());
 
-  const std::string url = "udpm://239.255.76.67:17743?ttl=0";
+  const std::string url = cohort::hw::test::own_lcm_url(0);
   ::lcm::LCM bus(url);
   REQUIRE(bus.good());
   Seen seen;

@@ -11,6 +11,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -111,7 +112,9 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
   if (!wait_for_links(links, emulator, error)) return false;
   if (!o.robots.quiet) out << "mlab: " << plan.robots.size() << " emulated Nomad 150s on ptys in " << dir << "\n";
 
-  // Each robot's executable, its driver on its base's pty, told where it stands.
+  // Each robot's executable, its driver on its base's pty, told where it stands, and
+  // as patient with its base as the console is with the robots (one machine runs them
+  // all: when it stalls, every one of them does).
   std::vector<RobotLaunch> launches;
   for (const auto& robot : plan.robots) {
     const auto& pose = starts[static_cast<std::size_t>(robot.id)].pose;
@@ -119,7 +122,8 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
     a.insert(a.end(), {"--hw", "nomad150:" + links[static_cast<std::size_t>(robot.id)] +
                                    ",x=" + exact_number(pose.position_m.x()) + ",y=" +
                                    exact_number(pose.position_m.y()) +
-                                   ",heading=" + exact_number(runtime::rad_to_deg(pose.heading_rad))});
+                                   ",heading=" + exact_number(runtime::rad_to_deg(pose.heading_rad)) +
+                                   ",fault_after=" + exact_number(std::max(3.0, o.robots.lost_after_s))});
     launches.push_back({robot.id, o.kinds[robot.kind].executable, a});
   }
   RobotProcesses robots;

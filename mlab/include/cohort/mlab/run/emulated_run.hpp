@@ -4,8 +4,9 @@
 /// lines' random field) is written out as an overlay for nomad-emulator, which puts an
 /// emulated Nomad 150 on a pty for every robot of the plan, at its START place; each
 /// robot's executable then runs with `--hw nomad150:PTY,x=..,y=..,heading=..`, its
-/// real driver on that pty, and mlab carries the mission out with them as `--robots`
-/// does, on the robots' own clock (real time).
+/// real driver on that pty (as patient with its base, `fault_after`, as the console is
+/// with the robots, `lost_after_s`, and at least 3 s), and mlab carries the mission
+/// out with them as `--robots` does, on the robots' own clock (real time).
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/robot_executables.hpp"
