@@ -2,6 +2,7 @@
 // (AA, BP, OBJ, ATK) as tinted polygons, axes as arrowed lines, phase lines and
 // LD/LCs, gaps, doors, hallways, boundaries; each with its label unless hidden.
 
+#include "cohort/render/picture_colours.hpp"
 #include "cohort/render/x11_colour.hpp"
 #include "draw.hpp"
 
@@ -15,19 +16,7 @@ namespace {
 using odl::Measure;
 using odl::MeasureKind;
 
-constexpr Rgb kPassagePoint{30, 70, 120};
-constexpr Rgb kAssemblyArea{40, 90, 190};
-constexpr Rgb kBattlePosition{20, 120, 50};
-constexpr Rgb kObjective{190, 30, 30};
-constexpr Rgb kAttackPosition{200, 100, 0};
-constexpr Rgb kAxis{110, 50, 150};
-constexpr Rgb kBoundary{70, 70, 70};
-constexpr Rgb kLine{30, 30, 30};
-constexpr Rgb kGap{0, 120, 120};
-constexpr Rgb kDoor{150, 90, 30};
-constexpr Rgb kHallway{120, 120, 120};
-constexpr Rgb kRoomLabel{60, 60, 60};
-constexpr Rgb kMissionArea{180, 180, 180};
+using namespace colours;
 
 // The smallest a point-like measure is drawn, px.
 constexpr double kMarkerPx = 4.0;

@@ -1,6 +1,7 @@
 // Robots' trails in their palette colours, hollow start marks, filled end marks with
 // the heading as a tick, a cross on robots that were lost.
 
+#include "cohort/render/picture_colours.hpp"
 #include "cohort/render/robot_palette.hpp"
 #include "draw.hpp"
 
@@ -10,8 +11,7 @@
 namespace cohort::render {
 namespace {
 
-constexpr Rgb kMarkOutline{20, 20, 20};
-constexpr Rgb kWhite{255, 255, 255};
+using namespace colours;
 
 double mark_radius_px(const Canvas& canvas, const RobotTrack& track) {
   return std::max(5.0, canvas.px_length(track.radius_m));

@@ -1,18 +1,14 @@
 // The world's walls, obstacles and objects.
 
+#include "cohort/render/picture_colours.hpp"
 #include "cohort/render/x11_colour.hpp"
 #include "draw.hpp"
 
 #include <algorithm>
 
 namespace cohort::render {
-namespace {
 
-constexpr Rgb kObstacle{51, 51, 51};
-constexpr Rgb kWall{15, 15, 15};
-constexpr Rgb kObjectOutline{40, 40, 40};
-
-}  // namespace
+using namespace colours;
 
 void fill_obstacle(Canvas& canvas, const Vec2& centre_m, double radius_m) {
   // Never smaller than a visible dot, however far the view is zoomed out.
