@@ -1,17 +1,16 @@
 #include "cohort/mlab/run/replay.hpp"
 
+#include "cohort/mlab/run/run_info.hpp"
+
 #include "cohort/lcmt_mission_progress.hpp"
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmtypes/channels.hpp"
-#include "cohort/odl/parser.hpp"
-#include "cohort/odl/scene.hpp"
 #include "cohort/render/render.hpp"
 #include "cohort/render/run_record.hpp"
 #include "cohort/render/world_state.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
-#include "cohort/support/diagnostic.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -57,27 +56,11 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       if (info.decode(e->data, 0, size) < 0) return fail("event " + std::to_string(e->eventnum) + ": a damaged run description");
       have_info = true;
       record.set_mission_name(info.mission_name);
-      const std::string overlay_path = options.overlay_path.empty() ? info.overlay_path : options.overlay_path;
-      odl::Overlay overlay;
-      if (!overlay_path.empty()) {
-        support::Diagnostics diags;
-        if (odl::load_overlay(overlay_path, &overlay, diags)) {
-          record.set_overlay(overlay);
-        } else {
-          out << "mlab: replay: the overlay " << overlay_path << " is not readable; drawing without it\n";
-          overlay = {};
-        }
-      }
-      std::string why;
-      odl::SceneOptions drawn;
-      drawn.solid_boundaries = info.solid_boundaries;
-      odl::OverlayScene scene;
-      if (!odl::build_overlay_scene(overlay, drawn, &scene, &why)) scene = {};
-      world = render::world_of(std::move(scene));
-      for (std::size_t i = 0; i < info.obstacle_radii_m.size() && i < info.obstacle_centres_m.size(); ++i) {
-        const render::CircleObstacle o{{info.obstacle_centres_m[i].x, info.obstacle_centres_m[i].y}, info.obstacle_radii_m[i]};
-        if (o.radius_m > 0 && std::isfinite(o.radius_m) && runtime::is_finite(o.centre_m)) world.obstacles.push_back(o);
-      }
+      RunInfoWorld run = world_of_run_info(info, options.overlay_path);
+      if (run.overlay_read) record.set_overlay(run.overlay);
+      else if (!run.overlay_path.empty())
+        out << "mlab: replay: the overlay " << run.overlay_path << " is not readable; drawing without it\n";
+      world = std::move(run.world);
       for (std::size_t i = 0; i < info.robot_ids.size() && i < info.robot_names.size(); ++i)
         record.set_robot_name(info.robot_ids[i], info.robot_names[i]);
       r.robots = info.robot_ids.size();

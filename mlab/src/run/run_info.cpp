@@ -1,5 +1,10 @@
 #include "cohort/mlab/run/run_info.hpp"
 
+#include "cohort/odl/parser.hpp"
+#include "cohort/odl/scene.hpp"
+#include "cohort/support/diagnostic.hpp"
+
+#include <cmath>
 #include <filesystem>
 
 namespace cohort::mlab {
@@ -32,6 +37,27 @@ lcmt_run_info make_run_info(const Plan& plan, const render::WorldState& world, b
   info.num_obstacles = static_cast<std::int32_t>(info.obstacle_radii_m.size());
   info.solid_boundaries = solid_boundaries;
   return info;
+}
+
+RunInfoWorld world_of_run_info(const lcmt_run_info& info, const std::string& overlay_path) {
+  RunInfoWorld r;
+  r.overlay_path = overlay_path.empty() ? info.overlay_path : overlay_path;
+  if (!r.overlay_path.empty()) {
+    support::Diagnostics diags;
+    r.overlay_read = odl::load_overlay(r.overlay_path, &r.overlay, diags);
+    if (!r.overlay_read) r.overlay = {};
+  }
+  std::string why;
+  odl::SceneOptions drawn;
+  drawn.solid_boundaries = info.solid_boundaries;
+  odl::OverlayScene scene;
+  if (!odl::build_overlay_scene(r.overlay, drawn, &scene, &why)) scene = {};
+  r.world = render::world_of(std::move(scene));
+  for (std::size_t i = 0; i < info.obstacle_radii_m.size() && i < info.obstacle_centres_m.size(); ++i) {
+    const render::CircleObstacle o{{info.obstacle_centres_m[i].x, info.obstacle_centres_m[i].y}, info.obstacle_radii_m[i]};
+    if (o.radius_m > 0 && std::isfinite(o.radius_m) && runtime::is_finite(o.centre_m)) r.world.obstacles.push_back(o);
+  }
+  return r;
 }
 
 }  // namespace cohort::mlab
