@@ -32,6 +32,9 @@ find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 find_package(box2d REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(CLI11 2 REQUIRED CONFIG)
+# The web console: Boost.Beast (header-only) for HTTP and WebSocket, nlohmann's JSON.
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(support)
 add_subdirectory(lcmtypes)
@@ -44,6 +47,7 @@ add_subdirectory(odl)
 add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(mlab)
+add_subdirectory(console)
 
 include(CohortPackage)
 

@@ -48,7 +48,7 @@ cohort_set_warnings(cohort_mlab)
 # The default robot (CMDL's ROBOT, "mlab-2.0-robot", "robot") is the scouts robot:
 # its controller for --inproc, its executable for robot processes.
 add_executable(mlab tools/mlab_main.cpp)
-target_link_libraries(mlab PRIVATE cohort::mlab scouts_controller cohort::command_line)
+target_link_libraries(mlab PRIVATE cohort::mlab cohort::console scouts_controller cohort::command_line)
 target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>")
 add_dependencies(mlab scouts)
 cohort_set_warnings(mlab)

@@ -32,6 +32,7 @@ add_subdirectory(odl)
 add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(mlab)
+add_subdirectory(console)
 add_subdirectory(tools)
 
 if(COHORT_BUILD_EXAMPLES)

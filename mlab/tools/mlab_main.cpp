@@ -3,11 +3,14 @@
 //   mlab check MISSION
 //   mlab run [options] MISSION
 //   mlab replay LOG --picture FILE.png [--svg FILE.svg]
+//   mlab watch [ADDR:]PORT [options]
 //
 // Exit status: check: 0 the script is valid, 1 it has errors; run: 0 the mission
 // completed, 1 it did not (or the script has errors); replay: 0 drawn; 2 for usage or
 // I/O errors in every command.
 
+#include "cohort/console/serve_request.hpp"
+#include "cohort/console/watch.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/run/replay.hpp"
 #include "cohort/mlab/run/robots_run.hpp"
@@ -211,6 +214,44 @@ int replay_run(const ReplaySettings& r) {
   return cli::kExitOk;
 }
 
+// `mlab watch`'s command line.
+struct WatchSettings {
+  console::ServeRequest serve;
+  console::WatchOptions options;
+};
+
+void add_watch_options(CLI::App& watch, WatchSettings* w) {
+  watch.add_option("ADDRESS", w->serve.endpoint, "Where the console listens: [ADDR:]PORT (ADDR 127.0.0.1)")
+      ->required()->type_name("[ADDR:]PORT");
+  watch.add_option("--token", w->serve.token, "What every control must carry (one is made when ADDR is not loopback)")
+      ->type_name("T");
+  watch.add_option("--public-view", w->serve.public_view, "Also serve a read-only view here, without the token")
+      ->type_name("[ADDR:]PORT");
+  watch.add_option("--lcm-url", w->options.lcm_url, "The team's LCM (LCM's default)")->type_name("URL");
+  watch.add_option("--mission", w->options.mission_path, "The mission, for its steps before the run announces itself")
+      ->type_name("MISSION");
+  cli::add_number(watch, "--lost-after", &w->options.lost_after_s, "Silence after which a robot is shown lost (3)")
+      ->type_name("S");
+  watch.footer("Serves until Ctrl-C. Exit status: 0 stopped, 2 usage or I/O.");
+}
+
+int watch_team(WatchSettings& w) {
+  bool made_token = false;
+  std::string error;
+  if (!console::make_server_config(w.serve, &w.options.server, &made_token, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  if (made_token) std::cout << "mlab: the console's token is " << w.options.server.token << "\n";
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!console::watch_team(w.options, g_stop, std::cout, std::cerr, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  return cli::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -228,6 +269,9 @@ int main(int argc, char** argv) {
   ReplaySettings replay_settings;
   auto* replay = app.add_subcommand("replay", "Draw a run again from its LCM log");
   add_replay_options(*replay, &replay_settings);
+  WatchSettings watch_settings;
+  auto* watch = app.add_subcommand("watch", "Serve a web console for a team already running anywhere LCM reaches");
+  add_watch_options(*watch, &watch_settings);
   if (const auto status = cli::parse(app, argc, argv)) return *status;
 
   if (check->parsed()) return mlab::tools::check_mission(check_mission, std::cout, std::cerr);
@@ -239,6 +283,7 @@ int main(int argc, char** argv) {
                                    "the robots");
     return run_mission(run_settings);
   }
+  if (watch->parsed()) return watch_team(watch_settings);
   if (replay_settings.options.picture_png.empty() && replay_settings.options.picture_svg.empty())
     return cli::usage_error(app, "replay needs --picture or --svg");
   return replay_run(replay_settings);

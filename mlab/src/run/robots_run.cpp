@@ -187,7 +187,7 @@ class RobotsLink final : public TeamLink {
              << (r.dead ? "died (" + r.death_reason + ")" : "no heartbeat for " + std::to_string(silent_s) + " s")
              << "; last at (" << r.pose.position_m.x() << ", " << r.pose.position_m.y() << ")\n";
       }
-      out->robots.push_back({pr.id, r.pose.position_m, !lost_[k]});
+      out->robots.push_back({pr.id, r.pose.position_m, !lost_[k], r.pose.heading_rad});
       render::RobotBody body;
       body.id = pr.id;
       body.pose = r.pose;

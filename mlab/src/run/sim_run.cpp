@@ -121,7 +121,7 @@ class SimLink final : public TeamLink {
     const sim::WorldState& world = simulation_.state();
     out->time_s = world.time_s;
     out->robots.clear();
-    for (const auto& b : world.robots) out->robots.push_back({b.id, b.pose.position_m, b.alive});
+    for (const auto& b : world.robots) out->robots.push_back({b.id, b.pose.position_m, b.alive, b.pose.heading_rad});
     return true;
   }
 

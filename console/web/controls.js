@@ -1,0 +1,151 @@
+// The operator's controls (shown when the console takes controls from this page):
+// pause, single step and resume; the joystick for the whole team or one unit;
+// "continue"; a slider for each personality trait; each parameter on its own. What
+// the robots report back is shown beside each.
+
+import * as act from './actions.js';
+import { Joystick } from './joystick.js';
+
+function element(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+// "0.8" when every robot reports the same, "0.8–1.2" otherwise, "—" when none does.
+function reported(values) {
+  if (!values.length) return '—';
+  const lo = Math.min(...values), hi = Math.max(...values);
+  const f = (x) => String(Number(x.toPrecision(4)));
+  return lo === hi ? f(lo) : `${f(lo)}–${f(hi)}`;
+}
+
+export class Controls {
+  constructor(sender) {
+    this.sender = sender;
+    this.scene = null;
+    this.parameters = new Map();  // robot id -> {key: value}
+    this.traitRows = [];
+    this.paramRows = new Map();   // key -> {value, input}
+    this.replies = document.getElementById('replies');
+    this.target = document.getElementById('joystick-target');
+    this.readout = document.getElementById('joystick-readout');
+    this.paramRobot = document.getElementById('param-robot');
+
+    document.getElementById('pause').addEventListener('click', () => sender.send('pause'));
+    document.getElementById('step').addEventListener('click', () => sender.send('step'));
+    document.getElementById('resume').addEventListener('click', () => sender.send('resume'));
+    document.getElementById('continue').addEventListener('click', () => sender.send('continue'));
+    this.joystick = new Joystick(document.getElementById('joystick'),
+      (e, n) => {
+        this.readout.textContent = `east ${act.number(e, 2)}, north ${act.number(n, 2)}`;
+        sender.send(act.joystick(e, n, this.target.value));
+      },
+      () => {
+        this.readout.textContent = 'released';
+        sender.send(act.joystickOff(this.target.value));
+      });
+    this.target.addEventListener('change', () => this.joystick.release());
+  }
+
+  setScene(scene) {
+    this.scene = scene;
+    document.body.classList.toggle('may-control', scene.control);
+    this.target.replaceChildren(new Option('whole team', ''), ...scene.units.map((u) => new Option(`unit ${u}`, u)));
+    this.paramRobot.replaceChildren(new Option('every robot', ''),
+      ...scene.robots.map((r) => new Option(`${r.name} (robot ${r.id})`, String(r.id))));
+    this.parameters.clear();
+    this.buildTraits();
+    this.buildParameters(scene.parameters.map((p) => p.key));
+  }
+
+  buildTraits() {
+    const box = document.getElementById('traits');
+    box.replaceChildren();
+    this.traitRows = this.scene.traits.map((t) => {
+      const row = element('div', 'trait');
+      const label = element('label', 'trait-title', t.title);
+      const input = element('input');
+      Object.assign(input, { type: 'range', min: '0', max: '1', step: '0.01', value: '0.5' });
+      input.dataset.trait = t.title;
+      const value = element('span', 'trait-value', '0.5');
+      const keys = element('ul', 'trait-keys');
+      const keyRows = t.keys.map((k) => {
+        const li = element('li', '', '');
+        li.append(element('span', 'key', k), element('span', 'reported', '—'));
+        keys.append(li);
+        return { key: k, reported: li.lastChild };
+      });
+      let timer = null;
+      const send = () => { timer = null; this.sender.send(act.personality(t.title, input.value)); };
+      input.addEventListener('input', () => {
+        value.textContent = input.value;
+        if (!timer) timer = setTimeout(send, 250);
+      });
+      input.addEventListener('change', () => { clearTimeout(timer); send(); });
+      label.append(input, value);
+      row.append(label, keys);
+      box.append(row);
+      return { keyRows };
+    });
+  }
+
+  buildParameters(keys) {
+    const table = document.getElementById('parameters');
+    table.replaceChildren();
+    this.paramRows.clear();
+    const info = new Map(this.scene.parameters.map((p) => [p.key, p]));
+    for (const key of [...keys].sort()) {
+      const p = info.get(key);
+      const row = element('tr');
+      row.dataset.key = key;
+      const name = element('td', 'key', key);
+      if (p && p.description) name.title = p.description;
+      const value = element('td', 'reported', '—');
+      const input = element('input');
+      Object.assign(input, { type: 'number', step: 'any' });
+      if (p) { input.min = p.min; input.max = p.max; input.title = `${p.min} to ${p.max} ${p.units}`; }
+      const set = element('button', '', 'Set');
+      const apply = () => {
+        if (input.value === '') return;
+        this.sender.send(act.param(key, input.value, this.paramRobot.value));
+      };
+      set.addEventListener('click', apply);
+      input.addEventListener('keydown', (e) => { if (e.key === 'Enter') apply(); });
+      const cell = element('td');
+      cell.append(input, set);
+      row.append(name, value, cell);
+      table.append(row);
+      this.paramRows.set(key, { value });
+    }
+  }
+
+  // Reports carry each robot's parameters: the values shown are what robots report.
+  setReports(reports) {
+    let fresh = false;
+    for (const r of reports) {
+      if (!r.parameters || !Object.keys(r.parameters).length) continue;
+      this.parameters.set(r.id, r.parameters);
+      for (const k of Object.keys(r.parameters)) if (!this.paramRows.has(k)) fresh = true;
+    }
+    if (fresh) {
+      const keys = new Set(this.scene.parameters.map((p) => p.key));
+      for (const ps of this.parameters.values()) for (const k of Object.keys(ps)) keys.add(k);
+      this.buildParameters(keys);
+    }
+    const values = (key) => {
+      const v = [];
+      for (const ps of this.parameters.values()) if (key in ps) v.push(ps[key]);
+      return v;
+    };
+    for (const t of this.traitRows) for (const k of t.keyRows) k.reported.textContent = reported(values(k.key));
+    for (const [key, row] of this.paramRows) row.value.textContent = reported(values(key));
+  }
+
+  reply(text, ok, reason) {
+    const li = element('li', ok ? 'ok' : 'refused', ok ? text : `${text}: refused: ${reason}`);
+    this.replies.prepend(li);
+    while (this.replies.childElementCount > 12) this.replies.lastElementChild.remove();
+  }
+}
