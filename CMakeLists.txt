@@ -37,6 +37,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(support)
+add_subdirectory(mission)
 add_subdirectory(lcmtypes)
 add_subdirectory(runtime)
 add_subdirectory(cnl)
