@@ -31,6 +31,8 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/progress_line.cpp
   src/run/run_result.cpp
   src/run/run_loop.cpp
+  src/run/run_pacer.cpp
+  src/run/status_reports.cpp
   src/run/run_pictures.cpp
   src/run/sim_run.cpp
   src/run/robots_run.cpp

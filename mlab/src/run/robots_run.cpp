@@ -14,6 +14,7 @@
 #include "cohort/odl/scene.hpp"
 
 #include "run_pictures.hpp"
+#include "status_reports.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -37,6 +38,8 @@ struct Robot {
   Clock::time_point last_heard;
   bool dead = false;
   std::string death_reason;
+  lcmt_robot_status status;  // the latest, for the console's display
+  bool has_report = false;
 };
 
 struct Listener final : body::PresenceListener {
@@ -65,6 +68,8 @@ struct Listener final : body::PresenceListener {
     lcmt_robot_status m;
     if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed);
     Robot& r = heard(m.robot_id);
+    r.status = m;
+    r.has_report = true;
     if (m.loop.cycles <= 0) return;  // no perception stepped on yet: no position
     r.has_status = true;
     r.pose = runtime::lcm::from_message(m.pose);
@@ -226,6 +231,16 @@ class RobotsLink final : public TeamLink {
     return true;
   }
 
+  void reports(std::vector<RobotReport>* out) override {
+    out->clear();
+    for (const auto& pr : plan_.robots) {
+      const Robot& r = robot(pr.id);
+      RobotReport report;
+      report.id = pr.id;
+      out->push_back(r.has_report ? report_of(r.status, pr.id) : report);
+    }
+  }
+
   /// Closes the picture's record with the last snapshot.
   void finish() {
     if (record_started_) record_.finish(snapshot_);
@@ -297,12 +312,14 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   if (!odl::build_overlay_scene(plan.overlay, drawn, &scene, &why)) scene = {};
   render::WorldState snapshot = render::world_of(std::move(scene));
   const lcmt_run_info info = make_run_info(plan, snapshot, false, utime_now());
+  const render::WorldState snapshot_world = snapshot;
   bus.publish(std::string(lcmtypes::kRunInfoChannel), &info);
 
   MissionExecutor executor(plan, o.executor);
   RobotsLink link(plan, o, bus, listener, std::move(lcm_of), std::move(snapshot), err);
   const auto wall_start = Clock::now();
-  run_loop(executor, link, {o.max_time_s, o.quiet}, stop, wall_start, out);
+  if (o.observer) o.observer->on_start({plan, snapshot_world, false, {}});
+  run_loop(executor, link, {o.max_time_s, o.quiet, o.observer, nullptr}, stop, wall_start, out);
   bus.handleTimeout(10);  // let the log take the last messages
   link.finish();
 

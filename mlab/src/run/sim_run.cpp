@@ -6,6 +6,7 @@
 #include "cohort/mlab/run/robot_processes.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
 #include "run_pictures.hpp"
+#include "status_reports.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
@@ -90,6 +91,13 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   return server;
 }
 
+// Every robot of the run is the default robot (whose parameters mlab knows).
+bool default_robots_only(const SimRunOptions& o) {
+  for (const auto& k : o.kinds)
+    if (!k.default_robot) return false;
+  return true;
+}
+
 // The embedded simulator as the run loop sees it: robots in process (stepped by
 // `team`) or robot processes in lockstep (`server`).
 class SimLink final : public TeamLink {
@@ -139,6 +147,32 @@ class SimLink final : public TeamLink {
     publish(lcmtypes::kMissionProgressChannel, progress_message(event, line, stamp()));
   }
 
+  void idle() override {
+    if (server_) server_->spin(0);
+  }
+
+  // In process, from the controllers themselves; robot processes, from their STATUS
+  // reports (heard on the bus from the first call on).
+  void reports(std::vector<RobotReport>* out) override {
+    out->clear();
+    if (team_) {
+      const auto& ids = simulation_.robot_ids();
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        RobotReport r;
+        r.id = ids[i];
+        r.reported = true;
+        const runtime::Command& c = team_->command(i);
+        r.fsa_state = std::string(c.fsa_state_name.view());
+        for (const auto& b : c.behaviors) r.behaviors.push_back({std::string(b.name.view()), b.gain});
+        for (const auto& p : team_->controller(i).parameters().parameters()) r.parameters.emplace_back(p.key, *p.value);
+        out->push_back(std::move(r));
+      }
+      return;
+    }
+    if (!statuses_) statuses_ = std::make_unique<StatusReports>(*bus_);
+    for (const auto id : simulation_.robot_ids()) out->push_back(statuses_->of(id));
+  }
+
   bool advance() override {
     if (team_) {
       team_->tick();
@@ -178,6 +212,7 @@ class SimLink final : public TeamLink {
   std::int64_t wall_utime0_;
   std::ostream& err_;
   std::size_t lost_reported_ = 0;
+  std::unique_ptr<StatusReports> statuses_;
   lcmt_sim_state state_message_;
   lcmt_mission_step mission_message_;
 };
@@ -228,7 +263,15 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   SimLink link(*simulation, team.get(), server.get(), bus.get(), log.get(), processes, wall_utime0, err);
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
-  run_loop(executor, link, {o.max_time_s, o.quiet}, stop, wall_start, out);
+  std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer
+  if (o.observer) {
+    std::span<const runtime::Parameter> parameters;
+    if (team && !plan.robots.empty()) parameters = team->controller(0).parameters().parameters();
+    else if (default_robots_only(o) && o.default_controller && (probe = o.default_controller(o.seed, &why)))
+      parameters = probe->parameters().parameters();
+    o.observer->on_start({plan, simulation->state(), true, parameters});
+  }
+  run_loop(executor, link, {o.max_time_s, o.quiet, o.observer, o.pacer}, stop, wall_start, out);
   if (server) {
     server->publish_quit();
     processes.stop(2.0);

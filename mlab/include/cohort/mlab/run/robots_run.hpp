@@ -10,6 +10,7 @@
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/run_observer.hpp"
 #include "cohort/mlab/run/run_result.hpp"
 
 #include <atomic>
@@ -28,6 +29,7 @@ struct RobotsRunOptions {
   std::string log_path;
   std::string picture_png, picture_svg;
   bool quiet = false;
+  RunObserver* observer = nullptr;  ///< Watches the run (the web console); null: none.
 };
 
 /// Runs `plan` with the robots out there. Mission time is the robots' own (the

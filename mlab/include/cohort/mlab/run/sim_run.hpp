@@ -7,6 +7,8 @@
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
 #include "cohort/mlab/run/robot_executables.hpp"
+#include "cohort/mlab/run/run_observer.hpp"
+#include "cohort/mlab/run/run_pacer.hpp"
 #include "cohort/mlab/run/run_result.hpp"
 #include "cohort/mlab/run/world_setup.hpp"
 #include "cohort/runtime/controller.hpp"
@@ -37,6 +39,8 @@ struct SimRunOptions {
   std::string log_path;             ///< The LCM log; "" for none.
   std::string picture_png, picture_svg;  ///< "" for none.
   bool quiet = false;               ///< No progress lines (the summary still prints).
+  RunObserver* observer = nullptr;  ///< Watches the run (the web console); null: none.
+  RunPacer* pacer = nullptr;        ///< Paces it (--realtime, pause); null: as fast as it goes.
 };
 
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.

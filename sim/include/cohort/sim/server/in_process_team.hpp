@@ -21,6 +21,9 @@ class InProcessTeam {
   /// One control tick for the whole team, then the world's advance.
   void tick();
   runtime::Controller& controller(std::size_t i) { return *controllers_[i]; }
+  /// The command controller `i` answered the last tick with (its FSA state and
+  /// behaviors, for display); a default command before the first tick.
+  const runtime::Command& command(std::size_t i) const { return commands_[i]; }
 
  private:
   Simulation& simulation_;
