@@ -38,6 +38,7 @@ add_library(cohort_console STATIC
   src/watched_team.cpp
   src/watch.cpp
   src/serve_request.cpp
+  src/run_console.cpp
   ${web_assets_cpp}
   src/console_server.cpp
 )
