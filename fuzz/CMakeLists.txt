@@ -70,15 +70,18 @@ cohort_set_warnings(cdl_fuzz)
 # use.
 get_target_property(cohort_mlab_sources cohort_mlab SOURCES)
 set(cmdl_sources ${cohort_mlab_sources})
-list(FILTER cmdl_sources INCLUDE REGEX "^src/(cmdl|plan|tools)/")
+# (check_mission checks operator scripts too: the operator sources and the personality.)
+list(FILTER cmdl_sources INCLUDE REGEX "^src/(cmdl|plan|tools|operator)/")
 list(TRANSFORM cmdl_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
 add_executable(cmdl_fuzz cmdl_fuzz.cpp ${cmdl_sources} ${odl_sources}
   ${PROJECT_SOURCE_DIR}/runtime/src/formation/shape.cpp ${PROJECT_SOURCE_DIR}/runtime/src/formation/stations.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/params/personality.cpp ${PROJECT_SOURCE_DIR}/runtime/src/params/parameter_store.cpp
   ${support_sources})
 target_include_directories(cmdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src
   ${PROJECT_SOURCE_DIR}/odl/include ${PROJECT_SOURCE_DIR}/odl/src
-  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/lcmtypes/include
+  ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
 target_compile_definitions(cmdl_fuzz PRIVATE
   COHORT_CMDL_FUZZ_OVERLAY="${PROJECT_SOURCE_DIR}/tests/mlab/testdata/cmdl/world.ovl")
 target_link_libraries(cmdl_fuzz PRIVATE Eigen3::Eigen)
@@ -88,3 +91,21 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 target_link_options(cmdl_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 cohort_set_warnings(cmdl_fuzz)
+
+# Operator scripts and actions (mlab run --operator, mlab send): the words, the lines,
+# the catalogue. Built from the mlab operator sources that read text (not the check
+# against a mission, which needs a plan).
+set(operator_sources ${cohort_mlab_sources})
+list(FILTER operator_sources INCLUDE REGEX "^src/operator/(diagnostic_kinds|operator_words|operator_action|operator_script)\\.cpp$")
+list(TRANSFORM operator_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
+add_executable(operator_fuzz operator_fuzz.cpp ${operator_sources} ${support_sources})
+target_include_directories(operator_fuzz PRIVATE
+  ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src ${PROJECT_SOURCE_DIR}/runtime/include
+  ${PROJECT_SOURCE_DIR}/lcmtypes/include ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
+target_link_libraries(operator_fuzz PRIVATE Eigen3::Eigen)
+target_compile_options(operator_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(operator_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(operator_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(operator_fuzz)

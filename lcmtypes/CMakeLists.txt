@@ -29,6 +29,8 @@ set(COHORT_LCM_FILES
   # The console.
   lcmt_mission_progress.lcm
   lcmt_run_info.lcm
+  lcmt_operator_action.lcm
+  lcmt_operator_request.lcm
 )
 
 cohort_lcm_generate(cohort_lcmtypes FILES ${COHORT_LCM_FILES})

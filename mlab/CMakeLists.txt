@@ -20,6 +20,15 @@ set(COHORT_MLAB_CMDL_SOURCES
   src/plan/describe_plan.cpp
   src/tools/check_mission.cpp
 )
+# The operator's actions: their words, scripts, and the check against a mission.
+set(COHORT_MLAB_OPERATOR_SOURCES
+  src/operator/diagnostic_kinds.cpp
+  src/operator/operator_words.cpp
+  src/operator/operator_action.cpp
+  src/operator/operator_script.cpp
+  src/operator/check_operator.cpp
+  src/operator/personality_file.cpp
+)
 # Carrying out a plan: the mission executor, the simulator and robot backends, the log.
 set(COHORT_MLAB_RUN_SOURCES
   src/run/mission_executor.cpp
@@ -31,13 +40,21 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/progress_line.cpp
   src/run/run_result.cpp
   src/run/run_loop.cpp
+  src/run/operator_input.cpp
+  src/run/operator_event.cpp
+  src/run/run_operator.cpp
+  src/run/team_joystick.cpp
+  src/run/operator_parameters.cpp
+  src/run/lcm_operator_input.cpp
+  src/run/send_action.cpp
   src/run/run_pictures.cpp
   src/run/sim_run.cpp
   src/run/robots_run.cpp
   src/run/replay.cpp
 )
 
-target_sources(cohort_mlab PRIVATE ${COHORT_MLAB_CMDL_SOURCES} ${COHORT_MLAB_RUN_SOURCES})
+target_sources(cohort_mlab PRIVATE ${COHORT_MLAB_CMDL_SOURCES} ${COHORT_MLAB_OPERATOR_SOURCES}
+                                   ${COHORT_MLAB_RUN_SOURCES})
 target_include_directories(cohort_mlab PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

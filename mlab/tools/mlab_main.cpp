@@ -1,14 +1,20 @@
 // mlab: the Cohort console. See docs/mlab.md.
 //
-//   mlab check MISSION
+//   mlab check MISSION [--operator FILE] [--personality FILE]
 //   mlab run [options] MISSION
 //   mlab replay LOG --picture FILE.png [--svg FILE.svg]
+//   mlab send ACTION ...
 //
 // Exit status: check: 0 the script is valid, 1 it has errors; run: 0 the mission
-// completed, 1 it did not (or the script has errors); replay: 0 drawn; 2 for usage or
-// I/O errors in every command.
+// completed, 1 it did not (or the script has errors); replay: 0 drawn; send: 0 the
+// run carried the action out, 1 it refused it or none answered; 2 for usage or I/O
+// errors in every command.
 
 #include "cohort/mlab/load_plan.hpp"
+#include "cohort/mlab/operator/check_operator.hpp"
+#include "cohort/mlab/operator/operator_script.hpp"
+#include "cohort/mlab/operator/personality_file.hpp"
+#include "cohort/mlab/run/send_action.hpp"
 #include "cohort/mlab/run/replay.hpp"
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
@@ -23,6 +29,8 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -66,6 +74,8 @@ struct RunSettings {
   std::string lcm_url;
   double seed = 1;
   std::vector<std::pair<std::string, double>> overrides;  // --param
+  std::string operator_script, personality;
+  bool listen = false;
 };
 
 // --robot NAME=EXECUTABLE and --param KEY=NUMBER.
@@ -115,12 +125,65 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   run.add_flag("--solid-boundaries", r->sim.world.solid_boundaries,
                "BOUNDARY lines are walls (MissionLab only drew them)");
   run.add_flag("--quiet", r->quiet, "No progress lines, only the summary");
+  run.add_option("--operator", r->operator_script, "A scripted operator: 'at T ACTION' lines (docs/operator.md)")
+      ->type_name("FILE");
+  run.add_flag("--listen", r->listen, "Take operator actions from mlab send over LCM");
+  run.add_option("--personality", r->personality,
+                 "The personality the operator's sliders move (personality_file beside the mission)")
+      ->type_name("FILE");
   run.footer("Exit status: 0 the mission completed, 1 it did not (or the script has errors), 2 usage or I/O.");
+}
+
+// The default robot's parameter keys, when every robot of the plan is the default
+// robot (its keys are then known before the run); empty otherwise.
+std::vector<std::string> default_robot_keys(const mlab::Plan& plan, const mlab::ExecutableOptions& executables) {
+  for (const auto& kind : plan.kinds) {
+    if (!mlab::is_default_robot_name(kind.executable)) return {};
+    for (const auto& [name, executable] : executables.mappings)
+      if (name == kind.name || name == kind.executable) return {};
+  }
+  std::string error;
+  auto controller = generated::scout::make_controller(1, &error);
+  if (!controller) return {};
+  std::vector<std::string> keys;
+  for (const auto& p : controller->parameters().parameters()) keys.push_back(p.key);
+  return keys;
+}
+
+// The run's operator: its script (checked against the plan before anything starts),
+// mlab send, the personality. Returns the exit status to stop with, or nothing.
+std::optional<int> set_up_operator(const mlab::Plan& plan, const RunSettings& r, mlab::RunOperator* op,
+                                   std::unique_ptr<mlab::ScriptedOperator>* script) {
+  if (r.operator_script.empty() && !r.listen && r.personality.empty()) return std::nullopt;
+  std::string error;
+  bool no_file = false;
+  if (!mlab::load_run_personality(r.personality, r.mission, &op->personality_path, &op->personality, &error,
+                                  &no_file)) {
+    if (no_file) std::cerr << "mlab: " << error << "\n";
+    else std::cerr << error;
+    return no_file ? cli::kExitUsage : cli::kExitBadInput;
+  }
+  if (!op->personality_path.empty() && !r.quiet)
+    std::cout << "mlab: personality " << op->personality_path << " (" << op->personality->sliders.size()
+              << " traits)\n";
+  if (!r.robots) op->parameter_keys = default_robot_keys(plan, r.executables);
+  op->listen = r.listen;
+  if (r.operator_script.empty()) return std::nullopt;
+  support::Diagnostics diagnostics;
+  mlab::OperatorScript parsed;
+  bool unreadable = false;
+  bool ok = mlab::load_operator_script(r.operator_script, &parsed, diagnostics, &unreadable);
+  if (ok) ok = mlab::check_operator_script(parsed, mlab::operator_context(plan, *op), diagnostics);
+  std::cerr << diagnostics.render();
+  if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
+  *script = std::make_unique<mlab::ScriptedOperator>(std::move(parsed));
+  op->inputs.push_back(script->get());
+  return std::nullopt;
 }
 
 // The mission with robots that run on their own; false when it could not run.
 bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                     mlab::RunResult* result, std::string* error) {
+                     const mlab::RunOperator& op, mlab::RunResult* result, std::string* error) {
   mlab::RobotsRunOptions real;
   real.lcm_url = r.lcm_url;
   real.wait_births_s = r.wait_births_s;
@@ -131,12 +194,13 @@ bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::E
   real.picture_png = r.picture;
   real.picture_svg = r.svg;
   real.quiet = r.quiet;
+  real.operator_setup = op;
   return mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, result, error);
 }
 
 // The mission in the embedded simulator; false when it could not run.
 bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                      mlab::RunResult* result, std::string* error) {
+                      const mlab::RunOperator& op, mlab::RunResult* result, std::string* error) {
   mlab::SimRunOptions sim = r.sim;
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &sim.kinds, &notes, error)) return false;
@@ -153,6 +217,7 @@ bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::
   sim.picture_png = r.picture;
   sim.picture_svg = r.svg;
   sim.quiet = r.quiet;
+  sim.operator_setup = op;
   return mlab::run_in_simulator(plan, sim, g_stop, std::cout, std::cerr, result, error);
 }
 
@@ -164,6 +229,9 @@ int run_mission(const RunSettings& r) {
   std::cerr << diagnostics.render();
   if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
   for (const auto& [key, value] : r.overrides) set_parameter(&plan, key, value);
+  mlab::RunOperator op;
+  std::unique_ptr<mlab::ScriptedOperator> script;
+  if (const auto status = set_up_operator(plan, r, &op, &script)) return *status;
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -172,8 +240,8 @@ int run_mission(const RunSettings& r) {
   executor.stop_on_loss = r.stop_on_loss;
   std::string error;
   mlab::RunResult result;
-  const bool ran = r.robots ? run_with_robots(plan, r, executor, &result, &error)
-                            : run_in_simulator(plan, r, executor, &result, &error);
+  const bool ran = r.robots ? run_with_robots(plan, r, executor, op, &result, &error)
+                            : run_in_simulator(plan, r, executor, op, &result, &error);
   if (!ran) {
     std::cerr << "mlab: " << error << "\n";
     return cli::kExitUsage;
@@ -218,8 +286,14 @@ int main(int argc, char** argv) {
   cli::set_up(app, "mlab");
   app.require_subcommand(1);
   std::string check_mission;
+  mlab::tools::CheckOptions check_options;
   auto* check = app.add_subcommand("check", "Parse a CMDL script and its overlay, print the plan");
   check->add_option("MISSION", check_mission, "The CMDL script")->required();
+  check->add_option("--operator", check_options.operator_path, "Check this operator script against the plan too")
+      ->type_name("FILE");
+  check->add_option("--personality", check_options.personality_path,
+                    "The operator's personality (personality_file beside the mission)")
+      ->type_name("FILE");
   check->footer("Exit status: 0 the script is valid, 1 it has errors, 2 usage or I/O.");
   RunSettings run_settings;
   run_settings.executables.default_robot = default_robot_path();
@@ -228,9 +302,36 @@ int main(int argc, char** argv) {
   ReplaySettings replay_settings;
   auto* replay = app.add_subcommand("replay", "Draw a run again from its LCM log");
   add_replay_options(*replay, &replay_settings);
+  std::vector<std::string> send_words;
+  mlab::SendOptions send_options;
+  auto* send = app.add_subcommand("send", "Send one operator action to a running mission (mlab run --listen)");
+  send->add_option("ACTION", send_words, "The action's words: joystick 0 1, personality Aggressiveness 0.9, continue, ...")
+      ->required();
+  send->add_option("--lcm-url", send_options.lcm_url, "The run's LCM (LCM's default)")->type_name("URL");
+  cli::add_number(*send, "--wait", [&send_options](double x) {
+    if (x < 0) throw CLI::ValidationError("--wait needs a number of seconds >= 0");
+    send_options.wait_s = x;
+  }, "Wait this long for the run's answer; 0: do not wait (2)")->type_name("S");
+  // Words after ACTION that look like options ("joystick 0 -1") are the action's.
+  send->prefix_command();
+  send->footer("Exit status: 0 the run carried it out, 1 it refused it or no run answered, 2 usage or LCM.");
   if (const auto status = cli::parse(app, argc, argv)) return *status;
 
-  if (check->parsed()) return mlab::tools::check_mission(check_mission, std::cout, std::cerr);
+  if (check->parsed()) {
+    if (!check_options.operator_path.empty()) {
+      support::Diagnostics ignored;
+      mlab::Plan plan;
+      if (mlab::load_plan(check_mission, &plan, ignored))
+        check_options.parameter_keys = default_robot_keys(plan, run_settings.executables);
+    }
+    return mlab::tools::check_mission(check_mission, std::cout, std::cerr, check_options);
+  }
+  if (send->parsed()) {
+    std::string words;
+    for (const auto& w : send_words) words += (words.empty() ? "" : " ") + w;
+    for (const auto& w : send->remaining()) words += (words.empty() ? "" : " ") + w;
+    return mlab::send_action(words, send_options, std::cout, std::cerr);
+  }
   if (run->parsed()) {
     if (run_settings.robots && run_settings.sim.inproc)
       return cli::usage_error(app, "--robots and --inproc exclude each other");

@@ -21,3 +21,18 @@ cohort_set_warnings(cmdl_check)
 # The demo mission's trajectory hash, pinned (mlab's library, the scouts in process).
 cohort_add_test(mlab_determinism_tests SOURCES determinism_test.cpp LIBS cohort::mlab scouts_controller)
 target_compile_definitions(mlab_determinism_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+# The operator's actions and scripts: parser, formatter, the golden scripts
+# (testdata/operator, rewritten by scripts/regen-operator-golden with operator_check).
+cohort_add_test(mlab_operator_tests SOURCES operator_action_test.cpp operator_script_test.cpp operator_golden_test.cpp
+                operator_send_test.cpp LIBS cohort::mlab scouts_controller)
+target_compile_definitions(mlab_operator_tests PRIVATE
+                           COHORT_OPERATOR_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/operator")
+add_executable(operator_check operator_check_main.cpp)
+target_link_libraries(operator_check PRIVATE cohort::mlab scouts_controller)
+cohort_set_warnings(operator_check)
+# The operator in runs of the mlab executable: in process and with robot processes.
+cohort_add_test(mlab_operator_run_tests SOURCES operator_run_test.cpp LIBS cohort::lcmtypes PkgConfig::LCM)
+target_compile_definitions(mlab_operator_run_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
+                           COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
+                           COHORT_OPERATOR_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/operator")
+add_dependencies(mlab_operator_run_tests mlab scouts)

@@ -1,9 +1,11 @@
 #include "cohort/mlab/run/robots_run.hpp"
 
 #include "cohort/lcmt_mission_step.hpp"
+#include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/body/presence_watch.hpp"
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/mlab/run/lcm_operator_input.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
 #include "cohort/mlab/run/run_info.hpp"
@@ -13,7 +15,9 @@
 #include "cohort/render/world_state.hpp"
 #include "cohort/odl/scene.hpp"
 
+#include "operator_parameters.hpp"
 #include "run_pictures.hpp"
+#include "team_joystick.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -151,6 +155,7 @@ class RobotsLink final : public TeamLink {
         lcm_of_(std::move(lcm_of)),
         snapshot_(std::move(snapshot)),
         err_(err),
+        joystick_(plan),
         lost_(plan.robots.size(), false),
         current_(plan.robots.size()),
         current_unit_(plan.robots.size()),
@@ -208,7 +213,25 @@ class RobotsLink final : public TeamLink {
     for (auto m : order.step.unit_members) current_[k].unit_members.push_back(lcm_of_[static_cast<std::size_t>(m)]);
     current_unit_[k] = order.unit_name;
     has_step_[k] = true;
+    joystick_.on_order(order.robot_id, order.unit_name);
     publish_step(k);
+  }
+
+  bool operate(const OperatorAction& action, std::string*) override {
+    if (action.verb == OperatorVerb::joystick || action.verb == OperatorVerb::joystick_off) {
+      publish_joystick(joystick_.apply(action));
+      return true;
+    }
+    const std::int32_t target =
+        action.robot_id >= 0 ? lcm_of_[static_cast<std::size_t>(action.robot_id)] : lcmt_parameter_change::ALL_ROBOTS;
+    const lcmt_parameter_change m = parameter_message(action, target, utime_now());
+    bus_.publish(std::string(lcmtypes::kParamsChannel), &m);
+    return true;
+  }
+
+  void operated(const OperatorEvent& event) override {
+    const lcmt_operator_action m = operator_message(event, utime_now());
+    bus_.publish(std::string(lcmtypes::kOperatorChannel), &m);
   }
 
   void progress(const ProgressEvent& event, const std::string& line) override {
@@ -222,6 +245,7 @@ class RobotsLink final : public TeamLink {
     if (std::chrono::duration<double>(Clock::now() - last_resent_).count() >= o_.resend_period_s) {
       last_resent_ = Clock::now();
       for (std::size_t k = 0; k < plan_.robots.size(); ++k) publish_step(k);
+      publish_joystick(joystick_.touched());  // a lost release would leave the stick held
     }
     return true;
   }
@@ -238,6 +262,11 @@ class RobotsLink final : public TeamLink {
  private:
   const Robot& robot(std::int32_t plan_id) { return listener_.robots[lcm_of_[static_cast<std::size_t>(plan_id)]]; }
 
+  void publish_joystick(const std::vector<std::int32_t>& ids) {
+    for (const auto& m : joystick_.messages(ids, utime_now()))
+      bus_.publish(lcmtypes::team_channel(m.unit_name, lcmtypes::TeamChannel::teleop), &m);
+  }
+
   void publish_step(std::size_t k) {
     if (!has_step_[k] || lost_[k]) return;
     runtime::lcm::to_message(current_[k], message_);
@@ -253,6 +282,7 @@ class RobotsLink final : public TeamLink {
   std::vector<std::int32_t> lcm_of_;
   render::WorldState snapshot_;
   std::ostream& err_;
+  TeamJoystick joystick_;
   render::RunRecord record_;
   bool record_started_ = false;
   double time0_ = -1.0, mission_time_ = 0.0;
@@ -299,10 +329,17 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   const lcmt_run_info info = make_run_info(plan, snapshot, false, utime_now());
   bus.publish(std::string(lcmtypes::kRunInfoChannel), &info);
 
+  RunOperator op = o.operator_setup;
+  std::unique_ptr<LcmOperatorInput> send_input;  // mlab send, on the robots' bus
+  if (op.listen) {
+    send_input = std::make_unique<LcmOperatorInput>(bus, false);
+    op.inputs.push_back(send_input.get());
+  }
   MissionExecutor executor(plan, o.executor);
   RobotsLink link(plan, o, bus, listener, std::move(lcm_of), std::move(snapshot), err);
   const auto wall_start = Clock::now();
-  run_loop(executor, link, {o.max_time_s, o.quiet}, stop, wall_start, out);
+  const OperatorContext context = operator_context(plan, op);
+  run_loop(executor, link, loop_options(o.max_time_s, o.quiet, op, context), stop, wall_start, out);
   bus.handleTimeout(10);  // let the log take the last messages
   link.finish();
 

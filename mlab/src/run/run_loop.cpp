@@ -2,20 +2,104 @@
 
 #include "cohort/mlab/run/progress_line.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace cohort::mlab {
+namespace {
+
+// The robots an action is about, as plan ids: a joystick's unit, a param's robot; the
+// whole team otherwise.
+std::vector<std::int32_t> addressed(const OperatorAction& a, const Plan& plan) {
+  if ((a.verb == OperatorVerb::joystick || a.verb == OperatorVerb::joystick_off) && !a.unit.empty())
+    if (const auto u = plan.find_unit(a.unit)) return plan.units[*u].members;
+  if (a.verb == OperatorVerb::param && a.robot_id >= 0) return {a.robot_id};
+  std::vector<std::int32_t> all;
+  for (const auto& r : plan.robots) all.push_back(r.id);
+  return all;
+}
+
+// Where the picture marks `event`: the centre of the live robots it is about.
+void place(OperatorEvent* event, const Plan* plan, const TeamView& view) {
+  runtime::Vec2 sum = runtime::Vec2::Zero();
+  int n = 0;
+  const auto ids = plan ? addressed(event->action, *plan) : std::vector<std::int32_t>{};
+  for (const auto& r : view.robots) {
+    if (!r.alive) continue;
+    if (plan && std::find(ids.begin(), ids.end(), r.id) == ids.end()) continue;
+    sum += r.position_m;
+    ++n;
+  }
+  event->has_position = n > 0;
+  if (n > 0) event->position_m = sum / n;
+}
+
+// Carries out one action; the event says how it went.
+OperatorEvent carry_out(const OperatorAction& action, double time_s, TeamLink& link, const RunLoopOptions& o) {
+  OperatorEvent event;
+  event.time_s = time_s;
+  event.action = action;
+  std::string why;
+  bool ok = true;
+  if (o.operator_context != nullptr) {
+    if (const auto mismatch = check_operator_action(action, *o.operator_context)) {
+      ok = false;
+      why = mismatch->message;
+    }
+  }
+  if (ok && acts_on_team(action.verb)) {
+    ok = link.operate(action, &why);
+  } else if (ok) {
+    switch (action.verb) {
+      case OperatorVerb::continue_mission:
+        ok = false;
+        why = "no step of the mission waits for the operator";
+        break;
+      case OperatorVerb::pause:
+      case OperatorVerb::resume:
+      case OperatorVerb::single_step:
+        if (o.pacing) {
+          ok = o.pacing(action, &why);
+        } else {
+          ok = false;
+          why = "this run has no pacing to " + format_operator_action(action) + " (a headless run goes as fast as it can)";
+        }
+        break;
+      default: break;  // acts_on_team
+    }
+  }
+  event.accepted = ok;
+  if (!ok) event.reason = why.empty() ? "refused" : why;
+  return event;
+}
+
+}  // namespace
 
 double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions& o, const std::atomic<bool>& stop,
                 std::chrono::steady_clock::time_point wall_start, std::ostream& out) {
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   std::vector<RobotOrder> orders;
   std::vector<ProgressEvent> events;
+  std::vector<OperatorAction> actions;
+  std::vector<OperatorEvent> operated;  // the refused requests, then the actions carried out
   TeamView view;
   double time_s = 0.0;
   while (!stop.load()) {
     if (link.view(&view)) {
       time_s = view.time_s;
+      actions.clear();
+      operated.clear();
+      for (OperatorInput* input : o.operators) {
+        input->poll(time_s, &actions);
+        input->poll_refused(time_s, &operated);
+      }
+      const Plan* plan = o.operator_context ? o.operator_context->plan : nullptr;
+      for (const auto& action : actions) operated.push_back(carry_out(action, time_s, link, o));
+      for (auto& event : operated) {
+        place(&event, plan, view);
+        if (!o.quiet || !event.accepted) out << operator_line(event) << "\n" << std::flush;
+        link.operated(event);
+      }
       orders.clear();
       events.clear();
       executor.update(view, &orders, &events);

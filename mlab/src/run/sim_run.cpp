@@ -1,11 +1,15 @@
 #include "cohort/mlab/run/sim_run.hpp"
 
 #include "cohort/lcmt_mission_step.hpp"
+#include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
+#include "cohort/mlab/run/lcm_operator_input.hpp"
 #include "cohort/mlab/run/robot_processes.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
+#include "operator_parameters.hpp"
 #include "run_pictures.hpp"
+#include "team_joystick.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
@@ -34,6 +38,7 @@ std::vector<std::string> robot_args(const Plan& plan, const PlanRobot& robot, co
     a.insert(a.end(), {"--param", key + "=" + support::exact_number(value)});
   for (const auto& [key, value] : kind.settings)
     if (key == "robot_type") a.insert(a.end(), {"--robot-type", value});
+  if (!o.operator_setup.personality_path.empty()) a.insert(a.end(), {"--personality", o.operator_setup.personality_path});
   return a;
 }
 
@@ -94,9 +99,13 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
 // `team`) or robot processes in lockstep (`server`).
 class SimLink final : public TeamLink {
  public:
-  SimLink(sim::Simulation& simulation, sim::InProcessTeam* team, sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log,
-          RobotProcesses& processes, std::int64_t wall_utime0, std::ostream& err)
-      : simulation_(simulation),
+  SimLink(const Plan& plan, const RunOperator& op, sim::Simulation& simulation, sim::InProcessTeam* team,
+          sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log, RobotProcesses& processes, std::int64_t wall_utime0,
+          std::ostream& err)
+      : plan_(plan),
+        operator_(op),
+        joystick_(plan),
+        simulation_(simulation),
         team_(team),
         server_(server),
         bus_(bus),
@@ -127,6 +136,7 @@ class SimLink final : public TeamLink {
 
   void send(const RobotOrder& order) override {
     simulation_.set_mission(order.robot_id, order.step);
+    joystick_.on_order(order.robot_id, order.unit_name);
     if (bus_ || !log_) return;
     runtime::lcm::to_message(order.step, mission_message_);
     mission_message_.unit_name = order.unit_name;
@@ -157,6 +167,34 @@ class SimLink final : public TeamLink {
     return true;
   }
 
+  // The joystick goes into the perceptions directly (both in process and for robot
+  // processes, whose perceptions the embedded server makes), so a scripted operator
+  // gives the same run either way; the TELEOP messages are for the log and viewers.
+  bool operate(const OperatorAction& action, std::string* why) override {
+    if (action.verb == OperatorVerb::joystick || action.verb == OperatorVerb::joystick_off) {
+      const auto ids = joystick_.apply(action);
+      for (const auto id : ids) simulation_.set_teleautonomy(id, joystick_.of(id));
+      for (const auto& m : joystick_.messages(ids, stamp()))
+        publish(lcmtypes::team_channel(m.unit_name, lcmtypes::TeamChannel::teleop), m);
+      return true;
+    }
+    const runtime::Personality* personality = operator_.personality ? &*operator_.personality : nullptr;
+    if (team_) {
+      std::vector<runtime::Controller*> controllers;
+      for (std::size_t i = 0; i < plan_.robots.size(); ++i) controllers.push_back(&team_->controller(i));
+      if (!change_parameters(action, controllers, personality, why)) return false;
+    }
+    // Robot processes apply it themselves (those mlab starts get the personality file).
+    publish(lcmtypes::kParamsChannel,
+            parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS,
+                              stamp()));
+    return true;
+  }
+
+  void operated(const OperatorEvent& event) override {
+    publish(lcmtypes::kOperatorChannel, operator_message(event, stamp()));
+  }
+
  private:
   void report_losses() {
     for (const auto& [id, why_lost] : processes_.reap()) err_ << "mlab: robot " << id << " process " << why_lost << "\n";
@@ -169,6 +207,9 @@ class SimLink final : public TeamLink {
     }
   }
 
+  const Plan& plan_;
+  const RunOperator& operator_;
+  TeamJoystick joystick_;
   sim::Simulation& simulation_;
   sim::InProcessTeam* team_;
   sim::LcmServer* server_;
@@ -222,13 +263,28 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
 
   for (const auto& robot : plan.robots) simulation->set_robot_name(robot.id, robot.name);
 
+  // `mlab send`: on the robots' bus, or in process on a bus of its own.
+  RunOperator op = o.operator_setup;
+  std::unique_ptr<::lcm::LCM> listen_bus;
+  std::unique_ptr<LcmOperatorInput> listener;
+  if (op.listen) {
+    if (!bus) {
+      listen_bus = std::make_unique<::lcm::LCM>(o.lcm_url);
+      if (!listen_bus->good()) return fail("cannot open LCM at '" + o.lcm_url + "' to listen for mlab send");
+    }
+    listener = std::make_unique<LcmOperatorInput>(bus ? *bus : *listen_bus, !bus);
+    op.inputs.push_back(listener.get());
+  }
+
   const auto wall_start = Clock::now();
   const auto wall_utime0 =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  SimLink link(*simulation, team.get(), server.get(), bus.get(), log.get(), processes, wall_utime0, err);
+  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes,
+               wall_utime0, err);
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
-  run_loop(executor, link, {o.max_time_s, o.quiet}, stop, wall_start, out);
+  const OperatorContext context = operator_context(plan, op);
+  run_loop(executor, link, loop_options(o.max_time_s, o.quiet, op, context), stop, wall_start, out);
   if (server) {
     server->publish_quit();
     processes.stop(2.0);

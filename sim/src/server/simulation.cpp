@@ -72,6 +72,7 @@ std::unique_ptr<Simulation> Simulation::create(const odl::Overlay& overlay, cons
   sim->sensors_ = std::make_unique<Sensors>(sensors_config, setups);
   if (!sim->sensors_->valid()) return fail(sim->sensors_->config_error());
   sim->missions_.assign(sim->ids_.size(), config.mission);
+  sim->teleop_.assign(sim->ids_.size(), runtime::Teleautonomy{});
 
   render::RunRecordConfig record_config;
   record_config.sample_every_ticks = config.record_every_ticks;
@@ -107,7 +108,7 @@ bool Simulation::sense(std::int32_t id, runtime::Perception& out) {
   if (i < 0 || !alive(id)) return false;
   if (!sensors_->sense(world_->state(), id, out)) return false;
   out.mission = missions_[static_cast<std::size_t>(i)];
-  out.teleop = teleop_;
+  out.teleop = teleop_[static_cast<std::size_t>(i)];
   return true;
 }
 
@@ -116,6 +117,15 @@ void Simulation::set_command(std::int32_t id, const runtime::Command& command) {
 void Simulation::set_mission(std::int32_t id, const runtime::MissionStep& step) {
   const std::int32_t i = position_of(id);
   if (i >= 0) missions_[static_cast<std::size_t>(i)] = step;
+}
+
+void Simulation::set_teleautonomy(const runtime::Teleautonomy& input) {
+  std::fill(teleop_.begin(), teleop_.end(), input);
+}
+
+void Simulation::set_teleautonomy(std::int32_t id, const runtime::Teleautonomy& input) {
+  const std::int32_t i = position_of(id);
+  if (i >= 0) teleop_[static_cast<std::size_t>(i)] = input;
 }
 
 void Simulation::remove_robot(std::int32_t id) { world_->remove_robot(id); }

@@ -46,6 +46,10 @@ inline constexpr std::string_view kSimStateChannel = "COHORT/SIM/STATE";
 inline constexpr std::string_view kRunInfoChannel = "COHORT/MLAB/RUN";
 /// lcmt_mission_progress, console -> log and viewers, as steps start and end.
 inline constexpr std::string_view kMissionProgressChannel = "COHORT/MLAB/PROGRESS";
+/// lcmt_operator_action, console -> log and viewers, as operator actions are carried out.
+inline constexpr std::string_view kOperatorChannel = "COHORT/MLAB/OPERATOR";
+/// lcmt_operator_request, mlab send -> the console (mlab run --listen).
+inline constexpr std::string_view kOperatorRequestChannel = "COHORT/MLAB/SEND";
 
 /// What every robot channel starts with.
 inline constexpr std::string_view kRobotChannelPrefix = "COHORT/ROBOT/";

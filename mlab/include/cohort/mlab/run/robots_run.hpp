@@ -10,6 +10,7 @@
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/run_operator.hpp"
 #include "cohort/mlab/run/run_result.hpp"
 
 #include <atomic>
@@ -28,6 +29,9 @@ struct RobotsRunOptions {
   std::string log_path;
   std::string picture_png, picture_svg;
   bool quiet = false;
+  /// The operator, if any (docs/operator.md). The robots move personality sliders
+  /// with their own personality files (their --personality).
+  RunOperator operator_setup;
 };
 
 /// Runs `plan` with the robots out there. Mission time is the robots' own (the

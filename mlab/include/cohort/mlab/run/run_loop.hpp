@@ -3,17 +3,23 @@
 /// embedded simulator (robots in process or as processes) or robots out there. Each
 /// turn it takes what the console sees of the team, lets the mission executor answer
 /// with mission steps and progress events, sends the steps, prints and passes on the
-/// events, and lets a tick pass. What differs between runs is a TeamLink.
+/// events, and lets a tick pass. What differs between runs is a TeamLink. The
+/// operator's actions (OperatorInput) are taken each turn before the executor's.
 
+#include "cohort/mlab/operator/check_operator.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/operator_event.hpp"
+#include "cohort/mlab/run/operator_input.hpp"
 #include "cohort/mlab/run/progress.hpp"
 #include "cohort/mlab/run/team_view.hpp"
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace cohort::mlab {
 
@@ -31,11 +37,26 @@ class TeamLink {
   /// Lets one tick pass: a simulator tick, or a wait for the robots' reports. False
   /// when the run must end now (QUIT from outside).
   virtual bool advance() = 0;
+  /// Carries out an operator action on the robots (acts_on_team: the joystick, a
+  /// personality trait, a parameter), already checked against the mission, from the
+  /// next tick on. False, with `why`, when the robots refuse it.
+  virtual bool operate(const OperatorAction& action, std::string* why) = 0;
+  /// Passes an operator action carried out or refused on (the log, the listeners).
+  virtual void operated(const OperatorEvent& event) = 0;
 };
 
 struct RunLoopOptions {
   double max_time_s = 7200.0;  ///< Mission time after which the run stops, failed.
   bool quiet = false;          ///< Print only failures (the summary is the caller's).
+  /// Where the operator's actions come from, polled in this order each turn; none
+  /// for a run without an operator. They must outlive the loop.
+  std::vector<OperatorInput*> operators;
+  /// What every action is checked against before it is carried out (null: only
+  /// scripts checked beforehand give actions).
+  const OperatorContext* operator_context = nullptr;
+  /// The run's pacing, which takes pause, resume and step (true when it did); unset,
+  /// a run has none, and they are refused.
+  std::function<bool(const OperatorAction& action, std::string* why)> pacing;
 };
 
 /// Carries `executor`'s plan out over `link` until the mission ends, `stop` is set,

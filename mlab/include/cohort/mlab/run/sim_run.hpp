@@ -7,6 +7,7 @@
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
 #include "cohort/mlab/run/robot_executables.hpp"
+#include "cohort/mlab/run/run_operator.hpp"
 #include "cohort/mlab/run/run_result.hpp"
 #include "cohort/mlab/run/world_setup.hpp"
 #include "cohort/runtime/controller.hpp"
@@ -37,6 +38,7 @@ struct SimRunOptions {
   std::string log_path;             ///< The LCM log; "" for none.
   std::string picture_png, picture_svg;  ///< "" for none.
   bool quiet = false;               ///< No progress lines (the summary still prints).
+  RunOperator operator_setup;       ///< The operator, if any (docs/operator.md).
 };
 
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.

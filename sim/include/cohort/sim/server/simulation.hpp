@@ -82,7 +82,11 @@ class Simulation {
   void set_command(std::int32_t id, const runtime::Command& command);
   /// Sets the mission step of one robot (from the console, or the server's own).
   void set_mission(std::int32_t id, const runtime::MissionStep& step);
-  void set_teleautonomy(const runtime::Teleautonomy& input) { teleop_ = input; }
+  /// Sets the operator's joystick in every robot's perceptions from the next sense on.
+  void set_teleautonomy(const runtime::Teleautonomy& input);
+  /// Sets the joystick in robot `id`'s perceptions only (a unit's joystick); an
+  /// unknown id is ignored.
+  void set_teleautonomy(std::int32_t id, const runtime::Teleautonomy& input);
   /// Takes a robot out of the run (its process died or was lost).
   void remove_robot(std::int32_t id);
 
@@ -110,7 +114,7 @@ class Simulation {
   std::unique_ptr<Sensors> sensors_;
   std::vector<std::int32_t> ids_;
   std::vector<runtime::MissionStep> missions_;  // by position in ids_
-  runtime::Teleautonomy teleop_;
+  std::vector<runtime::Teleautonomy> teleop_;  // by position in ids_
   render::RunRecord record_;
   SimulationMetrics metrics_;
   double formation_error_sum_m_ = 0.0;

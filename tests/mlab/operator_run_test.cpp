@@ -1,0 +1,193 @@
+// The operator in runs of the mlab executable (docs/operator.md): a scripted
+// joystick steers the team, or one unit; param and personality change what robot
+// processes report; every action is in the run's log with its mission time and
+// outcome; a run with an operator repeats bit for bit in process and as processes.
+
+#include "child_process.hpp"
+#include "run_log_reader.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+using cohort::test::ChildProcess;
+using cohort::test::value_after;
+using namespace cohort::mlab::test;
+
+namespace {
+
+const std::string kTestData = std::string(COHORT_OPERATOR_TESTDATA_DIR) + "/";
+const std::string kRun = kTestData + "run.cmdl";
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cohort_operator_" + name + "_" + std::to_string(getpid())))
+      .string();
+}
+
+std::string lcm_url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+
+// An operator script in a temporary file.
+std::string script(const std::string& name, const std::string& text) {
+  const std::string path = temp_path(name + ".op");
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct Run {
+  int status = -1;
+  std::string output;
+  std::string log;
+};
+
+Run mlab(std::vector<std::string> args, const std::string& tag) {
+  Run r;
+  r.log = temp_path(tag + ".lcmlog");
+  std::vector<std::string> argv{MLAB_PATH, "run", "--log", r.log};
+  argv.insert(argv.end(), args.begin(), args.end());
+  ChildProcess p(argv, temp_path(tag + ".txt"));
+  r.status = p.wait(std::chrono::seconds(300));
+  r.output = p.output();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("a scripted joystick pushed east turns the team east, and released the team goes on to its goal") {
+  const Run plain = mlab({"--inproc", kRun}, "plain");
+  const Run steered = mlab({"--inproc", "--operator", script("east", "at 0 joystick 1 0\nat 30 joystick off\n"), kRun},
+                           "east");
+  INFO(steered.output);
+  REQUIRE(plain.status == 0);
+  REQUIRE(steered.status == 0);
+  CHECK(steered.output.find("mlab: operator  t=0.0 s  joystick 1 0") != std::string::npos);
+  CHECK(steered.output.find("mlab: operator  t=30.0 s  joystick off") != std::string::npos);
+  const auto before = mean_position(state_at(plain.log, 30), {0, 1, 2, 3});
+  const auto after = mean_position(state_at(steered.log, 30), {0, 1, 2, 3});
+  CHECK(after.first - before.first > 40.0);
+  CHECK(value_after(steered.output, "trajectory hash") != value_after(plain.output, "trajectory hash"));
+}
+
+TEST_CASE("a joystick for one unit steers that unit's robots, not the others'") {
+  const Run plain = mlab({"--inproc", kRun}, "unit_plain");
+  const Run steered =
+      mlab({"--inproc", "--operator", script("alpha", "at 0 joystick -1 0 unit alpha\nat 20 joystick off unit alpha\n"),
+            kRun},
+           "alpha");
+  INFO(steered.output);
+  REQUIRE(steered.status == 0);
+  const auto alpha_before = mean_position(state_at(plain.log, 20), {0, 1});
+  const auto alpha_after = mean_position(state_at(steered.log, 20), {0, 1});
+  const auto bravo_before = mean_position(state_at(plain.log, 20), {2, 3});
+  const auto bravo_after = mean_position(state_at(steered.log, 20), {2, 3});
+  CHECK(alpha_before.first - alpha_after.first > 30.0);  // west
+  CHECK(std::abs(bravo_after.first - bravo_before.first) < 0.5 * (alpha_before.first - alpha_after.first));
+}
+
+TEST_CASE("every operator action is in the run's log with its mission time, its origin and its outcome") {
+  const std::string op = script("logged", "at 2 joystick 0.5 0\nat 4 joystick off\nat 6 continue\nat 8 pause\n");
+  const Run r = mlab({"--inproc", "--operator", op, kRun}, "logged");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const auto records = operator_records(r.log);
+  REQUIRE(records.size() == 4);
+  CHECK(records[0].text == "joystick 0.5 0");
+  CHECK(records[0].mission_time_s == 2.0);
+  CHECK(records[0].origin == op + ":1");
+  CHECK(records[0].accepted);
+  CHECK(records[0].has_position);
+  CHECK(records[1].text == "joystick off");
+  CHECK(records[1].mission_time_s == 4.0);
+  // Refused, with the reason, and the run goes on.
+  CHECK(records[2].text == "continue");
+  CHECK_FALSE(records[2].accepted);
+  CHECK(records[2].reason == "no step of the mission waits for the operator");
+  CHECK(records[3].text == "pause");
+  CHECK_FALSE(records[3].accepted);
+  CHECK(r.output.find("REFUSED: this run has no pacing to pause") != std::string::npos);
+  // The joystick as a bus would carry it, one message for the team's unit.
+  const auto teleops = read_messages<cohort::lcmt_teleautonomy>(
+      r.log, [](const std::string& c) { return c == "COHORT/TEAM/team/TELEOP"; });
+  REQUIRE(teleops.size() == 2);
+  CHECK(teleops[0].active);
+  CHECK(teleops[0].magnitude == 0.5);
+  CHECK(teleops[0].direction.x == 1.0);
+  CHECK_FALSE(teleops[1].active);
+}
+
+TEST_CASE("param and personality change the parameters robot processes report in their status") {
+  // The robots report every 0.2 s of their wall clock: a long mission (dogleg, 449 s
+  // simulated) leaves each window many reports.
+  const std::string op =
+      script("params", "at 30 param navigation_move_to_goal_gain 1.25\nat 250 personality Aggressiveness 1\n");
+  const Run r = mlab({"--lcm-url", lcm_url(7741), "--operator", op, "--personality", kTestData + "personality_file",
+                      std::string(COHORT_MISSIONS_DIR) + "/dogleg"},
+                     "params");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("mlab: personality " + kTestData + "personality_file (2 traits)") != std::string::npos);
+  // The move-to-goal gain each robot reports, with the perception time it stepped on.
+  int base = 0, param = 0, slider = 0;
+  std::map<int, double> last;
+  for (const auto& s : statuses(r.log))
+    for (int i = 0; i < s.num_active_behaviors; ++i) {
+      if (s.active_behaviors[static_cast<std::size_t>(i)] != "move_to_goal") continue;
+      const double gain = s.active_gains[static_cast<std::size_t>(i)];
+      const double t = s.perception_time_s;
+      INFO("robot " << s.robot_id << " at t=" << t);
+      if (t < 29.9) CHECK(gain == 0.8);
+      if (t > 30.2 && t < 249.9) CHECK(gain == 1.25);
+      if (t > 250.2) CHECK(gain == 1.6);  // the slider at its right end: twice its base, 0.8
+      base += t < 29.9;
+      param += t > 30.2 && t < 249.9;
+      slider += t > 250.2;
+      last[s.robot_id] = gain;
+    }
+  CHECK(param > 0);
+  CHECK(slider > 0);
+  REQUIRE(last.size() == 4);
+  for (const auto& [id, gain] : last) CHECK(gain == 1.6);
+}
+
+TEST_CASE("param and personality change the run itself, and robot processes apply them at the same tick") {
+  const std::string op = script("tick", "at 5 param navigation_move_to_goal_gain 0.3\nat 9 personality Wanderlust 1\n");
+  const Run plain = mlab({"--inproc", kRun}, "tick_plain");
+  const Run inproc = mlab({"--inproc", "--operator", op, kRun}, "tick_inproc");
+  const Run processes = mlab({"--lcm-url", lcm_url(7743), "--operator", op, kRun}, "tick_processes");
+  INFO(inproc.output);
+  INFO(processes.output);
+  REQUIRE(plain.status == 0);
+  REQUIRE(inproc.status == 0);
+  REQUIRE(processes.status == 0);
+  const std::string hash = value_after(inproc.output, "trajectory hash");
+  CHECK(hash != value_after(plain.output, "trajectory hash"));
+  CHECK(hash == value_after(processes.output, "trajectory hash"));
+}
+
+TEST_CASE("a run with a scripted operator is the same in process and with robot processes") {
+  const std::string op =
+      script("same", "at 3 joystick 0.7 0.2\nat 9 param navigation_noise_gain 0\nat 12 joystick off\n"
+                     "at 14 personality Wanderlust 0.8\n");
+  const Run inproc = mlab({"--inproc", "--operator", op, kRun}, "same_inproc");
+  const Run processes = mlab({"--lcm-url", lcm_url(7742), "--operator", op, kRun}, "same_processes");
+  INFO(inproc.output);
+  INFO(processes.output);
+  REQUIRE(inproc.status == 0);
+  REQUIRE(processes.status == 0);
+  CHECK_FALSE(value_after(inproc.output, "trajectory hash").empty());
+  CHECK(value_after(inproc.output, "trajectory hash") == value_after(processes.output, "trajectory hash"));
+}
+
+TEST_CASE("an operator script with errors stops mlab run before anything starts") {
+  const Run r = mlab({"--inproc", "--operator", script("bad", "at 5 joystick 0 1 unit charlie\n"), kRun}, "bad");
+  CHECK(r.status == 1);
+  CHECK(r.output.find("error: the mission has no unit 'charlie' (its units: team, alpha, bravo)") != std::string::npos);
+  CHECK(r.output.find("mlab: step") == std::string::npos);
+  const Run missing = mlab({"--inproc", "--operator", "/nonexistent.op", kRun}, "missing");
+  CHECK(missing.status == 2);
+  CHECK(missing.output.find("cannot read '/nonexistent.op'") != std::string::npos);
+}
