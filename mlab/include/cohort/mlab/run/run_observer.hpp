@@ -6,6 +6,7 @@
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/operator_event.hpp"
 #include "cohort/mlab/run/progress.hpp"
 #include "cohort/mlab/run/team_view.hpp"
 #include "cohort/render/world_state.hpp"
@@ -34,6 +35,7 @@ struct RunTurn {
   const TeamView& view;
   const MissionExecutor& executor;
   const std::vector<ProgressEvent>& events;  ///< What happened this turn.
+  const std::vector<OperatorEvent>& operated;  ///< The operator's actions this turn, carried out or refused.
   TeamLink& link;                            ///< For what the robots report (TeamLink::reports).
   /// No tick went since the turn before (the run is paused, or waits for the wall clock).
   bool held = false;

@@ -9,6 +9,7 @@
 #include "cohort/mlab/run/robot_executables.hpp"
 #include "cohort/mlab/run/run_observer.hpp"
 #include "cohort/mlab/run/run_pacer.hpp"
+#include "cohort/mlab/run/run_operator.hpp"
 #include "cohort/mlab/run/run_result.hpp"
 #include "cohort/mlab/run/world_setup.hpp"
 #include "cohort/runtime/controller.hpp"
@@ -41,6 +42,7 @@ struct SimRunOptions {
   bool quiet = false;               ///< No progress lines (the summary still prints).
   RunObserver* observer = nullptr;  ///< Watches the run (the web console); null: none.
   RunPacer* pacer = nullptr;        ///< Paces it (--realtime, pause); null: as fast as it goes.
+  RunOperator operator_setup;       ///< The operator, if any (docs/operator.md).
 };
 
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.
