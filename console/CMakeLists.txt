@@ -39,6 +39,7 @@ add_library(cohort_console STATIC
   src/watch.cpp
   src/serve_request.cpp
   src/run_console.cpp
+  src/console_input.cpp
   ${web_assets_cpp}
   src/console_server.cpp
 )

@@ -43,15 +43,17 @@ void Console::on_message(const ClientMessage& m) {
     return;
   }
   if (!m.may_control) {
-    reply(m.client, request.id, request.text, false, "this page only watches (no token, or the public view)");
+    reason = "this page only watches (no token, or the public view)";
+    reply(m.client, request.id, request.text, false, reason);
+    if (log_) log_("console: refused '" + request.text + "' from " + m.peer + ": " + reason);
     return;
   }
-  if (on_action_) on_action_(m.client, request);
+  if (on_action_) on_action_(m, request);
+  else reply(m.client, request.id, request.text, false, "this console takes no controls");
 }
 
 void Console::reply(ClientId client, std::int64_t id, std::string_view text, bool ok, std::string_view reason) {
   server_->send(client, reply_json(id, text, ok, reason));
-  if (!ok && log_) log_("console: refused '" + std::string(text) + "': " + std::string(reason));
 }
 
 void Console::set_scene(ConsoleScene scene, bool fresh_run) {

@@ -17,20 +17,29 @@ std::string status_of(const mlab::MissionExecutor& executor) {
 
 std::unique_ptr<RunConsole> RunConsole::create(const RunConsoleOptions& options, Console::Log log,
                                                std::string* error) {
-  ConsoleScene waiting;
-  auto console = Console::create(options.server, std::move(waiting), nullptr, std::move(log), error);
-  if (!console) return nullptr;
-  return std::unique_ptr<RunConsole>(new RunConsole(options, std::move(console)));
+  std::unique_ptr<RunConsole> c(new RunConsole(options));
+  ConsoleInput* input = &c->input_;
+  auto on_action = [input](const ClientMessage& from, const ControlRequest& request) {
+    input->take(from.client, from.peer, request.id, request.text);
+  };
+  c->console_ = Console::create(options.server, ConsoleScene{}, on_action, std::move(log), error);
+  if (!c->console_) return nullptr;
+  return c;
 }
 
-RunConsole::RunConsole(const RunConsoleOptions& options, std::unique_ptr<Console> console)
+RunConsole::RunConsole(const RunConsoleOptions& options)
     : options_(options),
-      console_(std::move(console)),
       frame_period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.frame_rate_hz))) {}
 
 void RunConsole::on_start(const mlab::RunStart& start) {
   ConsoleScene scene = scene_of(start.plan, start.world);
   for (const auto& p : start.parameters) scene.parameters.push_back({p.key, p.min, p.max, p.units, p.description});
+  if (start.personality)
+    for (const auto& slider : start.personality->sliders) {
+      SceneTrait trait{slider.title, {}};
+      for (const auto& p : slider.parameters) trait.keys.push_back(p.key);
+      scene.traits.push_back(std::move(trait));
+    }
   simulated_ = start.simulated;
   scene.pacing = simulated_ && options_.pacer != nullptr;
   console_->set_scene(std::move(scene), true);
@@ -61,6 +70,11 @@ void RunConsole::on_turn(const mlab::RunTurn& turn) {
   if (!turn.held) feed.track(turn.view);
   for (const auto& e : turn.events)
     feed.add_event({std::string(progress_kind_name(e.kind)), e.time_s, e.step_index, mlab::progress_line(e, wall_s())});
+  for (const auto& e : turn.operated) {
+    feed.add_event({e.accepted ? "operator" : "refused", e.time_s, -1, mlab::operator_line(e)});
+    if (const auto request = input_.answered(e))
+      console_->reply(request->client, request->id, mlab::operator_words(e), e.accepted, e.reason);
+  }
   const auto now = Clock::now();
   if (now < next_frame_) return;
   next_frame_ += frame_period_;

@@ -30,8 +30,9 @@ bool watch_team(const WatchOptions& o, const std::atomic<bool>& stop, std::ostre
 
   std::unique_ptr<Console> console;
   auto log = [&err](const std::string& line) { err << "mlab: " << line << "\n" << std::flush; };
-  auto on_action = [&console](ClientId client, const ControlRequest& request) {
-    console->reply(client, request.id, request.text, false, "mlab watch only watches");
+  auto on_action = [&console, &log](const ClientMessage& from, const ControlRequest& request) {
+    console->reply(from.client, request.id, request.text, false, "mlab watch only watches");
+    log("console: refused '" + request.text + "' from " + from.peer + ": mlab watch only watches");
   };
   bool fresh = false;
   team.take_scene_change(&fresh);

@@ -121,6 +121,13 @@ export class Controls {
     }
   }
 
+  // What every robot reports for `key` (those that report it).
+  values(key) {
+    const v = [];
+    for (const ps of this.parameters.values()) if (key in ps) v.push(ps[key]);
+    return v;
+  }
+
   // Reports carry each robot's parameters: the values shown are what robots report.
   setReports(reports) {
     let fresh = false;
@@ -134,13 +141,8 @@ export class Controls {
       for (const ps of this.parameters.values()) for (const k of Object.keys(ps)) keys.add(k);
       this.buildParameters(keys);
     }
-    const values = (key) => {
-      const v = [];
-      for (const ps of this.parameters.values()) if (key in ps) v.push(ps[key]);
-      return v;
-    };
-    for (const t of this.traitRows) for (const k of t.keyRows) k.reported.textContent = reported(values(k.key));
-    for (const [key, row] of this.paramRows) row.value.textContent = reported(values(key));
+    for (const t of this.traitRows) for (const k of t.keyRows) k.reported.textContent = reported(this.values(k.key));
+    for (const [key, row] of this.paramRows) row.value.textContent = reported(this.values(key));
   }
 
   reply(text, ok, reason) {

@@ -24,8 +24,9 @@ const sender = new ActionSender(connection, (text, ok, reason) => {
 controls = new Controls(sender);
 document.getElementById('fit').addEventListener('click', () => map.fit());
 
-// What the page knows, for whoever looks (the browser tests read it).
-window.cohortConsole = { scene: null, frame: null, frames: 0, replies: [] };
+// What the page knows, for whoever looks (the browser tests read it): the scene, the
+// latest frame, how many came, mlab's answers, and what the robots report of a key.
+window.cohortConsole = { scene: null, frame: null, frames: 0, replies: [], reported: (key) => controls.values(key) };
 
 function onMessage(m) {
   switch (m.type) {

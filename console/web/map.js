@@ -441,10 +441,10 @@ export class MapView {
     const m = roundLength(target);
     const px = m * this.view.scale;
     const ctx = this.ctx;
-    const x = 12, y = this.view.height - 14;
+    const x = 12, y = this.view.height - 12;
     ctx.strokeStyle = '#222'; ctx.lineWidth = 2; ctx.lineCap = 'butt';
     ctx.beginPath(); ctx.moveTo(x, y - 5); ctx.lineTo(x, y); ctx.lineTo(x + px, y); ctx.lineTo(x + px, y - 5); ctx.stroke();
-    ctx.fillStyle = '#222'; ctx.font = FONT; ctx.textBaseline = 'bottom'; ctx.textAlign = 'left';
-    ctx.fillText(m >= 1000 ? `${m / 1000} km` : `${m} m`, x + px + 6, y + 1);
+    ctx.fillStyle = '#222'; ctx.font = FONT; ctx.textBaseline = 'middle'; ctx.textAlign = 'left';
+    ctx.fillText(m >= 1000 ? `${m / 1000} km` : `${m} m`, x + px + 6, y - 3);
   }
 }

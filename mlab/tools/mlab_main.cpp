@@ -11,6 +11,7 @@
 // run carried the action out, 1 it refused it or none answered; watch: 0 when
 // stopped (Ctrl-C); 2 for usage or I/O errors in every command.
 
+#include "cohort/console/run_console.hpp"
 #include "cohort/console/serve_request.hpp"
 #include "cohort/console/watch.hpp"
 #include "cohort/mlab/load_plan.hpp"
@@ -79,6 +80,9 @@ struct RunSettings {
   std::vector<std::pair<std::string, double>> overrides;  // --param
   std::string operator_script, personality;
   bool listen = false;
+  console::ServeRequest serve;              // --serve, --token, --public-view
+  std::optional<double> realtime;           // --realtime [FACTOR]
+  bool keep_serving = false;
 };
 
 // --robot NAME=EXECUTABLE and --param KEY=NUMBER.
@@ -98,6 +102,25 @@ void add_mapping_options(CLI::App& run, RunSettings* r) {
       throw CLI::ValidationError("--param needs KEY=NUMBER, got '" + v + "'");
     r->overrides.emplace_back(v.substr(0, eq), value);
   }, "Give every robot this parameter, over NEW-ROBOT's (repeatable)")->type_name("KEY=NUMBER");
+}
+
+// The web console (--serve ...) and the run's pace (--realtime).
+void add_console_options(CLI::App& run, RunSettings* r) {
+  run.add_option("--serve", r->serve.endpoint, "Serve the web console here while the mission runs (docs/console.md)")
+      ->type_name("[ADDR:]PORT");
+  run.add_option("--token", r->serve.token, "What every control must carry (one is made when ADDR is not loopback)")
+      ->type_name("T");
+  run.add_option("--public-view", r->serve.public_view, "Also serve a read-only view here, without the token")
+      ->type_name("[ADDR:]PORT");
+  run.add_flag("--keep-serving", r->keep_serving, "After the run, serve its last state until Ctrl-C");
+  run.add_option_function<std::string>("--realtime", [r](const std::string& text) {
+    double x = 0;
+    if (!support::parse_finite_number(text, &x) || x < 0)
+      throw CLI::ValidationError("--realtime takes a factor >= 0 (mission seconds a wall second), got '" + text +
+                                 "'; write --realtime=FACTOR before the mission");
+    r->realtime = x;
+  }, "Keep mission time to the wall clock times FACTOR (1; 0 as fast as it goes; 1 with --serve)")
+      ->expected(0, 1)->default_str("1")->type_name("[FACTOR]");
 }
 
 void add_run_options(CLI::App& run, RunSettings* r) {
@@ -134,6 +157,7 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   run.add_option("--personality", r->personality,
                  "The personality the operator's sliders move (personality_file beside the mission)")
       ->type_name("FILE");
+  add_console_options(run, r);
   run.footer("Exit status: 0 the mission completed, 1 it did not (or the script has errors), 2 usage or I/O.");
 }
 
@@ -157,7 +181,7 @@ std::vector<std::string> default_robot_keys(const mlab::Plan& plan, const mlab::
 // mlab send, the personality. Returns the exit status to stop with, or nothing.
 std::optional<int> set_up_operator(const mlab::Plan& plan, const RunSettings& r, mlab::RunOperator* op,
                                    std::unique_ptr<mlab::ScriptedOperator>* script) {
-  if (r.operator_script.empty() && !r.listen && r.personality.empty()) return std::nullopt;
+  if (r.operator_script.empty() && !r.listen && r.personality.empty() && r.serve.endpoint.empty()) return std::nullopt;
   std::string error;
   bool no_file = false;
   if (!mlab::load_run_personality(r.personality, r.mission, &op->personality_path, &op->personality, &error,
@@ -186,7 +210,8 @@ std::optional<int> set_up_operator(const mlab::Plan& plan, const RunSettings& r,
 
 // The mission with robots that run on their own; false when it could not run.
 bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                     const mlab::RunOperator& op, mlab::RunResult* result, std::string* error) {
+                     const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
+                     std::string* error) {
   mlab::RobotsRunOptions real;
   real.lcm_url = r.lcm_url;
   real.wait_births_s = r.wait_births_s;
@@ -198,12 +223,14 @@ bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::E
   real.picture_svg = r.svg;
   real.quiet = r.quiet;
   real.operator_setup = op;
+  real.observer = observer;
   return mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, result, error);
 }
 
 // The mission in the embedded simulator; false when it could not run.
 bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                      const mlab::RunOperator& op, mlab::RunResult* result, std::string* error) {
+                      const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunPacer* pacer,
+                      mlab::RunResult* result, std::string* error) {
   mlab::SimRunOptions sim = r.sim;
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &sim.kinds, &notes, error)) return false;
@@ -221,7 +248,33 @@ bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::
   sim.picture_svg = r.svg;
   sim.quiet = r.quiet;
   sim.operator_setup = op;
+  sim.observer = observer;
+  sim.pacer = pacer;
   return mlab::run_in_simulator(plan, sim, g_stop, std::cout, std::cerr, result, error);
+}
+
+// The web console of the run (--serve); the exit status to stop with when it cannot listen.
+std::optional<int> serve_console(const RunSettings& r, mlab::RunPacer* pacer, std::unique_ptr<console::RunConsole>* web) {
+  console::RunConsoleOptions options;
+  options.pacer = pacer;
+  bool made_token = false;
+  std::string error;
+  if (!console::make_server_config(r.serve, &options.server, &made_token, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  *web = console::RunConsole::create(options, [](const std::string& line) {
+    std::cerr << "mlab: " << line << "\n" << std::flush;
+  }, &error);
+  if (!*web) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  if (made_token) std::cout << "mlab: the console's token is " << options.server.token << "\n";
+  std::cout << "mlab: console at " << (*web)->url() << "\n";
+  if (const auto view = (*web)->public_view_url()) std::cout << "mlab: public view at " << *view << "\n";
+  std::cout << std::flush;
+  return std::nullopt;
 }
 
 int run_mission(const RunSettings& r) {
@@ -236,6 +289,23 @@ int run_mission(const RunSettings& r) {
   std::unique_ptr<mlab::ScriptedOperator> script;
   if (const auto status = set_up_operator(plan, r, &op, &script)) return *status;
 
+  // The pace of a simulated run (--realtime, and the pause of the console or of
+  // mlab send): watched, a run goes in real time unless told otherwise.
+  std::unique_ptr<mlab::RunPacer> pacer;
+  if (!r.robots && (r.realtime || !r.serve.endpoint.empty() || r.listen))
+    pacer = std::make_unique<mlab::RunPacer>(r.realtime.value_or(r.serve.endpoint.empty() ? 0.0 : 1.0));
+  if (pacer) op.pacing = [p = pacer.get()](const mlab::OperatorAction& a, std::string* why) { return p->apply(a, why); };
+  else if (r.robots)
+    op.pacing = [](const mlab::OperatorAction& a, std::string* why) {
+      *why = "the robots run on their own clocks (--robots): mlab cannot " + mlab::format_operator_action(a) + " them";
+      return false;
+    };
+  std::unique_ptr<console::RunConsole> web;
+  if (!r.serve.endpoint.empty()) {
+    if (const auto status = serve_console(r, pacer.get(), &web)) return *status;
+    op.inputs.push_back(&web->input());
+  }
+
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   mlab::ExecutorConfig executor;
@@ -243,8 +313,8 @@ int run_mission(const RunSettings& r) {
   executor.stop_on_loss = r.stop_on_loss;
   std::string error;
   mlab::RunResult result;
-  const bool ran = r.robots ? run_with_robots(plan, r, executor, op, &result, &error)
-                            : run_in_simulator(plan, r, executor, op, &result, &error);
+  const bool ran = r.robots ? run_with_robots(plan, r, executor, op, web.get(), &result, &error)
+                            : run_in_simulator(plan, r, executor, op, web.get(), pacer.get(), &result, &error);
   if (!ran) {
     std::cerr << "mlab: " << error << "\n";
     return cli::kExitUsage;
@@ -252,6 +322,11 @@ int run_mission(const RunSettings& r) {
   mlab::print_summary(plan, result, std::cout);
   if (!r.log.empty()) std::cout << "mlab: log " << r.log << " (" << result.log_events << " events)\n";
   if (!r.picture.empty()) std::cout << "mlab: picture " << r.picture << "\n";
+  if (web && r.keep_serving) {
+    std::cout << "mlab: the run is over; the console serves its last state at " << web->url() << " until Ctrl-C\n"
+              << std::flush;
+    web->serve_until(g_stop);
+  }
   return result.completed ? cli::kExitOk : cli::kExitBadInput;
 }
 
@@ -379,6 +454,11 @@ int main(int argc, char** argv) {
   if (run->parsed()) {
     if (run_settings.robots && run_settings.sim.inproc)
       return cli::usage_error(app, "--robots and --inproc exclude each other");
+    if (run_settings.robots && run_settings.realtime)
+      return cli::usage_error(app, "--realtime paces mlab's simulator; robots (--robots) run in real time on their own");
+    if (run_settings.serve.endpoint.empty() &&
+        (!run_settings.serve.token.empty() || !run_settings.serve.public_view.empty() || run_settings.keep_serving))
+      return cli::usage_error(app, "--token, --public-view and --keep-serving go with --serve");
     if (run_settings.robots && !run_settings.overrides.empty())
       return cli::usage_error(app, "--param sets the parameters of robots mlab starts; with --robots give them to "
                                    "the robots");

@@ -202,7 +202,7 @@ TEST_CASE("a page gets the scene first, and a request it may not make is refused
   std::vector<std::string> log, actions;
   std::string error;
   auto console = Console::create(
-      config, scene, [&](ClientId, const ControlRequest& r) { actions.push_back(r.text); },
+      config, scene, [&](const ClientMessage&, const ControlRequest& r) { actions.push_back(r.text); },
       [&](const std::string& line) { log.push_back(line); }, &error);
   REQUIRE(console);
   const auto view_port = console->server().public_view_endpoint()->port;

@@ -357,7 +357,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   const OperatorContext context = operator_context(plan, op);
   RunLoopOptions loop = loop_options(o.max_time_s, o.quiet, op, context);
   loop.observer = o.observer;
-  if (o.observer) o.observer->on_start({plan, snapshot_world, false, {}});
+  if (o.observer) o.observer->on_start({plan, snapshot_world, false, {}, op.personality ? &*op.personality : nullptr});
   run_loop(executor, link, loop, stop, wall_start, out);
   bus.handleTimeout(10);  // let the log take the last messages
   link.finish();

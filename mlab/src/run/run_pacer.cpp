@@ -19,6 +19,17 @@ void RunPacer::step() {
   anchored_ = false;
 }
 
+bool RunPacer::apply(const OperatorAction& action, std::string* why) {
+  switch (action.verb) {
+    case OperatorVerb::pause: pause(); return true;
+    case OperatorVerb::resume: resume(); return true;
+    case OperatorVerb::single_step: step(); return true;
+    default:
+      if (why) *why = "'" + format_operator_action(action) + "' is no pacing";
+      return false;
+  }
+}
+
 RunPacer::Clock::duration RunPacer::wait_before_tick(double time_s, Clock::time_point now) {
   if (paused_) return steps_left_ > 0 ? Clock::duration::zero() : Clock::duration::max();
   if (factor_ <= 0.0) return Clock::duration::zero();

@@ -324,7 +324,7 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
     if (team && !plan.robots.empty()) parameters = team->controller(0).parameters().parameters();
     else if (default_robots_only(o) && o.default_controller && (probe = o.default_controller(o.seed, &why)))
       parameters = probe->parameters().parameters();
-    o.observer->on_start({plan, simulation->state(), true, parameters});
+    o.observer->on_start({plan, simulation->state(), true, parameters, op.personality ? &*op.personality : nullptr});
   }
   const OperatorContext context = operator_context(plan, op);
   RunLoopOptions loop = loop_options(o.max_time_s, o.quiet, op, context);

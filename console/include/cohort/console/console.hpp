@@ -24,8 +24,8 @@ namespace cohort::console {
 class Console {
  public:
   /// A well-formed request from a page that may control: carry it out (now or later)
-  /// and answer it with reply().
-  using ActionHandler = std::function<void(ClientId client, const ControlRequest& request)>;
+  /// and answer it with reply(). Without one such requests are refused.
+  using ActionHandler = std::function<void(const ClientMessage& from, const ControlRequest& request)>;
   /// A line for the console's log.
   using Log = std::function<void(const std::string& line)>;
 
@@ -42,7 +42,7 @@ class Console {
   void set_scene(ConsoleScene scene, bool fresh_run);
   /// Sends every page the next frame (ConsoleFeed::next_frame).
   void send_frame(ConsoleFrame frame, const std::vector<mlab::RobotReport>& reports);
-  /// Answers request `id` of `client` (refusals are logged too).
+  /// Answers request `id` of `client` (the caller logs what it refuses).
   void reply(ClientId client, std::int64_t id, std::string_view text, bool ok, std::string_view reason);
 
   /// "http://127.0.0.1:8080/", with "?token=T" when it has a token: what to open.

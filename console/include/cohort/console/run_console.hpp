@@ -3,9 +3,11 @@
 /// observer. It sends its pages a frame 15 times a second of wall time (whatever the
 /// pace), keeps the trails every turn, and turns its server's event loop while the
 /// loop holds a tick back (a pause, the wall clock's pace), so the pages are answered
-/// meanwhile.
+/// meanwhile. The pages' controls go to the run as operator actions (input()); each
+/// page is answered when the run has carried its action out or refused it.
 
 #include "cohort/console/console.hpp"
+#include "cohort/console/console_input.hpp"
 #include "cohort/mlab/run/run_observer.hpp"
 #include "cohort/mlab/run/run_pacer.hpp"
 
@@ -30,6 +32,10 @@ class RunConsole final : public mlab::RunObserver {
   /// page shows "waiting" until the run starts).
   static std::unique_ptr<RunConsole> create(const RunConsoleOptions& options, Console::Log log, std::string* error);
 
+  /// The run's operator input that the pages' controls come through (add it to the
+  /// run's operator inputs).
+  mlab::OperatorInput& input() { return input_; }
+
   std::string url() const { return console_->url(); }
   std::optional<std::string> public_view_url() const { return console_->public_view_url(); }
   Console& console() { return *console_; }
@@ -44,11 +50,12 @@ class RunConsole final : public mlab::RunObserver {
 
  private:
   using Clock = std::chrono::steady_clock;
-  RunConsole(const RunConsoleOptions& options, std::unique_ptr<Console> console);
+  explicit RunConsole(const RunConsoleOptions& options);
   void send_frame(const mlab::RunTurn& turn, const std::string& status);
   double wall_s() const { return std::chrono::duration<double>(Clock::now() - wall_start_).count(); }
 
   RunConsoleOptions options_;
+  ConsoleInput input_;
   std::unique_ptr<Console> console_;
   Clock::duration frame_period_;
   Clock::time_point wall_start_ = Clock::now();

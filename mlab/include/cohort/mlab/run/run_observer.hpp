@@ -11,6 +11,7 @@
 #include "cohort/mlab/run/team_view.hpp"
 #include "cohort/render/world_state.hpp"
 #include "cohort/runtime/params/parameter_store.hpp"
+#include "cohort/runtime/params/personality.hpp"
 
 #include <chrono>
 #include <span>
@@ -28,6 +29,8 @@ struct RunStart {
   /// The robots' parameters, with their ranges, when mlab knows them (the default
   /// robot's); empty otherwise.
   std::span<const runtime::Parameter> parameters;
+  /// The run's personality (the traits the operator may move); null: none.
+  const runtime::Personality* personality = nullptr;
 };
 
 /// One turn of the run loop.

@@ -4,8 +4,11 @@
 /// pause, single step and resume. The run loop asks before each tick how long it
 /// must wait. Time is passed in, so tests step it by hand.
 
+#include "cohort/mlab/operator/operator_action.hpp"
+
 #include <chrono>
 #include <cstdint>
+#include <string>
 
 namespace cohort::mlab {
 
@@ -25,6 +28,9 @@ class RunPacer {
   void resume();
   /// One tick, then paused (from a run going on: paused after its next tick).
   void step();
+  /// The operator's `pause`, `resume` or `step` (the run loop's pacing); false, with
+  /// `why`, for another action.
+  bool apply(const OperatorAction& action, std::string* why);
 
   /// How long the tick from mission time `time_s` must wait at `now`: zero to go at
   /// once, Clock::duration::max() while paused. A run that falls behind the wall
