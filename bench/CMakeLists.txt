@@ -18,3 +18,7 @@ target_link_libraries(cdl_bench PRIVATE cohort::cdl cohort::cnl)
 target_compile_definitions(cdl_bench PRIVATE COHORT_CDL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cdl/lib"
                                              COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib")
 cohort_set_warnings(cdl_bench)
+
+add_executable(console_bench console_bench.cpp)
+target_link_libraries(console_bench PRIVATE cohort::console benchmark::benchmark)
+cohort_set_warnings(console_bench)
