@@ -304,7 +304,11 @@ namespace {
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   HttpSession(ConsoleServer::Impl& impl, tcp::socket socket, bool public_view)
-      : impl_(impl), peer_(peer_of(socket)), stream_(std::move(socket)), public_view_(public_view) {}
+      : impl_(impl), peer_(peer_of(socket)), stream_(std::move(socket)), public_view_(public_view) {
+    // A frame goes at once, not when the page's acknowledgement of the last comes back.
+    beast::error_code ec;
+    stream_.socket().set_option(tcp::no_delay(true), ec);
+  }
 
   void read() {
     parser_.emplace();
