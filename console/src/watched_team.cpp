@@ -2,6 +2,7 @@
 
 #include "cohort/console/progress_kind.hpp"
 #include "cohort/lcmt_mission_progress.hpp"
+#include "cohort/lcmt_operator_action.hpp"
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_state.hpp"
@@ -43,6 +44,7 @@ WatchedTeam::WatchedTeam(::lcm::LCM& bus, std::optional<mlab::Plan> plan, double
   bus.subscribe(std::string(lcmtypes::kRunInfoChannel), &WatchedTeam::on_run_info, this);
   bus.subscribe(std::string(lcmtypes::kSimStateChannel), &WatchedTeam::on_sim_state, this);
   bus.subscribe(std::string(lcmtypes::kMissionProgressChannel), &WatchedTeam::on_progress, this);
+  bus.subscribe(std::string(lcmtypes::kOperatorChannel), &WatchedTeam::on_operated, this);
   bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::status)), &WatchedTeam::on_status,
                 this);
 }
@@ -115,6 +117,7 @@ void WatchedTeam::on_run_info(const ::lcm::ReceiveBuffer* rb, const std::string&
     base_.world = run.world;
   }
   base_.source = "watch";
+  base_.pacing = false;
   base_.mission_name = info.mission_name;
   base_.script_path = info.script_path;
   if (run.overlay_read) base_.overlay = std::move(run.overlay);
@@ -138,6 +141,10 @@ void WatchedTeam::on_run_info(const ::lcm::ReceiveBuffer* rb, const std::string&
 void WatchedTeam::on_sim_state(const ::lcm::ReceiveBuffer* rb, const std::string&) {
   lcmt_sim_state s;
   if (s.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return void(++malformed_);
+  if (!has_sim_state_ && !base_.pacing) {
+    base_.pacing = true;  // mlab's simulator: pause, step and resume can go to the run
+    rebuild_scene();
+  }
   has_sim_state_ = true;
   time_s_ = s.sim_time_s;
   for (const auto& m : s.robots) {
@@ -197,6 +204,20 @@ void WatchedTeam::on_progress(const ::lcm::ReceiveBuffer* rb, const std::string&
     default: break;
   }
   events_.push_back({std::string(progress_kind_name(*kind)), p.mission_time_s, p.step_index, p.text});
+}
+
+void WatchedTeam::on_operated(const ::lcm::ReceiveBuffer* rb, const std::string&) {
+  lcmt_operator_action m;
+  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return void(++malformed_);
+  mlab::OperatorEvent e = mlab::operator_event_of(m);
+  events_.push_back({e.accepted ? "operator" : "refused", e.time_s, -1, mlab::operator_line(e)});
+  operated_.push_back(std::move(e));
+}
+
+std::vector<mlab::OperatorEvent> WatchedTeam::take_operated() {
+  std::vector<mlab::OperatorEvent> out = std::move(operated_);
+  operated_.clear();
+  return out;
 }
 
 mlab::TeamView WatchedTeam::view() const {

@@ -2,12 +2,14 @@
 // What `mlab watch` knows of a team from LCM alone: the run's description (the
 // overlay, the world's obstacles, the robots' names), the simulator's world states or
 // the robots' own status reports, their heartbeats and deaths, and mlab's progress
-// reports. Robots are known by the ids their channels carry.
+// reports and its records of the operator's actions. Robots are known by the ids
+// their channels carry.
 
 #include "cohort/body/presence_watch.hpp"
 #include "cohort/console/frame.hpp"
 #include "cohort/console/scene.hpp"
 #include "cohort/mlab/plan.hpp"
+#include "cohort/mlab/run/operator_event.hpp"
 
 #include <chrono>
 #include <map>
@@ -39,6 +41,9 @@ class WatchedTeam final : public body::PresenceListener {
   /// Where the robots are, for the trails (after the messages just handled).
   mlab::TeamView view() const;
 
+  /// The run's records of operator actions (COHORT/MLAB/OPERATOR) since the last call.
+  std::vector<mlab::OperatorEvent> take_operated();
+
   /// What was heard: a description of the run, and undecodable messages.
   bool has_run() const { return has_run_; }
   std::uint64_t malformed() const { return malformed_; }
@@ -60,6 +65,7 @@ class WatchedTeam final : public body::PresenceListener {
   void on_sim_state(const ::lcm::ReceiveBuffer* rb, const std::string& channel);
   void on_status(const ::lcm::ReceiveBuffer* rb, const std::string& channel);
   void on_progress(const ::lcm::ReceiveBuffer* rb, const std::string& channel);
+  void on_operated(const ::lcm::ReceiveBuffer* rb, const std::string& channel);
   Robot& heard(std::int32_t id);
   void rebuild_scene();
 
@@ -79,6 +85,7 @@ class WatchedTeam final : public body::PresenceListener {
   std::size_t steps_done_ = 0;
   std::string status_ = "waiting";
   std::vector<FrameEvent> events_;
+  std::vector<mlab::OperatorEvent> operated_;
   std::uint64_t malformed_ = 0;
   body::PresenceWatch presence_;
 };

@@ -52,6 +52,7 @@ export class Controls {
   setScene(scene) {
     this.scene = scene;
     document.body.classList.toggle('may-control', scene.control);
+    document.body.classList.toggle('paced', scene.pacing);
     this.target.replaceChildren(new Option('whole team', ''), ...scene.units.map((u) => new Option(`unit ${u}`, u)));
     this.paramRobot.replaceChildren(new Option('every robot', ''),
       ...scene.robots.map((r) => new Option(`${r.name} (robot ${r.id})`, String(r.id))));

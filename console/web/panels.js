@@ -78,7 +78,6 @@ export class Panels {
     this.pace.classList.toggle('paused', p.paused);
     this.status.textContent = frame.status;
     this.status.dataset.status = frame.status;
-    document.body.classList.toggle('paced', p.paced);
     document.body.classList.toggle('paused', p.paused);
 
     for (const e of frame.events) {

@@ -13,6 +13,7 @@ set(COHORT_BROWSER_SCENARIOS
   "pause stops simulated time"
   "dragging the joystick east turns the team east"
   "the Aggressiveness slider changes the robots reported parameters"
+  "mlab watch shows a running team and forwards its pause to the run"
   "without the token the handshake gets 401 and the robots receive nothing"
 )
 foreach(scenario IN LISTS COHORT_BROWSER_SCENARIOS)

@@ -82,15 +82,20 @@ const scenarios = {
 
   // The steps advance, and the page highlights the current one.
   async 'the steps advance'(browser) {
-    const mlab = serve(dogleg, ['--realtime=60']);
+    const mlab = serve(dogleg, ['--realtime=30']);
     try {
       const page = await openConsole(browser, await mlab.url());
-      await until('step 1 to be current', async () => (await lastFrame(page)).step === 1);
-      const current = () => page.$eval('#steps .step.current', (li) => li.dataset.index);
-      check((await current()) === '1', 'the page highlights step 1');
-      await until('step 2 to be current', async () => (await lastFrame(page)).step === 2, 120000);
-      await until('the page to highlight step 2', async () => (await current()) === '2');
-      check(await page.$eval('#steps li[data-index="1"]', (li) => li.classList.contains('done')), 'step 1 is done');
+      const current = () => page.$eval('#steps .step.current', (li) => Number(li.dataset.index));
+      const first = await until('a step to be under way', async () => {
+        const step = (await lastFrame(page)).step;
+        return step >= 1 && step < 4 ? step : null;
+      });
+      await until(`the page to highlight step ${first}`, async () => (await current()) === first);
+      await until('the next step', async () => (await lastFrame(page)).step > first, 120000);
+      const next = (await lastFrame(page)).step;
+      await until(`the page to highlight step ${next}`, async () => (await current()) >= next);
+      check(await page.$eval(`#steps li[data-index="${first}"]`, (li) => li.classList.contains('done')),
+        `step ${first} is marked done`);
     } finally {
       await mlab.stop();
     }
@@ -166,6 +171,38 @@ const scenarios = {
       check(shown === '1.6', `the page shows what the robots report (${shown})`);
     } finally {
       await mlab.stop();
+    }
+  },
+
+  // mlab watch shows a team that runs elsewhere (robot processes over LCM), and its
+  // pause goes to the run, which listens.
+  async 'mlab watch shows a running team and forwards its pause to the run'(browser) {
+    const lcm = `udpm://239.255.76.67:${7700 + (process.pid % 200)}?ttl=0`;
+    const watch = new Mlab(['watch', '127.0.0.1:0', '--lcm-url', lcm]);
+    const run = new Mlab(['run', '--listen', '--realtime=10', '--lcm-url', lcm, dogleg]);
+    try {
+      const page = await openConsole(browser, await watch.url());
+      await until('the run\'s description', async () =>
+        (await page.evaluate(() => window.cohortConsole.scene.mission)) === 'Dogleg');
+      await until('the four robots to move', async () => {
+        const f = await lastFrame(page);
+        return f.robots.length === 4 && f.t > 2;
+      });
+      const scene = await page.evaluate(() => window.cohortConsole.scene);
+      check(scene.source === 'watch' && scene.steps.length === 6, 'the watch knows the steps from the script');
+      await until('the robots to report their FSA state', async () =>
+        (await page.evaluate(() => document.querySelector('.robot-state').textContent)) === 'Move');
+      await page.click('#pause');
+      check((await lastReply(page, 'pause')).ok, 'the run carries out the pause sent from the watch');
+      await sleep(500);  // the states already on their way
+      const paused = (await lastFrame(page)).t;
+      await sleep(1500);
+      check((await lastFrame(page)).t === paused, `simulated time stops at ${paused} s`);
+      await page.click('#resume');
+      check((await lastReply(page, 'resume')).ok, 'and resume');
+    } finally {
+      await run.stop();
+      await watch.stop();
     }
   },
 

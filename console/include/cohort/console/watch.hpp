@@ -3,7 +3,10 @@
 /// LCM reaches, from what it says on LCM alone: the run's description
 /// (COHORT/MLAB/RUN: the overlay, the world's obstacles, the robots' names), the
 /// simulator's world states (COHORT/SIM/STATE) or the robots' STATUS reports, their
-/// heartbeats and deaths, and mlab's progress reports (COHORT/MLAB/PROGRESS).
+/// heartbeats and deaths, and mlab's progress reports (COHORT/MLAB/PROGRESS). The
+/// pages' controls go to the run as `mlab send` sends them (COHORT/MLAB/SEND): a run
+/// that listens (`mlab run --listen`) carries them out or refuses them, and each page
+/// is answered from the run's record (COHORT/MLAB/OPERATOR).
 
 #include "cohort/console/console_server.hpp"
 
@@ -21,6 +24,7 @@ struct WatchOptions {
   std::string mission_path;
   double lost_after_s = 3.0;  ///< Wall time without a word after which a robot is shown lost.
   double frame_rate_hz = 15.0;
+  double answer_wait_s = 3.0;  ///< Wall time a page's action waits for the run's answer before it is refused.
 };
 
 /// Serves until `stop` is set. Prints where the console is on `out`, and what the
