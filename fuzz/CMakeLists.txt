@@ -76,11 +76,11 @@ list(TRANSFORM cmdl_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
 add_executable(cmdl_fuzz cmdl_fuzz.cpp ${cmdl_sources} ${odl_sources}
   ${PROJECT_SOURCE_DIR}/runtime/src/formation/shape.cpp ${PROJECT_SOURCE_DIR}/runtime/src/formation/stations.cpp
   ${PROJECT_SOURCE_DIR}/runtime/src/params/personality.cpp ${PROJECT_SOURCE_DIR}/runtime/src/params/parameter_store.cpp
-  ${support_sources})
+  ${PROJECT_SOURCE_DIR}/mission/src/mission_command.cpp ${support_sources})
 target_include_directories(cmdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src
   ${PROJECT_SOURCE_DIR}/odl/include ${PROJECT_SOURCE_DIR}/odl/src
-  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/lcmtypes/include
+  ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/lcmtypes/include ${PROJECT_SOURCE_DIR}/mission/include
   ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
 target_compile_definitions(cmdl_fuzz PRIVATE
   COHORT_CMDL_FUZZ_OVERLAY="${PROJECT_SOURCE_DIR}/tests/mlab/testdata/cmdl/world.ovl")

@@ -225,7 +225,10 @@ int run_mission(const RunSettings& r) {
   support::Diagnostics diagnostics;
   mlab::Plan plan;
   bool unreadable = false;
-  const bool ok = mlab::load_plan(r.mission, &plan, diagnostics, &unreadable);
+  // With an operator, the commands that wait for one (TELOP) are carried out.
+  mlab::PlanOptions plan_options;
+  plan_options.with_operator = !r.operator_script.empty() || r.listen;
+  const bool ok = mlab::load_plan(r.mission, &plan, diagnostics, &unreadable, plan_options);
   std::cerr << diagnostics.render();
   if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
   for (const auto& [key, value] : r.overrides) set_parameter(&plan, key, value);
@@ -238,6 +241,7 @@ int run_mission(const RunSettings& r) {
   mlab::ExecutorConfig executor;
   executor.step_timeout_s = r.step_timeout_s;
   executor.stop_on_loss = r.stop_on_loss;
+  executor.operator_attached = mlab::attached(op);
   std::string error;
   mlab::RunResult result;
   const bool ran = r.robots ? run_with_robots(plan, r, executor, op, &result, &error)

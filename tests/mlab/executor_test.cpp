@@ -171,6 +171,89 @@ TEST_CASE("OCCUPY without UNTIL is done once the unit holds the point") {
   CHECK(ex.finished());
 }
 
+TEST_CASE("with an operator, OCCUPY without UNTIL holds the point until the operator's continue") {
+  Plan p = team_plan();
+  p.steps.push_back({"1", {command(0, MissionCommand::occupy, {Vec2(50, 0)})}, {}});
+  p.steps.push_back({"2", {command(std::nullopt, MissionCommand::quit)}, {}});
+  ExecutorConfig config;
+  config.operator_attached = true;
+  MissionExecutor ex(p, config);
+  std::vector<RobotOrder> orders;
+  std::vector<ProgressEvent> events;
+  std::string why;
+  CHECK_FALSE(ex.operator_continue(&why));  // before the first step
+  CHECK(why == "no step is under way");
+  ex.update(all_at(0, Vec2(0, 0)), &orders, &events);
+  REQUIRE(events.size() == 1);
+  CHECK(events[0].text == "scouts OCCUPY, until continue");
+  CHECK(ex.waits_for_operator());
+  ex.update(all_at(5, Vec2(50, 1)), &orders, &events);  // there, and holding it
+  ex.update(all_at(900, Vec2(50, 1)), &orders, &events);
+  CHECK_FALSE(ex.finished());
+  CHECK(ex.current_step() == 0);
+  CHECK(ex.operator_continue(&why));
+  CHECK_FALSE(ex.waits_for_operator());
+  ex.update(all_at(901, Vec2(50, 1)), &orders, &events);
+  CHECK(ex.finished());
+  CHECK(ex.completed());
+  CHECK(events[1].kind == ProgressKind::step_done);
+  CHECK(events[1].time_s == 901);
+  CHECK(events[1].robots_arrived == 4);
+}
+
+TEST_CASE("with an operator, OCCUPY UNTIL TIMEOUT and MOVETO do not wait for continue, and a continue then is refused") {
+  Plan p = team_plan();
+  PlanCommand occupy = command(0, MissionCommand::occupy, {Vec2(0, 0)});
+  occupy.timeout_s = 10;
+  p.steps.push_back({"1", {command(0, MissionCommand::moveto, {Vec2(50, 0)})}, {}});
+  p.steps.push_back({"2", {occupy}, {}});
+  ExecutorConfig config;
+  config.operator_attached = true;
+  MissionExecutor ex(p, config);
+  std::vector<RobotOrder> orders;
+  std::vector<ProgressEvent> events;
+  std::string why;
+  ex.update(all_at(0, Vec2(0, 0)), &orders, &events);
+  CHECK_FALSE(ex.waits_for_operator());
+  CHECK_FALSE(ex.operator_continue(&why));
+  CHECK(why == "step 1 does not wait for the operator (OCCUPY without UNTIL and TELOP do)");
+  ex.update(all_at(5, Vec2(50, 0)), &orders, &events);
+  CHECK(ex.current_step() == 1);
+  ex.update(all_at(15, Vec2(0, 0)), &orders, &events);
+  CHECK(ex.finished());
+}
+
+TEST_CASE("with an operator, TELOP hands the unit to the joystick until continue; headless nothing waits") {
+  Plan p = team_plan();
+  p.steps.push_back({"1", {command(1, MissionCommand::telop), command(2, MissionCommand::moveto, {Vec2(50, 0)})}, {}});
+  ExecutorConfig config;
+  config.operator_attached = true;
+  MissionExecutor ex(p, config);
+  std::vector<RobotOrder> orders;
+  std::vector<ProgressEvent> events;
+  ex.update(all_at(0, Vec2(0, 0)), &orders, &events);
+  // Unit a is sent the TELOP step (no goal: the joystick drives), unit b its MOVETO.
+  REQUIRE(orders.size() == 4);
+  CHECK(orders[0].step.command == MissionCommand::telop);
+  CHECK_FALSE(orders[0].step.has_goal);
+  CHECK(orders[0].unit_name == "a");
+  CHECK(events[0].text == "a TELOP, until continue AND b MOVETO");
+  ex.update(all_at(30, Vec2(50, 0)), &orders, &events);  // b is there
+  CHECK_FALSE(ex.finished());
+  CHECK(ex.operator_continue(nullptr));
+  ex.update(all_at(31, Vec2(50, 0)), &orders, &events);
+  CHECK(ex.finished());
+
+  MissionExecutor headless(p, {});
+  std::string why;
+  headless.update(all_at(0, Vec2(0, 0)), &orders, &events);
+  CHECK_FALSE(headless.waits_for_operator());
+  CHECK_FALSE(headless.operator_continue(&why));
+  CHECK(why == "the run has no operator, so no step waits for one");
+  headless.update(all_at(30, Vec2(50, 0)), &orders, &events);
+  CHECK(headless.finished());
+}
+
 TEST_CASE("FORMATION holds until a step names another; SWEEPTO sweeps unless told") {
   Plan p = team_plan();
   PlanCommand wedge = command(0, MissionCommand::moveto, {Vec2(0, 0)});

@@ -105,7 +105,7 @@ TEST_CASE("every operator action is in the run's log with its mission time, its 
   // Refused, with the reason, and the run goes on.
   CHECK(records[2].text == "continue");
   CHECK_FALSE(records[2].accepted);
-  CHECK(records[2].reason == "no step of the mission waits for the operator");
+  CHECK(records[2].reason == "step 1 does not wait for the operator (OCCUPY without UNTIL and TELOP do)");
   CHECK(records[3].text == "pause");
   CHECK_FALSE(records[3].accepted);
   CHECK(r.output.find("REFUSED: this run has no pacing to pause") != std::string::npos);
@@ -190,4 +190,79 @@ TEST_CASE("an operator script with errors stops mlab run before anything starts"
   const Run missing = mlab({"--inproc", "--operator", "/nonexistent.op", kRun}, "missing");
   CHECK(missing.status == 2);
   CHECK(missing.output.find("cannot read '/nonexistent.op'") != std::string::npos);
+}
+
+TEST_CASE("with an operator, OCCUPY without UNTIL waits for continue, and TELOP hands the unit to the joystick") {
+  const std::string op = script("wait", "at 200 continue\nat 200 joystick 1 0 unit alpha\n"
+                                        "at 260 continue\nat 260 joystick off unit alpha\n");
+  const Run r = mlab({"--inproc", "--operator", op, kTestData + "wait.cmdl"}, "wait");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("team OCCUPY PP-North, until continue") != std::string::npos);
+  CHECK(r.output.find("mlab: step 2    done     t=200.0 s") != std::string::npos);
+  CHECK(r.output.find("alpha TELOP, until continue") != std::string::npos);
+  CHECK(r.output.find("mlab: step 3    done     t=260.0 s") != std::string::npos);
+  CHECK(r.output.find("completed: 5 of 5 steps") != std::string::npos);
+  // The joystick drove alpha east while TELOP had it; bravo held PP-North.
+  const auto alpha_from = mean_position(state_at(r.log, 200), {0, 1});
+  const auto alpha_to = mean_position(state_at(r.log, 260), {0, 1});
+  const auto bravo_from = mean_position(state_at(r.log, 200), {2, 3});
+  const auto bravo_to = mean_position(state_at(r.log, 260), {2, 3});
+  CHECK(alpha_to.first - alpha_from.first > 100.0);
+  CHECK(std::hypot(bravo_to.first - bravo_from.first, bravo_to.second - bravo_from.second) < 20.0);
+}
+
+TEST_CASE("without an operator, OCCUPY is done once the unit holds the point and TELOP is left out, as before") {
+  const Run r = mlab({"--inproc", kTestData + "wait.cmdl"}, "headless");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("warning: TELOP is skipped: it needs an operator, and this run has none") != std::string::npos);
+  CHECK(r.output.find("until continue") == std::string::npos);
+  CHECK(r.output.find("completed: 5 of 5 steps") != std::string::npos);
+}
+
+TEST_CASE("a run that listens takes mlab send's actions, and the operator's continue ends the step that waits") {
+  const std::string url = lcm_url(7744);
+  const std::string log = temp_path("listen.lcmlog");
+  // Mission time runs on while the step waits: a step timeout far away.
+  ChildProcess run({MLAB_PATH, "run", "--inproc", "--listen", "--lcm-url", url, "--log", log, "--step-timeout",
+                    "100000000", "--max-time", "1000000000", kTestData + "wait.cmdl"},
+                   temp_path("listen.txt"));
+  auto send = [&](const std::string& words) {
+    std::vector<std::string> argv{MLAB_PATH, "send", "--lcm-url", url, "--wait", "2"};
+    for (std::size_t b = 0, e; b < words.size(); b = e + 1) {
+      e = words.find(' ', b);
+      if (e == std::string::npos) e = words.size();
+      argv.push_back(words.substr(b, e - b));
+    }
+    ChildProcess p(argv, temp_path("send.txt"));
+    Run r;
+    r.status = p.wait(std::chrono::seconds(30));
+    r.output = p.output();
+    return r;
+  };
+  // The run answers once it is listening (its first turns come after the plan is read).
+  Run first;
+  for (int attempt = 0; attempt < 20 && first.status != 0; ++attempt) first = send("joystick 0 -0.5 unit bravo");
+  INFO(first.output);
+  REQUIRE(first.status == 0);
+  CHECK(first.output.find("joystick 0 -0.5 unit bravo  (send ") != std::string::npos);
+  const Run refused = send("param navigation_swirl_gain 1");
+  CHECK(refused.status == 1);
+  CHECK(refused.output.find("refused: the robots have no parameter 'navigation_swirl_gain'") != std::string::npos);
+  const Run usage = send("joystick 2 0");
+  CHECK(usage.status == 2);
+  // OCCUPY waits until the operator says continue, however long that takes; then TELOP.
+  for (const char* words : {"joystick off unit bravo", "continue", "continue"}) {
+    const Run s = send(words);
+    INFO(words << ": " << s.output);
+    CHECK(s.status == 0);
+  }
+  REQUIRE(run.wait(std::chrono::seconds(60)) == 0);
+  INFO(run.output());
+  CHECK(run.output().find("completed: 5 of 5 steps") != std::string::npos);
+  const auto records = operator_records(log);
+  REQUIRE(records.size() >= 5);
+  CHECK(records.back().text == "continue");
+  CHECK(records.back().accepted);
 }

@@ -1,6 +1,6 @@
 #include "cohort/mlab/operator/diagnostic_kinds.hpp"
 
-#include <iterator>
+#include "cohort/support/diagnostic_catalogue.hpp"
 
 namespace cohort::mlab::op {
 namespace {
@@ -17,10 +17,7 @@ constexpr DiagnosticKind kKinds[] = {
 std::span<const DiagnosticKind> diagnostic_kinds() { return kKinds; }
 
 const DiagnosticKind* kind_of(const support::Diagnostic& diagnostic) {
-  const support::DiagnosticKindId& id = diagnostic.kind;
-  if (id.catalogue != kDiagnosticCatalogue || id.index < 0 || id.index >= static_cast<int>(std::size(kKinds)))
-    return nullptr;
-  return &kKinds[id.index];
+  return support::find_kind<DiagnosticKind>(kKinds, kDiagnosticCatalogue, diagnostic.kind);
 }
 
 }  // namespace cohort::mlab::op

@@ -5,6 +5,7 @@
 #include "cohort/support/format_number.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "cohort/support/quote.hpp"
+#include "cohort/support/text.hpp"
 #include "operator_words.hpp"
 
 #include <cmath>
@@ -80,7 +81,7 @@ constexpr std::string_view kJoystickForms =
 bool unit_option(Reader& r, std::string_view action, OperatorAction* out) {
   if (r.at_end()) return true;
   const op::Word& w = r.take();
-  if (w.quoted || !op::same_word(w.text, "unit"))
+  if (w.quoted || !support::same_text_ignoring_case(w.text, "unit"))
     return r.fail(op::kinds::unexpected_word, w.column,
                   std::string(action) + " takes only 'unit NAME' after it, found '" + support::shortened(w.text) + "'");
   const op::Word* name = r.expect(action, "the unit's name after 'unit'", kJoystickForms);
@@ -96,13 +97,13 @@ bool unit_option(Reader& r, std::string_view action, OperatorAction* out) {
 
 bool parse_joystick(Reader& r, OperatorAction* out) {
   const op::Word* first = r.peek();
-  if (first && !first->quoted && op::same_word(first->text, "off")) {
+  if (first && !first->quoted && support::same_text_ignoring_case(first->text, "off")) {
     r.take();
     out->verb = OperatorVerb::joystick_off;
     return unit_option(r, "joystick off", out);
   }
   out->verb = OperatorVerb::joystick;
-  if (first && !first->quoted && op::same_word(first->text, "heading")) {
+  if (first && !first->quoted && support::same_text_ignoring_case(first->text, "heading")) {
     r.take();
     const auto heading = r.number("joystick heading", "the compass heading in degrees", kJoystickForms);
     if (!heading) return false;
@@ -112,7 +113,7 @@ bool parse_joystick(Reader& r, OperatorAction* out) {
                         " is not a compass heading (0 to 360 degrees, 0 north, 90 east)");
     const op::Word* speed_word = r.expect("joystick heading", "'speed MPH' after the heading", kJoystickForms);
     if (!speed_word) return false;
-    if (speed_word->quoted || !op::same_word(speed_word->text, "speed"))
+    if (speed_word->quoted || !support::same_text_ignoring_case(speed_word->text, "speed"))
       return r.fail(op::kinds::unexpected_word, speed_word->column,
                     "joystick heading " + support::shortest_number(*heading) + " needs 'speed MPH' next, found '" +
                         support::shortened(speed_word->text) + "'");
@@ -170,7 +171,7 @@ bool parse_param(Reader& r, OperatorAction* out) {
   const std::string action = "param " + out->name + " " + support::shortest_number(*value);
   if (r.at_end()) return true;
   const op::Word& w = r.take();
-  if (w.quoted || !op::same_word(w.text, "robot"))
+  if (w.quoted || !support::same_text_ignoring_case(w.text, "robot"))
     return r.fail(op::kinds::unexpected_word, w.column,
                   action + " takes only 'robot ID' after it, found '" + support::shortened(w.text) + "'");
   const auto id = r.number(action, "the robot's id after 'robot'", form);
@@ -210,13 +211,13 @@ bool parse_operator_action(std::string_view text, OperatorAction* out, OperatorS
     return r.finish(name);
   };
   if (!verb.quoted) {
-    if (op::same_word(verb.text, "joystick")) return parse_joystick(r, out);
-    if (op::same_word(verb.text, "personality")) return parse_personality(r, out);
-    if (op::same_word(verb.text, "param")) return parse_param(r, out);
-    if (op::same_word(verb.text, "continue")) return bare(OperatorVerb::continue_mission, "continue");
-    if (op::same_word(verb.text, "pause")) return bare(OperatorVerb::pause, "pause");
-    if (op::same_word(verb.text, "resume")) return bare(OperatorVerb::resume, "resume");
-    if (op::same_word(verb.text, "step")) return bare(OperatorVerb::single_step, "step");
+    if (support::same_text_ignoring_case(verb.text, "joystick")) return parse_joystick(r, out);
+    if (support::same_text_ignoring_case(verb.text, "personality")) return parse_personality(r, out);
+    if (support::same_text_ignoring_case(verb.text, "param")) return parse_param(r, out);
+    if (support::same_text_ignoring_case(verb.text, "continue")) return bare(OperatorVerb::continue_mission, "continue");
+    if (support::same_text_ignoring_case(verb.text, "pause")) return bare(OperatorVerb::pause, "pause");
+    if (support::same_text_ignoring_case(verb.text, "resume")) return bare(OperatorVerb::resume, "resume");
+    if (support::same_text_ignoring_case(verb.text, "step")) return bare(OperatorVerb::single_step, "step");
   }
   return r.fail(op::kinds::unknown_action, verb.column,
                 "unknown action '" + support::shortened(verb.text) +

@@ -4,6 +4,7 @@
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "cohort/support/quote.hpp"
+#include "cohort/support/text.hpp"
 #include "cohort/support/read_file.hpp"
 #include "operator_words.hpp"
 
@@ -25,7 +26,7 @@ bool parse_line(std::string_view text, std::string_view file, int line, Operator
   if (!op::split_words(text, &words, &end_column, &error)) return report(error.kind, error.column, error.message);
   *empty = words.empty();
   if (words.empty()) return true;
-  if (words[0].quoted || !op::same_word(words[0].text, "at"))
+  if (words[0].quoted || !support::same_text_ignoring_case(words[0].text, "at"))
     return report(op::kinds::missing_time, words[0].column,
                   "a line starts with 'at T' (T: the mission time in seconds), found '" +
                       support::shortened(words[0].text) + "'");

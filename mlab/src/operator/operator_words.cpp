@@ -52,13 +52,6 @@ bool split_words(std::string_view text, std::vector<Word>* words, std::size_t* e
   return true;
 }
 
-bool same_word(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           auto lower = [](char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; };
-           return lower(x) == lower(y);
-         });
-}
-
 std::string written_word(std::string_view word) {
   const bool plain = !word.empty() && std::none_of(word.begin(), word.end(), [](char c) {
     return blank(c) || c == '#' || c == '"';

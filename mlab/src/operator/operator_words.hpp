@@ -21,9 +21,6 @@ struct Word {
 // unterminated_quote error, for a quote without its closing quote.
 bool split_words(std::string_view text, std::vector<Word>* words, std::size_t* end_column, OperatorSyntaxError* error);
 
-// ASCII case-insensitive equality, for keywords.
-bool same_word(std::string_view a, std::string_view b);
-
 // A trait or key as an action writes it: quoted when it would not read back as one word.
 std::string written_word(std::string_view word);
 

@@ -99,9 +99,9 @@ class StepBuilder {
     }
     out.unit = *unit;
     const std::string verb = support::upper_text(c.verb_word.text);
-    if (semantics(c.verb).done == DoneRule::operator_continue) {
+    if (semantics(c.verb).done == DoneRule::operator_continue && !b_.options.with_operator) {
       b_.report(kinds::telop_skipped, c.verb_word.where,
-                verb + " is skipped: it needs an operator, and mlab runs headless");
+                verb + " is skipped: it needs an operator, and this run has none (--operator, --listen)");
       return std::nullopt;
     }
     const auto& members = plan_.units[*unit].members;

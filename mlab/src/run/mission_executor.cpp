@@ -33,14 +33,52 @@ std::string format_time(double s) {
 
 }  // namespace
 
-std::string describe_command(const Plan& plan, const PlanCommand& c) {
+std::string describe_command(const Plan& plan, const PlanCommand& c, bool waits) {
   std::string out;
   if (c.unit) out += plan.units[*c.unit].name + " ";
   out += runtime::to_string(c.command);
   if (!c.point.empty()) out += " " + c.point;
   if (c.formation) out += " (" + std::string(runtime::to_string(*c.formation)) + ")";
   if (c.timeout_s > 0) out += " until " + format_time(c.timeout_s) + " s";
+  if (waits) out += ", until continue";
   return out;
+}
+
+bool MissionExecutor::waits(const PlanCommand& c) const {
+  if (!config_.operator_attached || !c.unit) return false;
+  switch (semantics(c.command).done) {
+    case DoneRule::operator_continue: return true;
+    case DoneRule::arrival_or_timeout: return c.timeout_s <= 0;
+    case DoneRule::at_once:
+    case DoneRule::arrival:
+    case DoneRule::end_of_mission: return false;
+  }
+  return false;
+}
+
+bool MissionExecutor::waits_for_operator() const {
+  if (finished_ || current_ < 0) return false;
+  const PlanStep& step = plan_.steps[static_cast<std::size_t>(current_)];
+  for (std::size_t i = 0; i < step.commands.size(); ++i)
+    if (waits(step.commands[i]) && !commands_[i].done && !commands_[i].continued) return true;
+  return false;
+}
+
+bool MissionExecutor::operator_continue(std::string* why) {
+  if (!waits_for_operator()) {
+    if (why) {
+      if (!config_.operator_attached) *why = "the run has no operator, so no step waits for one";
+      else if (finished_ || current_ < 0) *why = "no step is under way";
+      else
+        *why = "step " + plan_.steps[static_cast<std::size_t>(current_)].label +
+               " does not wait for the operator (OCCUPY without UNTIL and TELOP do)";
+    }
+    return false;
+  }
+  const PlanStep& step = plan_.steps[static_cast<std::size_t>(current_)];
+  for (std::size_t i = 0; i < step.commands.size(); ++i)
+    if (waits(step.commands[i])) commands_[i].continued = true;
+  return true;
 }
 
 MissionExecutor::MissionExecutor(const Plan& plan, const ExecutorConfig& config)
@@ -187,7 +225,7 @@ void MissionExecutor::start_step(const TeamView& view, std::vector<RobotOrder>* 
   for (std::size_t i = 0; i < step.commands.size(); ++i) {
     const auto& c = step.commands[i];
     if (!text.empty()) text += " AND ";
-    text += describe_command(plan_, c);
+    text += describe_command(plan_, c, waits(c));
     if (c.unit) in_step += static_cast<int>(live_members(*c.unit, view).size());
     send(c, 0, view, orders);
   }
@@ -266,11 +304,19 @@ void MissionExecutor::update(const TeamView& view, std::vector<RobotOrder>* orde
             if (!c.waypoints.empty()) reached(c, c.waypoints.front(), view, &arrived, &members);
             else members = static_cast<int>(live_members(*c.unit, view).size());
             state.done = view.time_s - step_started_s_ >= c.timeout_s - 1e-9;
+          } else if (waits(c)) {
+            // The operator says when the unit has held the point long enough.
+            if (!c.waypoints.empty()) reached(c, c.waypoints.front(), view, &arrived, &members);
+            state.done = state.continued;
           } else {
             state.done = c.waypoints.empty() || reached(c, c.waypoints.front(), view, &arrived, &members);
           }
           break;
-        case DoneRule::operator_continue:  // Headless, no operator: the plan skips TELOP.
+        case DoneRule::operator_continue:  // in a plan only with an operator (make_plan)
+          members = static_cast<int>(live_members(*c.unit, view).size());
+          arrived = members;
+          state.done = !config_.operator_attached || state.continued;
+          break;
         case DoneRule::at_once:
         case DoneRule::end_of_mission:
           members = static_cast<int>(live_members(*c.unit, view).size());

@@ -35,7 +35,8 @@ void place(OperatorEvent* event, const Plan* plan, const TeamView& view) {
 }
 
 // Carries out one action; the event says how it went.
-OperatorEvent carry_out(const OperatorAction& action, double time_s, TeamLink& link, const RunLoopOptions& o) {
+OperatorEvent carry_out(const OperatorAction& action, double time_s, TeamLink& link, MissionExecutor& executor,
+                        const RunLoopOptions& o) {
   OperatorEvent event;
   event.time_s = time_s;
   event.action = action;
@@ -51,10 +52,7 @@ OperatorEvent carry_out(const OperatorAction& action, double time_s, TeamLink& l
     ok = link.operate(action, &why);
   } else if (ok) {
     switch (action.verb) {
-      case OperatorVerb::continue_mission:
-        ok = false;
-        why = "no step of the mission waits for the operator";
-        break;
+      case OperatorVerb::continue_mission: ok = executor.operator_continue(&why); break;
       case OperatorVerb::pause:
       case OperatorVerb::resume:
       case OperatorVerb::single_step:
@@ -94,7 +92,7 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
         input->poll_refused(time_s, &operated);
       }
       const Plan* plan = o.operator_context ? o.operator_context->plan : nullptr;
-      for (const auto& action : actions) operated.push_back(carry_out(action, time_s, link, o));
+      for (const auto& action : actions) operated.push_back(carry_out(action, time_s, link, executor, o));
       for (auto& event : operated) {
         place(&event, plan, view);
         if (!o.quiet || !event.accepted) out << operator_line(event) << "\n" << std::flush;

@@ -192,8 +192,14 @@ class SimLink final : public TeamLink {
   }
 
   void operated(const OperatorEvent& event) override {
-    publish(lcmtypes::kOperatorChannel, operator_message(event, stamp()));
+    const lcmt_operator_action m = operator_message(event, stamp());
+    publish(lcmtypes::kOperatorChannel, m);
+    // In process the log takes it; mlab send's answer goes on the bus it listens on.
+    if (listen_bus_) listen_bus_->publish(std::string(lcmtypes::kOperatorChannel), &m);
   }
+
+  /// In process, the bus `mlab send` reaches the run on (--listen); null when none.
+  void set_listen_bus(::lcm::LCM* bus) { listen_bus_ = bus; }
 
  private:
   void report_losses() {
@@ -214,6 +220,7 @@ class SimLink final : public TeamLink {
   sim::InProcessTeam* team_;
   sim::LcmServer* server_;
   ::lcm::LCM* bus_;
+  ::lcm::LCM* listen_bus_ = nullptr;
   RunLog* log_;
   RobotProcesses& processes_;
   std::int64_t wall_utime0_;
@@ -281,6 +288,7 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes,
                wall_utime0, err);
+  link.set_listen_bus(listen_bus.get());
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
   const OperatorContext context = operator_context(plan, op);

@@ -32,7 +32,9 @@ int check_mission(const std::string& path, std::ostream& out, std::ostream& err,
   support::Diagnostics diags;
   Plan plan;
   bool unreadable = false;
-  const bool ok = load_plan(path, &plan, diags, &unreadable);
+  PlanOptions plan_options;
+  plan_options.with_operator = !options.operator_path.empty();
+  const bool ok = load_plan(path, &plan, diags, &unreadable, plan_options);
   if (unreadable) {
     // A file-level error has no line to show, so it is written GCC's way for files.
     err << path << ": error: " << diags.all().front().message << "\n";

@@ -11,9 +11,11 @@
 ///   robots within the arrival radius (a single robot: within its success radius).
 ///   FOLLOW: the same at each of the route's points in turn.
 /// - OCCUPY ... UNTIL TIMEOUT n: done n seconds after the step started; without
-///   UNTIL: done once the unit has reached the point.
-/// - START, STOP, TELOP (no operator when headless): done at once. QUIT ends the
-///   mission, completed.
+///   UNTIL: with an operator (`operator_attached`) done at the operator's continue,
+///   headless once the unit has reached the point.
+/// - TELOP (in a plan only with an operator): the unit is the joystick's until the
+///   operator's continue.
+/// - START, STOP: done at once. QUIT ends the mission, completed.
 /// - A step not done within `step_timeout_s` fails, and the mission fails there.
 /// - A lost robot leaves its units; a unit with no robot left fails its command when
 ///   `stop_on_loss`, and is done otherwise.
@@ -40,6 +42,8 @@ struct ExecutorConfig {
   RobotDefaults defaults;
   double step_timeout_s = 3600.0;  ///< A step not done in this much mission time fails.
   bool stop_on_loss = false;       ///< A unit left without robots fails the mission.
+  /// The run has an operator: OCCUPY without UNTIL and TELOP wait for continue.
+  bool operator_attached = false;
 };
 
 /// A mission step to send to one robot.
@@ -69,6 +73,13 @@ class MissionExecutor {
   /// starts the first step.
   void update(const TeamView& view, std::vector<RobotOrder>* orders, std::vector<ProgressEvent>* events);
 
+  /// The operator's continue: the current step's commands that wait for the operator
+  /// are done at the next update. False, with `why`, when none waits (no operator,
+  /// or the current step has no such command left).
+  bool operator_continue(std::string* why);
+  /// True while a command of the current step waits for the operator's continue.
+  bool waits_for_operator() const;
+
   bool finished() const { return finished_; }
   /// Every step ended and none was skipped (a unit of it had lost all its robots).
   bool completed() const { return completed_; }
@@ -81,8 +92,10 @@ class MissionExecutor {
   struct CommandState {
     bool done = false;
     bool skipped = false;      // ended because its unit had no robot left
+    bool continued = false;    // the operator said continue
     std::size_t waypoint = 0;  // FOLLOW: the route point being made for
   };
+  bool waits(const PlanCommand& command) const;
   void start_step(const TeamView& view, std::vector<RobotOrder>* orders, std::vector<ProgressEvent>* events);
   void send(const PlanCommand& command, std::size_t waypoint, const TeamView& view, std::vector<RobotOrder>* orders);
   bool reached(const PlanCommand& command, runtime::Vec2 goal, const TeamView& view, int* arrived, int* members) const;
@@ -108,7 +121,8 @@ class MissionExecutor {
   bool completed_ = false;
 };
 
-/// "MOVETO PP-DELTA (column)": a command in words, for progress lines.
-std::string describe_command(const Plan& plan, const PlanCommand& command);
+/// "MOVETO PP-DELTA (column)": a command in words, for progress lines; with
+/// `waits` (the command waits for the operator) ", until continue" after it.
+std::string describe_command(const Plan& plan, const PlanCommand& command, bool waits = false);
 
 }  // namespace cohort::mlab
