@@ -16,6 +16,7 @@ add_library(cohort_render STATIC
   src/draw_overlay.cpp
   src/draw_world.cpp
   src/draw_trails.cpp
+  src/draw_marks.cpp
   src/draw_bands.cpp
   src/picture.cpp
   src/file_output.cpp

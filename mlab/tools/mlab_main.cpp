@@ -279,7 +279,9 @@ int replay_run(const ReplaySettings& r) {
     return cli::kExitUsage;
   }
   std::cout << "mlab: replayed " << result.events << " events, " << result.states << " states of " << result.robots
-            << " robots; mission " << (result.completed ? "completed" : "not completed") << "\n";
+            << " robots";
+  if (result.operator_actions > 0) std::cout << ", " << result.operator_actions << " operator actions";
+  std::cout << "; mission " << (result.completed ? "completed" : "not completed") << "\n";
   return cli::kExitOk;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The layers of a run's picture, drawn onto a Canvas in this order: the overlay's
 // control measures, the world (walls, obstacles, objects), the robots' trails and
-// marks, then the title band and the scale-bar-and-legend band.
+// marks, the run's marks (the operator's actions), then the title band and the
+// scale-bar-and-legend band.
 
 #include "canvas.hpp"
 #include "cohort/render/render_options.hpp"
@@ -19,6 +20,9 @@ void draw_world(Canvas& canvas, const RunRecord& record);
 
 /// Every robot's trail, then the start marks, then the end marks with headings.
 void draw_trails(Canvas& canvas, const RunRecord& record, const RenderOptions& options);
+
+/// The run's marks (operator actions), numbered in time order, with their labels queued.
+void draw_marks(Canvas& canvas, const RunRecord& record, const RenderOptions& options);
 
 /// The title band (title, site, robot count, duration) and the band under the map
 /// (scale bar, legend).

@@ -51,9 +51,20 @@ WorldBox widen_degenerate(WorldBox box) {
   return box;
 }
 
-}  // namespace
+// The box grown to take in every mark of the run, each with some room around it (a
+// twentieth of the box's longer side) for its diamond and the trail it is on.
+WorldBox with_marks(WorldBox box, const RunRecord& record) {
+  if (record.marks().empty()) return box;
+  const Vec2 size = box.max_m - box.min_m;
+  const double room = std::max(size.x(), size.y()) / 20.0;
+  for (const RunMark& m : record.marks()) {
+    box.min_m = box.min_m.cwiseMin(m.position_m - Vec2(room, room));
+    box.max_m = box.max_m.cwiseMax(m.position_m + Vec2(room, room));
+  }
+  return box;
+}
 
-WorldBox picture_extent(const RunRecord& record) {
+WorldBox base_extent(const RunRecord& record) {
   if (record.has_area()) return {record.area_min_m(), record.area_max_m()};
   const odl::Overlay* overlay = record.overlay();
   if (overlay && overlay->mission_area && overlay->mission_area->x() > 0.0 && overlay->mission_area->y() > 0.0)
@@ -74,5 +85,9 @@ WorldBox picture_extent(const RunRecord& record) {
   if (bounds.empty()) return {Vec2::Zero(), Vec2(10.0, 10.0)};
   return widen_degenerate(bounds.box());
 }
+
+}  // namespace
+
+WorldBox picture_extent(const RunRecord& record) { return with_marks(base_extent(record), record); }
 
 }  // namespace cohort::render

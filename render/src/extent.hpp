@@ -15,7 +15,8 @@ struct WorldBox {
 /// The world's mission area when it has one; else the overlay's MISSION-AREA
 /// (0,0 to width,height); else the box around every measure, obstacle, wall, object
 /// and trail sample; else 0,0 to 10,10. A box of zero width or height is widened to a
-/// tenth of the other side (1 m around a single point).
+/// tenth of the other side (1 m around a single point). Grown, when the run has marks,
+/// to take in each of them with a twentieth of its longer side around it.
 WorldBox picture_extent(const RunRecord& record);
 
 }  // namespace cohort::render

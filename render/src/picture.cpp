@@ -20,6 +20,7 @@ bool draw_picture(cairo_t* cr, const RunRecord& record, const RenderOptions& opt
   draw_overlay(canvas, record, options);
   draw_world(canvas, record);
   draw_trails(canvas, record, options);
+  draw_marks(canvas, record, options);
   cairo_restore(cr);
 
   canvas.place_labels();

@@ -2,6 +2,8 @@
 
 #include "cohort/render/run_record.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace cohort::render {
@@ -118,6 +120,13 @@ void RunRecord::finish(const WorldState& world) {
 const RobotTrack* RunRecord::find_robot(std::int32_t id) const {
   const auto found = index_of_id_.find(id);
   return found == index_of_id_.end() ? nullptr : &robots_[found->second];
+}
+
+void RunRecord::add_mark(RunMark mark) {
+  if (!std::isfinite(mark.time_s) || !runtime::is_finite(mark.position_m)) return;
+  const auto at = std::upper_bound(marks_.begin(), marks_.end(), mark.time_s,
+                                   [](double t, const RunMark& m) { return t < m.time_s; });
+  marks_.insert(at, std::move(mark));
 }
 
 }  // namespace cohort::render

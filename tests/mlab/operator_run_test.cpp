@@ -266,3 +266,27 @@ TEST_CASE("a run that listens takes mlab send's actions, and the operator's cont
   CHECK(records.back().text == "continue");
   CHECK(records.back().accepted);
 }
+
+TEST_CASE("mlab replay prints what the operator did and marks it on the trails, as the run's own picture does") {
+  const std::string svg = temp_path("run.svg"), replayed = temp_path("replay.svg");
+  const std::string op = script("replay", "at 10 joystick 1 0\nat 20 joystick off\nat 25 pause\n");
+  const Run r = mlab({"--inproc", "--operator", op, "--svg", svg, kRun}, "replay_run");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  ChildProcess p({MLAB_PATH, "replay", r.log, "--svg", replayed}, temp_path("replay.txt"));
+  REQUIRE(p.wait(std::chrono::seconds(60)) == 0);
+  const std::string out = p.output();
+  INFO(out);
+  CHECK(out.find("mlab: operator  t=10.0 s  joystick 1 0  (" + op + ":1)") != std::string::npos);
+  CHECK(out.find("mlab: operator  t=25.0 s  pause  (" + op + ":3)  REFUSED: this run has no pacing") !=
+        std::string::npos);
+  CHECK(out.find("3 operator actions; mission completed") != std::string::npos);
+  for (const std::string& picture : {svg, replayed}) {
+    std::ifstream in(picture);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    INFO(picture);
+    CHECK(text.find(">1: 10 s  joystick 1 0</text>") != std::string::npos);
+    CHECK(text.find(">2: 20 s  joystick off</text>") != std::string::npos);
+    CHECK(text.find("pause") == std::string::npos);  // refused: nothing to mark
+  }
+}

@@ -542,3 +542,44 @@ TEST_CASE("a name that is not valid UTF-8 and a trail sample that is not finite 
   REQUIRE(frame_picture(record, small_options(), &f, &error));
   CHECK(near(read_png(dir / "robust.png").at(f.to_pixel(Vec2(6, 2))), robot_colour(0)));
 }
+
+TEST_CASE("the run's marks are numbered diamonds on the trails with their time and words, in time order") {
+  const fs::path dir = fresh_dir("marks");
+  RunRecord record = small_run();
+  record.add_mark({25.0, Vec2(60, 40), "joystick off"});
+  record.add_mark({5.0, Vec2(20, 10), "joystick 0 1"});
+  record.add_mark({7.0, Vec2(std::nan(""), 10), "dropped"});
+  REQUIRE(record.marks().size() == 2);
+  CHECK(record.marks()[0].text == "joystick 0 1");  // by time, not by the order added
+  const RenderOptions options = small_options();
+  std::string error;
+  REQUIRE(render_png(record, options, (dir / "marks.png").string(), &error));
+  REQUIRE(render_svg(record, options, (dir / "marks.svg").string(), &error));
+  PictureFrame f;
+  REQUIRE(frame_picture(record, options, &f, &error));
+  const Image image = read_png(dir / "marks.png");
+  // The diamond's fill, beside its number.
+  const Vec2 first = f.to_pixel(Vec2(20, 10));
+  const Rgb fill = image.at(first.x() + 4.0, first.y());
+  INFO("mark pixel " << describe(fill));
+  CHECK(near(fill, Rgb{200, 60, 0}, 2));
+  const std::string svg = read_text(dir / "marks.svg");
+  CHECK(svg.find(">1: 5 s  joystick 0 1</text>") != std::string::npos);
+  CHECK(svg.find(">2: 25 s  joystick off</text>") != std::string::npos);
+  CHECK(svg.find(">1</text>") != std::string::npos);
+  CHECK(svg.find("dropped") == std::string::npos);
+}
+
+TEST_CASE("a mark outside the mission area widens the view to take it in") {
+  RunRecord record = small_run();
+  const RenderOptions options = small_options();
+  PictureFrame plain, marked;
+  std::string error;
+  REQUIRE(frame_picture(record, options, &plain, &error));
+  record.add_mark({10.0, Vec2(50, 120), "joystick 0 1"});
+  REQUIRE(frame_picture(record, options, &marked, &error));
+  const Vec2 p = marked.to_pixel(Vec2(50, 120));
+  CHECK(p.y() > marked.map_top_px);
+  CHECK(p.y() < marked.map_top_px + marked.map_height_px);
+  CHECK(marked.scale_px_per_m < plain.scale_px_per_m);
+}

@@ -17,6 +17,14 @@ std::string operator_line(const OperatorEvent& e) {
   return line;
 }
 
+std::optional<render::RunMark> picture_mark(const OperatorEvent& e) {
+  const OperatorVerb v = e.action.verb;
+  if (!e.accepted || !e.has_position || v == OperatorVerb::pause || v == OperatorVerb::resume ||
+      v == OperatorVerb::single_step)
+    return std::nullopt;
+  return render::RunMark{e.time_s, e.position_m, operator_words(e)};
+}
+
 lcmt_operator_action operator_message(const OperatorEvent& e, std::int64_t utime) {
   lcmt_operator_action m{};
   m.utime = utime;

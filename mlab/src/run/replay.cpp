@@ -1,6 +1,8 @@
 #include "cohort/mlab/run/replay.hpp"
 
 #include "cohort/lcmt_mission_progress.hpp"
+#include "cohort/lcmt_operator_action.hpp"
+#include "cohort/mlab/run/operator_event.hpp"
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_state.hpp"
@@ -110,6 +112,13 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       world.time_s = std::max(world.time_s, s.perception_time_s);
       world.tick = ++status_ticks;
       take(world);
+    } else if (e->channel == lcmtypes::kOperatorChannel) {
+      lcmt_operator_action a;
+      if (a.decode(e->data, 0, size) < 0) return fail("event " + std::to_string(e->eventnum) + ": a damaged operator action");
+      const OperatorEvent event = operator_event_of(a);
+      out << operator_line(event) << "\n";
+      if (auto mark = picture_mark(event)) record.add_mark(std::move(*mark));
+      ++r.operator_actions;
     } else if (e->channel == lcmtypes::kMissionProgressChannel) {
       lcmt_mission_progress p;
       if (p.decode(e->data, 0, size) < 0) return fail("event " + std::to_string(e->eventnum) + ": a damaged progress report");

@@ -232,6 +232,7 @@ class RobotsLink final : public TeamLink {
   void operated(const OperatorEvent& event) override {
     const lcmt_operator_action m = operator_message(event, utime_now());
     bus_.publish(std::string(lcmtypes::kOperatorChannel), &m);
+    if (auto mark = picture_mark(event)) record_.add_mark(std::move(*mark));
   }
 
   void progress(const ProgressEvent& event, const std::string& line) override {

@@ -194,9 +194,13 @@ class SimLink final : public TeamLink {
   void operated(const OperatorEvent& event) override {
     const lcmt_operator_action m = operator_message(event, stamp());
     publish(lcmtypes::kOperatorChannel, m);
+    if (auto mark = picture_mark(event)) marks_.push_back(std::move(*mark));
     // In process the log takes it; mlab send's answer goes on the bus it listens on.
     if (listen_bus_) listen_bus_->publish(std::string(lcmtypes::kOperatorChannel), &m);
   }
+
+  /// The operator's actions, for the picture.
+  const std::vector<render::RunMark>& marks() const { return marks_; }
 
   /// In process, the bus `mlab send` reaches the run on (--listen); null when none.
   void set_listen_bus(::lcm::LCM* bus) { listen_bus_ = bus; }
@@ -221,6 +225,7 @@ class SimLink final : public TeamLink {
   sim::LcmServer* server_;
   ::lcm::LCM* bus_;
   ::lcm::LCM* listen_bus_ = nullptr;
+  std::vector<render::RunMark> marks_;
   RunLog* log_;
   RobotProcesses& processes_;
   std::int64_t wall_utime0_;
@@ -316,7 +321,11 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   r.trajectory_hash = m.trajectory_hash;
   r.log_events = log ? log->events() : 0;
 
-  write_pictures(plan, simulation->record(), o.picture_png, o.picture_svg, err);
+  if (!o.picture_png.empty() || !o.picture_svg.empty()) {
+    render::RunRecord record = simulation->record();
+    for (const auto& mark : link.marks()) record.add_mark(mark);
+    write_pictures(plan, record, o.picture_png, o.picture_svg, err);
+  }
   return true;
 }
 

@@ -35,6 +35,14 @@ struct RobotTrack {
   std::uint64_t robot_collisions = 0;     ///< As last recorded.
 };
 
+/// Something that happened during the run, marked on the trails where it happened:
+/// an operator's action (docs/operator.md), numbered in the picture in time order.
+struct RunMark {
+  double time_s = 0.0;             ///< When, s.
+  Vec2 position_m = Vec2::Zero();  ///< Where it is drawn, world frame, m.
+  std::string text;                ///< What, in words ("joystick 0 1").
+};
+
 /// How densely trails are sampled and how much storage is set aside up front.
 struct RunRecordConfig {
   /// `sample()` records a pose every this many world ticks (1 = every tick).
@@ -86,6 +94,10 @@ class RunRecord {
   /// and collision counts; a robot absent from `world` is marked not alive.
   void finish(const WorldState& world);
 
+  /// Adds a mark, kept in time order (marks of the same time in the order added); one
+  /// with a non-finite time or position is dropped.
+  void add_mark(RunMark mark);
+
   const RunRecordConfig& config() const { return config_; }
   const std::string& mission_name() const { return mission_name_; }
   /// The overlay, or null when none was set.
@@ -103,6 +115,8 @@ class RunRecord {
   /// True when the world gave a mission area of positive width and height.
   bool has_area() const { return area_max_m_.x() > area_min_m_.x() && area_max_m_.y() > area_min_m_.y(); }
   const std::vector<RobotTrack>& robots() const { return robots_; }
+  /// The marks, in time order.
+  const std::vector<RunMark>& marks() const { return marks_; }
   /// The track of robot `id`, or null.
   const RobotTrack* find_robot(std::int32_t id) const;
   /// The time of the last recorded sample, s (0 when nothing was recorded).
@@ -123,6 +137,7 @@ class RunRecord {
   Vec2 area_min_m_ = Vec2::Zero();
   Vec2 area_max_m_ = Vec2::Zero();
   std::vector<RobotTrack> robots_;
+  std::vector<RunMark> marks_;
   std::map<std::int32_t, std::size_t> index_of_id_;
   bool recorded_any_ = false;
   std::uint64_t last_tick_ = 0;

@@ -5,8 +5,10 @@
 
 #include "cohort/lcmt_operator_action.hpp"
 #include "cohort/mlab/operator/operator_action.hpp"
+#include "cohort/render/run_record.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace cohort::mlab {
@@ -33,6 +35,10 @@ lcmt_operator_action operator_message(const OperatorEvent& event, std::int64_t u
 
 /// The action's words: format_operator_action's, or the unparsed text.
 std::string operator_words(const OperatorEvent& event);
+
+/// The mark a picture draws for the event on the trails: every action carried out but
+/// the pacing, where the robots it addressed were; none for a refused one.
+std::optional<render::RunMark> picture_mark(const OperatorEvent& event);
 
 /// The event a COHORT/MLAB/OPERATOR message records (its action's words parsed
 /// again; words that do not parse are kept as unparsed_text).

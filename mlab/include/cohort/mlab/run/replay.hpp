@@ -1,6 +1,6 @@
 #pragma once
 /// `mlab replay`: draws a run again from its LCM log alone, and prints the progress
-/// lines it recorded. The log's COHORT/MLAB/RUN message names the overlay and holds
+/// lines and the operator's actions it recorded (the actions marked on the trails). The log's COHORT/MLAB/RUN message names the overlay and holds
 /// the world's obstacles; the robots' poses come from COHORT/SIM/STATE (runs in the
 /// simulator) or from the robots' STATUS reports (runs with robots).
 
@@ -18,6 +18,7 @@ struct ReplayResult {
   std::size_t events = 0;
   std::size_t states = 0;     ///< World states (or status reports) drawn from.
   std::size_t robots = 0;
+  std::size_t operator_actions = 0;  ///< COHORT/MLAB/OPERATOR records (carried out or refused).
   bool completed = false;     ///< The log records the mission completed.
 };
 
