@@ -226,8 +226,18 @@ class SimLink final : public TeamLink {
   }
 
   void operated(const OperatorEvent& event) override {
-    publish(lcmtypes::kOperatorChannel, operator_message(event, stamp()));
+    const lcmt_operator_action m = operator_message(event, stamp());
+    publish(lcmtypes::kOperatorChannel, m);
+    if (auto mark = picture_mark(event)) marks_.push_back(std::move(*mark));
+    // In process the log takes it; mlab send's answer goes on the bus it listens on.
+    if (listen_bus_) listen_bus_->publish(std::string(lcmtypes::kOperatorChannel), &m);
   }
+
+  /// The operator's actions, for the picture.
+  const std::vector<render::RunMark>& marks() const { return marks_; }
+
+  /// In process, the bus `mlab send` reaches the run on (--listen); null when none.
+  void set_listen_bus(::lcm::LCM* bus) { listen_bus_ = bus; }
 
  private:
   void report_losses() {
@@ -248,6 +258,8 @@ class SimLink final : public TeamLink {
   sim::InProcessTeam* team_;
   sim::LcmServer* server_;
   ::lcm::LCM* bus_;
+  ::lcm::LCM* listen_bus_ = nullptr;
+  std::vector<render::RunMark> marks_;
   RunLog* log_;
   RobotProcesses& processes_;
   std::int64_t wall_utime0_;
@@ -316,6 +328,7 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes,
                wall_utime0, err);
+  link.set_listen_bus(listen_bus.get());
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
   std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer
@@ -354,7 +367,11 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   r.trajectory_hash = m.trajectory_hash;
   r.log_events = log ? log->events() : 0;
 
-  write_pictures(plan, simulation->record(), o.picture_png, o.picture_svg, err);
+  if (!o.picture_png.empty() || !o.picture_svg.empty()) {
+    render::RunRecord record = simulation->record();
+    for (const auto& mark : link.marks()) record.add_mark(mark);
+    write_pictures(plan, record, o.picture_png, o.picture_svg, err);
+  }
   return true;
 }
 
