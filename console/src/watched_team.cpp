@@ -9,6 +9,7 @@
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/run/run_info.hpp"
+#include "cohort/mlab/run/status_reports.hpp"
 #include "cohort/odl/scene.hpp"
 #include "cohort/render/robot_palette.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
@@ -162,11 +163,7 @@ void WatchedTeam::on_status(const ::lcm::ReceiveBuffer* rb, const std::string&) 
   lcmt_robot_status m;
   if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed_);
   Robot& r = heard(m.robot_id);
-  r.report.reported = true;
-  r.report.fsa_state = m.fsa_state_name;
-  r.report.behaviors.clear();
-  for (std::size_t i = 0; i < m.active_behaviors.size() && i < m.active_gains.size(); ++i)
-    r.report.behaviors.push_back({m.active_behaviors[i], m.active_gains[i]});
+  r.report = mlab::report_of(m, m.robot_id);
   if (m.loop.cycles <= 0 || has_sim_state_) return;  // no position yet, or the simulator's is better
   const auto pose = runtime::lcm::from_message(m.pose);
   r.view.position_m = pose.position_m;

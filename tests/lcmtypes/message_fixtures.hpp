@@ -216,6 +216,9 @@ inline lcmt_robot_status make<lcmt_robot_status>() {
   m.active_behaviors = {"move_to_goal", "avoid_static_obstacle", "maintain_formation"};
   m.active_gains = {0.8, 1.5, 1.0};
   m.num_active_behaviors = static_cast<std::int32_t>(m.active_behaviors.size());
+  m.parameter_keys = {"navigation_move_to_goal_gain", "navigation_noise_gain"};
+  m.parameter_values = {1.6, 0.1};
+  m.num_parameters = static_cast<std::int32_t>(m.parameter_keys.size());
   m.loop = make<lcmt_loop_stats>();
   return m;
 }
@@ -403,6 +406,9 @@ inline void check_same(const lcmt_robot_status& a, const lcmt_robot_status& b) {
   CHECK(a.num_active_behaviors == b.num_active_behaviors);
   CHECK(a.active_behaviors == b.active_behaviors);
   CHECK(a.active_gains == b.active_gains);
+  CHECK(a.num_parameters == b.num_parameters);
+  CHECK(a.parameter_keys == b.parameter_keys);
+  CHECK(a.parameter_values == b.parameter_values);
   check_same(a.loop, b.loop);
 }
 

@@ -14,6 +14,7 @@
 #include <catch2/catch.hpp>
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <vector>
 
 using namespace cohort;
@@ -183,6 +184,15 @@ TEST_CASE("robot host applies parameter changes addressed to it or to all, and r
   send(3, "no_such_key", 1.0);
   CHECK(f.host->stats().parameter_changes == 2);
   CHECK(f.host->stats().refused_parameter_changes == 1);
+  // The status reports every parameter as the robot has it now.
+  f.host->publish_status();
+  f.deliver();
+  REQUIRE(!f.peer.statuses.empty());
+  const lcmt_robot_status& s = f.peer.statuses.back();
+  REQUIRE(s.num_parameters == static_cast<std::int32_t>(f.robot->parameters().parameters().size()));
+  const auto at = std::find(s.parameter_keys.begin(), s.parameter_keys.end(), "navigation_noise_gain");
+  REQUIRE(at != s.parameter_keys.end());
+  CHECK(s.parameter_values[static_cast<std::size_t>(at - s.parameter_keys.begin())] == 0.2);
 }
 
 TEST_CASE("robot host announces birth and death and stops on the simulator's QUIT") {

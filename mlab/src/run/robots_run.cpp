@@ -17,7 +17,7 @@
 
 #include "operator_parameters.hpp"
 #include "run_pictures.hpp"
-#include "status_reports.hpp"
+#include "cohort/mlab/run/status_reports.hpp"
 #include "team_joystick.hpp"
 
 #include <lcm/lcm-cpp.hpp>

@@ -9,7 +9,7 @@
 #include "cohort/mlab/run/run_loop.hpp"
 #include "operator_parameters.hpp"
 #include "run_pictures.hpp"
-#include "status_reports.hpp"
+#include "cohort/mlab/run/status_reports.hpp"
 #include "team_joystick.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"

@@ -1,4 +1,4 @@
-#include "status_reports.hpp"
+#include "cohort/mlab/run/status_reports.hpp"
 
 #include "cohort/lcmtypes/channels.hpp"
 
@@ -13,6 +13,8 @@ RobotReport report_of(const lcmt_robot_status& m, std::int32_t id) {
   r.fsa_state = m.fsa_state_name;
   for (std::size_t i = 0; i < m.active_behaviors.size() && i < m.active_gains.size(); ++i)
     r.behaviors.push_back({m.active_behaviors[i], m.active_gains[i]});
+  for (std::size_t i = 0; i < m.parameter_keys.size() && i < m.parameter_values.size(); ++i)
+    r.parameters.emplace_back(m.parameter_keys[i], m.parameter_values[i]);
   return r;
 }
 

@@ -181,6 +181,9 @@ struct RobotHost::Impl {
       m.active_behaviors[i].assign(name.data(), name.size());
       m.active_gains[i] = stepped.behaviors[i].gain;
     }
+    const auto parameters = controller.parameters().parameters();
+    for (std::size_t i = 0; i < parameters.size() && i < m.parameter_values.size(); ++i)
+      m.parameter_values[i] = *parameters[i].value;
     fill_loop_stats(m.loop);
     // Cycles with no perception yet are no steps: the pose is not known (see the message).
     if (!stepped_once) m.loop.cycles = 0;
@@ -292,6 +295,10 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
   p->status_message.active_behaviors.resize(kMaxActiveBehaviors);
   for (auto& name : p->status_message.active_behaviors) name.reserve(Label::kMaxLength + 1);
   p->status_message.active_gains.resize(kMaxActiveBehaviors);
+  // The keys are the controller's for good: only the values change.
+  for (const auto& parameter : controller.parameters().parameters()) p->status_message.parameter_keys.push_back(parameter.key);
+  p->status_message.num_parameters = static_cast<std::int32_t>(p->status_message.parameter_keys.size());
+  p->status_message.parameter_values.resize(p->status_message.parameter_keys.size());
   if (p->config.name.empty()) p->config.name = std::string(controller.name());
   p->lcm.subscribe(p->perception_channel, &Impl::on_perception, p);
   p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);

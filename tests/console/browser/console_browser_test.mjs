@@ -192,6 +192,10 @@ const scenarios = {
       check(scene.source === 'watch' && scene.steps.length === 6, 'the watch knows the steps from the script');
       await until('the robots to report their FSA state', async () =>
         (await page.evaluate(() => document.querySelector('.robot-state').textContent)) === 'Move');
+      await until('the robot processes to report their parameters', async () => {
+        const v = await page.evaluate(() => window.cohortConsole.reported('navigation_move_to_goal_gain'));
+        return v.length === 4 && v.every((x) => x === 0.8);
+      });
       await page.click('#pause');
       check((await lastReply(page, 'pause')).ok, 'the run carries out the pause sent from the watch');
       await sleep(500);  // the states already on their way

@@ -1,6 +1,7 @@
 #pragma once
-// The robots' STATUS reports (COHORT/ROBOT/<id>/STATUS) as what the console shows of
-// each: its FSA state and the behaviors that state runs, with their gains.
+/// The robots' STATUS reports (COHORT/ROBOT/<id>/STATUS) as what the console shows of
+/// each: its FSA state, the behaviors that state runs with their gains, and its
+/// parameters.
 
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/mlab/run/team_view.hpp"
