@@ -17,6 +17,14 @@ export function word(name) {
 const unitPart = (unit) => (unit ? ` unit ${word(unit)}` : '');
 
 export const joystick = (east, north, unit) => `joystick ${number(east)} ${number(north)}${unitPart(unit)}`;
+// The same push as a compass heading (0 north, 90 east) and a speed: a Hummer's
+// operator's words (a full push is kJoystickFullScaleMph, 10 mph).
+export const FULL_SCALE_MPH = 10;
+export function joystickHeading(east, north, unit) {
+  const heading = ((Math.atan2(east, north) * 180) / Math.PI + 360) % 360;
+  const mph = Math.min(1, Math.hypot(east, north)) * FULL_SCALE_MPH;
+  return `joystick heading ${number(heading, 1)} speed ${number(mph, 2)}${unitPart(unit)}`;
+}
 export const joystickOff = (unit) => `joystick off${unitPart(unit)}`;
 export const personality = (trait, value) => `personality ${word(trait)} ${number(value)}`;
 export const param = (key, value, robot) =>

@@ -37,10 +37,13 @@ export class Controls {
     document.getElementById('step').addEventListener('click', () => sender.send('step'));
     document.getElementById('resume').addEventListener('click', () => sender.send('resume'));
     document.getElementById('continue').addEventListener('click', () => sender.send('continue'));
+    this.compass = document.getElementById('joystick-compass');
     this.joystick = new Joystick(document.getElementById('joystick'),
       (e, n) => {
-        this.readout.textContent = `east ${act.number(e, 2)}, north ${act.number(n, 2)}`;
-        sender.send(act.joystick(e, n, this.target.value));
+        const text = this.compass.checked ? act.joystickHeading(e, n, this.target.value) : act.joystick(e, n, this.target.value);
+        this.readout.textContent = this.compass.checked ? text.replace(/^joystick | unit .*$/g, '')
+          : `east ${act.number(e, 2)}, north ${act.number(n, 2)}`;
+        sender.send(text);
       },
       () => {
         this.readout.textContent = 'released';
