@@ -532,8 +532,6 @@ void ConsoleServer::broadcast_frame(std::string frame) {
   for (auto& [id, session] : impl_->sessions) session->send_frame(shared);
 }
 
-std::size_t ConsoleServer::clients() const { return impl_->sessions.size(); }
-
 void ConsoleServer::poll() { impl_->io.poll(); }
 
 void ConsoleServer::run_for(std::chrono::steady_clock::duration duration) { impl_->io.run_for(duration); }

@@ -133,6 +133,7 @@ bool watch_team(const WatchOptions& o, const std::atomic<bool>& stop, std::ostre
                  forwarded->answer(team.take_operated(), std::chrono::steady_clock::now(), log);
                });
   while (!stop.load()) server.run_for(std::chrono::milliseconds(100));
+  if (team.malformed() > 0) err << "mlab: watch: " << team.malformed() << " messages did not decode (dropped)\n";
   return true;
 }
 

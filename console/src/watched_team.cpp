@@ -129,7 +129,6 @@ void WatchedTeam::on_run_info(const ::lcm::ReceiveBuffer* rb, const std::string&
   for (std::size_t i = 0; i < info.robot_ids.size() && i < info.robot_radii_m.size(); ++i)
     radii_[info.robot_ids[i]] = info.robot_radii_m[i];
   robots_.clear();
-  has_run_ = true;
   has_sim_state_ = false;
   current_step_ = -1;
   steps_done_ = 0;

@@ -44,8 +44,7 @@ class WatchedTeam final : public body::PresenceListener {
   /// The run's records of operator actions (COHORT/MLAB/OPERATOR) since the last call.
   std::vector<mlab::OperatorEvent> take_operated();
 
-  /// What was heard: a description of the run, and undecodable messages.
-  bool has_run() const { return has_run_; }
+  /// Messages heard that did not decode (dropped).
   std::uint64_t malformed() const { return malformed_; }
 
   void on_birth(const lcmt_robot_birth& birth) override;
@@ -78,7 +77,6 @@ class WatchedTeam final : public body::PresenceListener {
   std::map<std::int32_t, Robot> robots_;
   bool scene_changed_ = true;
   bool fresh_run_ = true;
-  bool has_run_ = false;
   bool has_sim_state_ = false;
   double time_s_ = 0.0;
   std::int32_t current_step_ = -1;

@@ -90,8 +90,6 @@ class ConsoleServer {
   /// Sends a frame to every page: a page still writing the one before gets only the
   /// latest when it is ready (no page falls behind, none holds the others up).
   void broadcast_frame(std::string frame);
-  /// Pages connected now.
-  std::size_t clients() const;
 
   /// Handles whatever is ready, without waiting.
   void poll();
