@@ -1,5 +1,6 @@
 // The run's marks (the operator's actions) on the trails: a numbered diamond where
-// each happened, and its time and words beside it.
+// each happened, and its time and words beside it; marks of the same time and place
+// (actions given together) share one diamond, their words joined by "; ".
 
 #include "draw.hpp"
 #include "font_size.hpp"
@@ -29,8 +30,13 @@ void draw_marks(Canvas& canvas, const RunRecord& record, const RenderOptions& op
   const TextStyle number{0.9 * font_px, kWhite, true, false};
   const TextStyle label{font_px, kMark, false, true};
   cairo_t* cr = canvas.cr();
+  const auto& marks = record.marks();
   int n = 0;
-  for (const RunMark& m : record.marks()) {
+  for (std::size_t i = 0; i < marks.size();) {
+    const RunMark& m = marks[i];
+    std::string text = m.text;
+    for (++i; i < marks.size() && marks[i].time_s == m.time_s && marks[i].position_m == m.position_m; ++i)
+      text += "; " + marks[i].text;
     ++n;
     const Vec2 c = canvas.px(m.position_m);
     cairo_new_path(cr);
@@ -48,7 +54,7 @@ void draw_marks(Canvas& canvas, const RunRecord& record, const RenderOptions& op
     const TextExtent e = canvas.measure(digits, number);
     canvas.add_text(digits, {c.x() - e.width_px / 2.0, c.y() + (e.ascent_px - e.descent_px) / 2.0}, number);
     canvas.mark_disc(c, half);
-    canvas.add_label_around(std::to_string(n) + ": " + seconds(m.time_s) + "  " + m.text, c, half + 1.0, label);
+    canvas.add_label_around(std::to_string(n) + ": " + seconds(m.time_s) + "  " + text, c, half + 1.0, label);
   }
 }
 

@@ -549,7 +549,8 @@ TEST_CASE("the run's marks are numbered diamonds on the trails with their time a
   record.add_mark({25.0, Vec2(60, 40), "joystick off"});
   record.add_mark({5.0, Vec2(20, 10), "joystick 0 1"});
   record.add_mark({7.0, Vec2(std::nan(""), 10), "dropped"});
-  REQUIRE(record.marks().size() == 2);
+  record.add_mark({25.0, Vec2(60, 40), "param k 1"});  // given together: one diamond
+  REQUIRE(record.marks().size() == 3);
   CHECK(record.marks()[0].text == "joystick 0 1");  // by time, not by the order added
   const RenderOptions options = small_options();
   std::string error;
@@ -565,7 +566,8 @@ TEST_CASE("the run's marks are numbered diamonds on the trails with their time a
   CHECK(near(fill, Rgb{200, 60, 0}, 2));
   const std::string svg = read_text(dir / "marks.svg");
   CHECK(svg.find(">1: 5 s  joystick 0 1</text>") != std::string::npos);
-  CHECK(svg.find(">2: 25 s  joystick off</text>") != std::string::npos);
+  CHECK(svg.find(">2: 25 s  joystick off; param k 1</text>") != std::string::npos);
+  CHECK(svg.find(">3</text>") == std::string::npos);
   CHECK(svg.find(">1</text>") != std::string::npos);
   CHECK(svg.find("dropped") == std::string::npos);
 }

@@ -82,9 +82,26 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
   std::vector<OperatorEvent> operated;  // the refused requests, then the actions carried out
   TeamView view;
   double time_s = 0.0;
+  // The executor's orders and events of one update, passed on.
+  auto update = [&] {
+    orders.clear();
+    events.clear();
+    executor.update(view, &orders, &events);
+    for (const auto& order : orders) link.send(order);
+    for (const auto& e : events) {
+      const std::string line = progress_line(e, wall());
+      if (!o.quiet || e.kind == ProgressKind::mission_failed || e.kind == ProgressKind::step_failed)
+        out << line << "\n" << std::flush;
+      link.progress(e, line);
+    }
+  };
   while (!stop.load()) {
     if (link.view(&view)) {
       time_s = view.time_s;
+      update();
+      // The operator acts on what this turn's update started (a continue at 0 ends a
+      // step that waits from the start); a continue carried out moves the mission on
+      // at once, in a second update on the same view.
       actions.clear();
       operated.clear();
       for (OperatorInput* input : o.operators) {
@@ -92,22 +109,17 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
         input->poll_refused(time_s, &operated);
       }
       const Plan* plan = o.operator_context ? o.operator_context->plan : nullptr;
-      for (const auto& action : actions) operated.push_back(carry_out(action, time_s, link, executor, o));
+      bool continued = false;
+      for (const auto& action : actions) {
+        operated.push_back(carry_out(action, time_s, link, executor, o));
+        continued = continued || (action.verb == OperatorVerb::continue_mission && operated.back().accepted);
+      }
       for (auto& event : operated) {
         place(&event, plan, view);
         if (!o.quiet || !event.accepted) out << operator_line(event) << "\n" << std::flush;
         link.operated(event);
       }
-      orders.clear();
-      events.clear();
-      executor.update(view, &orders, &events);
-      for (const auto& order : orders) link.send(order);
-      for (const auto& e : events) {
-        const std::string line = progress_line(e, wall());
-        if (!o.quiet || e.kind == ProgressKind::mission_failed || e.kind == ProgressKind::step_failed)
-          out << line << "\n" << std::flush;
-        link.progress(e, line);
-      }
+      if (continued) update();
       if (executor.finished()) break;
       if (time_s >= o.max_time_s) {
         out << "mlab: stopped at the time limit, t=" << time_s << " s (--max-time)\n";

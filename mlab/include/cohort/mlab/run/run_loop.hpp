@@ -4,7 +4,9 @@
 /// turn it takes what the console sees of the team, lets the mission executor answer
 /// with mission steps and progress events, sends the steps, prints and passes on the
 /// events, and lets a tick pass. What differs between runs is a TeamLink. The
-/// operator's actions (OperatorInput) are taken each turn before the executor's.
+/// operator's actions (OperatorInput) are taken each turn after the executor's
+/// update, so they act on the step it started; a continue moves the mission on at
+/// once (a second update on the same view).
 
 #include "cohort/mlab/operator/check_operator.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
