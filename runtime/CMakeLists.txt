@@ -32,6 +32,9 @@ set(COHORT_RUNTIME_UGV_SOURCES
   src/ugv/goal_speed.cpp
   src/ugv/obstacle_speed.cpp
   src/ugv/hold_steer.cpp
+  src/ugv/teleautonomy_steer.cpp
+  src/ugv/teleautonomy_speed.cpp
+  src/ugv/noise_steer.cpp
 )
 set(COHORT_RUNTIME_FSA_SOURCES
   src/fsa/trigger.cpp

@@ -2,6 +2,7 @@
 
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/operator/diagnostic_kinds.hpp"
+#include "cohort/runtime/ugv/teleautonomy_speed.hpp"
 #include "cohort/support/format_number.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "cohort/support/quote.hpp"
@@ -13,6 +14,10 @@
 
 namespace cohort::mlab {
 namespace {
+
+// The heading form's full scale is the UGV teleautonomy speed vote's: `speed 8` asks a
+// Hummer for 8 mph.
+static_assert(kJoystickFullScaleMph * 0.44704 == runtime::ugv::kTeleautonomyFullSpeedMps);
 
 // A push a little over 1 from rounding ("0.7071 0.7071") still counts as a full push.
 constexpr double kPushSlack = 1e-9;
