@@ -23,3 +23,9 @@ target_compile_definitions(example_forager_tests PRIVATE
 cohort_add_test(example_scouts_keys_tests SOURCES scouts_keys_test.cpp LIBS scouts_controller cohort::lcmtypes)
 target_compile_definitions(example_scouts_keys_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
 add_dependencies(example_scouts_keys_tests scouts)
+# The Hummer lot: the platoon driven through mlab by a scripted operator, by compass
+# heading and speed (missions/hummer_lot, missions/operators/hummer_lot.op).
+cohort_add_test(example_hummer_lot_tests SOURCES hummer_lot_test.cpp LIBS cohort::lcmtypes PkgConfig::LCM)
+target_compile_definitions(example_hummer_lot_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
+  HUMMER_PLATOON_PATH="$<TARGET_FILE:hummer_platoon>" COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+add_dependencies(example_hummer_lot_tests mlab hummer_platoon)

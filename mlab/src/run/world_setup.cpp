@@ -1,9 +1,31 @@
 #include "cohort/mlab/run/world_setup.hpp"
 
+#include "cohort/support/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace cohort::mlab {
+namespace {
+
+// NEW-ROBOT ... (robot_type = HUMMER): an Ackermann vehicle.
+bool is_hummer(const RobotKind& kind) {
+  for (const auto& [key, value] : kind.settings)
+    if (key == "robot_type" && support::same_text_ignoring_case(value, "HUMMER")) return true;
+  return false;
+}
+
+// Teammates hear each other's position reports across their top-level unit.
+std::int32_t top_unit(const Plan& plan, std::int32_t robot_id) {
+  std::int32_t unit = 0;
+  for (std::size_t u = 0; u < plan.units.size(); ++u) {
+    const auto& m = plan.units[u].members;
+    if (!plan.units[u].parent && std::find(m.begin(), m.end(), robot_id) != m.end()) unit = static_cast<std::int32_t>(u);
+  }
+  return unit;
+}
+
+}  // namespace
 
 std::optional<sim::SimulationConfig> make_world_config(const Plan& plan,
                                                        const std::vector<MissionExecutor::StartPose>& starts,
@@ -42,6 +64,14 @@ std::optional<sim::SimulationConfig> make_world_config(const Plan& plan,
   for (const auto& r : plan.robots) {
     sim::RobotSpec spec;
     spec.id = r.id;
+    spec.start = starts[static_cast<std::size_t>(r.id)].pose;
+    if (is_hummer(plan.kinds[r.kind])) {
+      spec.vehicle = sim::VehicleKind::ackermann;  // the model's HMMWV defaults
+      spec.radius_m = options.hummer_radius_m;
+      c.robots.push_back(spec);
+      c.robot_units.push_back(top_unit(plan, r.id));
+      continue;
+    }
     spec.vehicle = sim::VehicleKind::holonomic;
     spec.radius_m = radius;
     double top = options.max_speed_mps;
@@ -49,15 +79,8 @@ std::optional<sim::SimulationConfig> make_world_config(const Plan& plan,
       if (key == "max_velocity" && value > top) top = value;
     spec.holonomic.max_speed_mps = top;
     spec.holonomic.max_accel_mps2 = options.max_accel_mps2;
-    spec.start = starts[static_cast<std::size_t>(r.id)].pose;
     c.robots.push_back(spec);
-    // Teammates hear each other's position reports across their top-level unit.
-    std::int32_t unit = 0;
-    for (std::size_t u = 0; u < plan.units.size(); ++u) {
-      const auto& m = plan.units[u].members;
-      if (!plan.units[u].parent && std::find(m.begin(), m.end(), r.id) != m.end()) unit = static_cast<std::int32_t>(u);
-    }
-    c.robot_units.push_back(unit);
+    c.robot_units.push_back(top_unit(plan, r.id));
   }
 
   if (plan.world.create_obstacles && plan.world.obstacle_coverage_percent > 0.0) {

@@ -1,6 +1,8 @@
 #pragma once
 /// The simulated world a plan asks for: the overlay, the random obstacle field of its
-/// SET lines, and one holonomic robot per plan robot at its START place.
+/// SET lines, and one robot per plan robot at its START place: a holonomic one, or
+/// for a NEW-ROBOT with robot_type = HUMMER (the original's word for the UGV Demo II
+/// HMMWV) an Ackermann one.
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
@@ -19,7 +21,8 @@ struct WorldOptions {
   /// Body radius unless SET ROBOT-LENGTH gives the length: 1 m on a field overlay,
   /// 0.4 m on a room-sized one (a mission area under 50 m on its longer side).
   std::optional<double> robot_radius_m;
-  double max_speed_mps = 7.0;      ///< Vehicle top speed; raised to a kind's max_velocity.
+  double max_speed_mps = 7.0;      ///< Holonomic top speed; raised to a kind's max_velocity.
+  double hummer_radius_m = 2.0;    ///< A HUMMER's body radius (half its 4.6 m length, about).
   double max_accel_mps2 = 10.0;
   std::uint64_t seed = 1;          ///< Sensors' seed.
   double sensor_range_m = 60.0;
