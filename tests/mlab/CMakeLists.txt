@@ -36,3 +36,9 @@ target_compile_definitions(mlab_operator_run_tests PRIVATE MLAB_PATH="$<TARGET_F
                            COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                            COHORT_OPERATOR_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/operator")
 add_dependencies(mlab_operator_run_tests mlab scouts)
+# The report's teleautonomy experiments on the corpus missions, with the shipped
+# operator scripts (missions/operators).
+cohort_add_test(mlab_operator_experiments_tests CORPUS SOURCES operator_experiments_test.cpp LIBS)
+target_compile_definitions(mlab_operator_experiments_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
+                           COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions" COHORT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+add_dependencies(mlab_operator_experiments_tests mlab scouts)
