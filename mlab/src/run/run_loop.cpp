@@ -3,10 +3,15 @@
 #include "cohort/mlab/run/progress_line.hpp"
 
 #include <algorithm>
+#include <thread>
 #include <vector>
 
 namespace cohort::mlab {
 namespace {
+
+// The longest a held tick waits before the loop turns again (to keep the link alive
+// and take what the operator says).
+constexpr auto kHoldSlice = std::chrono::milliseconds(50);
 
 // The robots an action is about, as plan ids: a joystick's unit, a param's robot; the
 // whole team otherwise.
@@ -82,13 +87,16 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
   std::vector<OperatorEvent> operated;  // the refused requests, then the actions carried out
   TeamView view;
   double time_s = 0.0;
-  // The executor's orders and events of one update, passed on.
+  bool held = false;  // the tick was held back: nothing moved since the last turn
+  // The executor's orders and events of one update, passed on; the turn's events
+  // gather in `events` for the observer.
   auto update = [&] {
     orders.clear();
-    events.clear();
+    const std::size_t first = events.size();
     executor.update(view, &orders, &events);
     for (const auto& order : orders) link.send(order);
-    for (const auto& e : events) {
+    for (std::size_t i = first; i < events.size(); ++i) {
+      const ProgressEvent& e = events[i];
       const std::string line = progress_line(e, wall());
       if (!o.quiet || e.kind == ProgressKind::mission_failed || e.kind == ProgressKind::step_failed)
         out << line << "\n" << std::flush;
@@ -96,9 +104,12 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
     }
   };
   while (!stop.load()) {
-    if (link.view(&view)) {
-      time_s = view.time_s;
-      update();
+    if (held || link.view(&view)) {
+      events.clear();
+      if (!held) {
+        time_s = view.time_s;
+        update();
+      }
       // The operator acts on what this turn's update started (a continue at 0 ends a
       // step that waits from the start); a continue carried out moves the mission on
       // at once, in a second update on the same view.
@@ -120,14 +131,31 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
         link.operated(event);
       }
       if (continued) update();
+      if (o.observer) o.observer->on_turn({view, executor, events, operated, link, held});
       if (executor.finished()) break;
       if (time_s >= o.max_time_s) {
         out << "mlab: stopped at the time limit, t=" << time_s << " s (--max-time)\n";
         break;
       }
     }
+    if (o.pacer) {
+      const auto wait = o.pacer->wait_before_tick(time_s, std::chrono::steady_clock::now());
+      if (wait > std::chrono::steady_clock::duration::zero()) {
+        const auto slice = std::min<std::chrono::steady_clock::duration>(wait, kHoldSlice);
+        if (o.observer) o.observer->wait(slice);
+        else std::this_thread::sleep_for(slice);
+        link.idle();
+        held = true;
+        continue;
+      }
+      o.pacer->ticked();
+    }
+    held = false;
     if (!link.advance()) break;
   }
+  events.clear();
+  operated.clear();
+  if (o.observer) o.observer->on_end({view, executor, events, operated, link, held});
   return time_s;
 }
 

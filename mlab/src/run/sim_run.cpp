@@ -9,6 +9,7 @@
 #include "cohort/mlab/run/run_loop.hpp"
 #include "operator_parameters.hpp"
 #include "run_pictures.hpp"
+#include "cohort/mlab/run/status_reports.hpp"
 #include "team_joystick.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
@@ -95,6 +96,13 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   return server;
 }
 
+// Every robot of the run is the default robot (whose parameters mlab knows).
+bool default_robots_only(const SimRunOptions& o) {
+  for (const auto& k : o.kinds)
+    if (!k.default_robot) return false;
+  return true;
+}
+
 // The embedded simulator as the run loop sees it: robots in process (stepped by
 // `team`) or robot processes in lockstep (`server`).
 class SimLink final : public TeamLink {
@@ -130,7 +138,7 @@ class SimLink final : public TeamLink {
     const sim::WorldState& world = simulation_.state();
     out->time_s = world.time_s;
     out->robots.clear();
-    for (const auto& b : world.robots) out->robots.push_back({b.id, b.pose.position_m, b.alive});
+    for (const auto& b : world.robots) out->robots.push_back({b.id, b.pose.position_m, b.alive, b.pose.heading_rad});
     return true;
   }
 
@@ -147,6 +155,32 @@ class SimLink final : public TeamLink {
 
   void progress(const ProgressEvent& event, const std::string& line) override {
     publish(lcmtypes::kMissionProgressChannel, progress_message(event, line, stamp()));
+  }
+
+  void idle() override {
+    if (server_) server_->spin(0);
+  }
+
+  // In process, from the controllers themselves; robot processes, from their STATUS
+  // reports (heard on the bus from the first call on).
+  void reports(std::vector<RobotReport>* out) override {
+    out->clear();
+    if (team_) {
+      const auto& ids = simulation_.robot_ids();
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        RobotReport r;
+        r.id = ids[i];
+        r.reported = true;
+        const runtime::Command& c = team_->command(i);
+        r.fsa_state = std::string(c.fsa_state_name.view());
+        for (const auto& b : c.behaviors) r.behaviors.push_back({std::string(b.name.view()), b.gain});
+        for (const auto& p : team_->controller(i).parameters().parameters()) r.parameters.emplace_back(p.key, *p.value);
+        out->push_back(std::move(r));
+      }
+      return;
+    }
+    if (!statuses_) statuses_ = std::make_unique<StatusReports>(*bus_);
+    for (const auto id : simulation_.robot_ids()) out->push_back(statuses_->of(id));
   }
 
   bool advance() override {
@@ -231,6 +265,7 @@ class SimLink final : public TeamLink {
   std::int64_t wall_utime0_;
   std::ostream& err_;
   std::size_t lost_reported_ = 0;
+  std::unique_ptr<StatusReports> statuses_;
   lcmt_sim_state state_message_;
   lcmt_mission_step mission_message_;
 };
@@ -296,8 +331,19 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   link.set_listen_bus(listen_bus.get());
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
+  std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer
+  if (o.observer) {
+    std::span<const runtime::Parameter> parameters;
+    if (team && !plan.robots.empty()) parameters = team->controller(0).parameters().parameters();
+    else if (default_robots_only(o) && o.default_controller && (probe = o.default_controller(o.seed, &why)))
+      parameters = probe->parameters().parameters();
+    o.observer->on_start({plan, simulation->state(), true, parameters, op.personality ? &*op.personality : nullptr});
+  }
   const OperatorContext context = operator_context(plan, op);
-  run_loop(executor, link, loop_options(o.max_time_s, o.quiet, op, context), stop, wall_start, out);
+  RunLoopOptions loop = loop_options(o.max_time_s, o.quiet, op, context);
+  loop.observer = o.observer;
+  loop.pacer = o.pacer;
+  run_loop(executor, link, loop, stop, wall_start, out);
   if (server) {
     server->publish_quit();
     processes.stop(2.0);

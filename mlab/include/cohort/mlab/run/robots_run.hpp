@@ -10,6 +10,7 @@
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/run_observer.hpp"
 #include "cohort/mlab/run/run_operator.hpp"
 #include "cohort/mlab/run/run_result.hpp"
 
@@ -29,6 +30,7 @@ struct RobotsRunOptions {
   std::string log_path;
   std::string picture_png, picture_svg;
   bool quiet = false;
+  RunObserver* observer = nullptr;  ///< Watches the run (the web console); null: none.
   /// The operator, if any (docs/operator.md). The robots move personality sliders
   /// with their own personality files (their --personality).
   RunOperator operator_setup;
