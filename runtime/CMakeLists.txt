@@ -32,6 +32,9 @@ set(COHORT_RUNTIME_UGV_SOURCES
   src/ugv/goal_speed.cpp
   src/ugv/obstacle_speed.cpp
   src/ugv/hold_steer.cpp
+  src/ugv/teleautonomy_steer.cpp
+  src/ugv/teleautonomy_speed.cpp
+  src/ugv/noise_steer.cpp
 )
 set(COHORT_RUNTIME_FSA_SOURCES
   src/fsa/trigger.cpp
@@ -77,6 +80,7 @@ cohort_set_warnings(cohort_runtime)
 # executables link besides the runtime; controllers themselves know nothing of LCM).
 add_library(cohort_runtime_lcm STATIC
   src/lcm/convert.cpp
+  src/lcm/robot_hardware.cpp
   src/lcm/robot_host.cpp
   src/lcm/robot_main.cpp
 )

@@ -88,9 +88,31 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
   TeamView view;
   double time_s = 0.0;
   bool held = false;  // the tick was held back: nothing moved since the last turn
+  // The executor's orders and events of one update, passed on; the turn's events
+  // gather in `events` for the observer.
+  auto update = [&] {
+    orders.clear();
+    const std::size_t first = events.size();
+    executor.update(view, &orders, &events);
+    for (const auto& order : orders) link.send(order);
+    for (std::size_t i = first; i < events.size(); ++i) {
+      const ProgressEvent& e = events[i];
+      const std::string line = progress_line(e, wall());
+      if (!o.quiet || e.kind == ProgressKind::mission_failed || e.kind == ProgressKind::step_failed)
+        out << line << "\n" << std::flush;
+      link.progress(e, line);
+    }
+  };
   while (!stop.load()) {
     if (held || link.view(&view)) {
-      if (!held) time_s = view.time_s;
+      events.clear();
+      if (!held) {
+        time_s = view.time_s;
+        update();
+      }
+      // The operator acts on what this turn's update started (a continue at 0 ends a
+      // step that waits from the start); a continue carried out moves the mission on
+      // at once, in a second update on the same view.
       actions.clear();
       operated.clear();
       for (OperatorInput* input : o.operators) {
@@ -98,22 +120,17 @@ double run_loop(MissionExecutor& executor, TeamLink& link, const RunLoopOptions&
         input->poll_refused(time_s, &operated);
       }
       const Plan* plan = o.operator_context ? o.operator_context->plan : nullptr;
-      for (const auto& action : actions) operated.push_back(carry_out(action, time_s, link, executor, o));
+      bool continued = false;
+      for (const auto& action : actions) {
+        operated.push_back(carry_out(action, time_s, link, executor, o));
+        continued = continued || (action.verb == OperatorVerb::continue_mission && operated.back().accepted);
+      }
       for (auto& event : operated) {
         place(&event, plan, view);
         if (!o.quiet || !event.accepted) out << operator_line(event) << "\n" << std::flush;
         link.operated(event);
       }
-      orders.clear();
-      events.clear();
-      if (!held) executor.update(view, &orders, &events);
-      for (const auto& order : orders) link.send(order);
-      for (const auto& e : events) {
-        const std::string line = progress_line(e, wall());
-        if (!o.quiet || e.kind == ProgressKind::mission_failed || e.kind == ProgressKind::step_failed)
-          out << line << "\n" << std::flush;
-        link.progress(e, line);
-      }
+      if (continued) update();
       if (o.observer) o.observer->on_turn({view, executor, events, operated, link, held});
       if (executor.finished()) break;
       if (time_s >= o.max_time_s) {

@@ -4,10 +4,12 @@
 /// turn it takes what the console sees of the team, lets the mission executor answer
 /// with mission steps and progress events, sends the steps, prints and passes on the
 /// events, and lets a tick pass. What differs between runs is a TeamLink. The
-/// operator's actions (OperatorInput) are taken each turn before the executor's. A
-/// RunObserver watches each turn, and a RunPacer may hold the next tick back (the
-/// wall clock's pace, a pause): then the loop turns without a tick, taking the
-/// operator's actions and keeping the link alive, until the pacer lets it go.
+/// operator's actions (OperatorInput) are taken each turn after the executor's
+/// update, so they act on the step it started; a continue moves the mission on at
+/// once (a second update on the same view). A RunObserver watches each turn, and a
+/// RunPacer may hold the next tick back (the wall clock's pace, a pause): then the
+/// loop turns without a tick, taking the operator's actions and keeping the link
+/// alive, until the pacer lets it go.
 
 #include "cohort/mlab/operator/check_operator.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"

@@ -1,0 +1,15 @@
+# The hardware drivers: the Nomad codec against the reference's example packets,
+# the byte streams over real ptys, the host's side of the line and the driver against
+# the emulators over real ptys. Every test is labelled hw (`ctest -L hw`).
+cohort_add_test(hw_codec_tests SOURCES nomad_codec_test.cpp LIBS cohort::hw LABELS hw)
+cohort_add_test(hw_stream_tests SOURCES stream_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_line_tests SOURCES nomad_line_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_tools_tests SOURCES tools_test.cpp LIBS LABELS hw)
+target_compile_definitions(hw_tools_tests PRIVATE NOMADCTL_PATH="$<TARGET_FILE:nomadctl>"
+                           NOMAD_EMULATOR_PATH="$<TARGET_FILE:nomad-emulator>")
+add_dependencies(hw_tools_tests nomadctl nomad-emulator)
+cohort_add_test(hw_body_tests SOURCES nomad_body_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_robot_tests SOURCES robot_hw_test.cpp LIBS cohort::hw_emulators cohort::runtime_lcm LABELS hw)
+target_compile_definitions(hw_robot_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
+add_dependencies(hw_robot_tests scouts)
+cohort_add_test(hw_cognachrome_tests SOURCES cognachrome_test.cpp LIBS cohort::hw_emulators LABELS hw)
