@@ -360,7 +360,12 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   loop.observer = o.observer;
   if (o.observer) o.observer->on_start({plan, snapshot_world, false, {}, op.personality ? &*op.personality : nullptr});
   run_loop(executor, link, loop, stop, wall_start, out);
-  bus.handleTimeout(10);  // let the log take the last messages
+  // Let the log take the last messages (a joystick's release sent at the last turn
+  // among them): each call handles one, so go on until the bus is quiet, for 200 ms
+  // at most (robots out there never stop talking).
+  for (const auto until = Clock::now() + std::chrono::milliseconds(200);
+       Clock::now() < until && bus.handleTimeout(10) > 0;) {
+  }
   link.finish();
 
   RunResult& r = *result;
