@@ -268,6 +268,9 @@ void add_replay_options(CLI::App& replay, ReplaySettings* r) {
   replay.add_option("--svg", r->options.picture_svg, "Draw the run as SVG")->type_name("FILE.svg");
   replay.add_option("--overlay", r->options.overlay_path, "The overlay, instead of the one the log names")
       ->type_name("FILE.ovl");
+  replay.add_option("--operator-script", r->options.operator_script,
+                    "Write the operator's actions as an operator script (mlab run --operator)")
+      ->type_name("FILE.op");
   replay.footer("Exit status: 0 drawn, 2 usage or I/O.");
 }
 
@@ -346,7 +349,8 @@ int main(int argc, char** argv) {
                                    "the robots");
     return run_mission(run_settings);
   }
-  if (replay_settings.options.picture_png.empty() && replay_settings.options.picture_svg.empty())
-    return cli::usage_error(app, "replay needs --picture or --svg");
+  if (replay_settings.options.picture_png.empty() && replay_settings.options.picture_svg.empty() &&
+      replay_settings.options.operator_script.empty())
+    return cli::usage_error(app, "replay needs --picture, --svg or --operator-script");
   return replay_run(replay_settings);
 }

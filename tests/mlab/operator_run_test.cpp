@@ -290,3 +290,40 @@ TEST_CASE("mlab replay prints what the operator did and marks it on the trails, 
     CHECK(text.find("pause") == std::string::npos);  // refused: nothing to mark
   }
 }
+
+TEST_CASE("the actions a run's log records, saved as an operator script, give the same run again") {
+  // Live actions (mlab send) at whatever ticks they came, then the script replay writes.
+  const std::string url = lcm_url(7746);
+  const std::string first_log = temp_path("saved_first.lcmlog");
+  ChildProcess run({MLAB_PATH, "run", "--inproc", "--listen", "--lcm-url", url, "--log", first_log, "--step-timeout",
+                    "100000000", "--max-time", "1000000000", kTestData + "wait.cmdl"},
+                   temp_path("saved_first.txt"));
+  auto send = [&](std::vector<std::string> words) {
+    std::vector<std::string> argv{MLAB_PATH, "send", "--lcm-url", url, "--wait", "2"};
+    argv.insert(argv.end(), words.begin(), words.end());
+    ChildProcess p(argv, temp_path("saved_send.txt"));
+    return p.wait(std::chrono::seconds(30));
+  };
+  int status = 1;
+  for (int attempt = 0; attempt < 20 && status != 0; ++attempt) status = send({"joystick", "0.5", "0.5", "unit", "bravo"});
+  REQUIRE(status == 0);
+  REQUIRE(send({"personality", "Wanderlust", "0.7"}) == 0);
+  REQUIRE(send({"continue"}) == 0);
+  REQUIRE(send({"joystick", "off", "unit", "bravo"}) == 0);
+  REQUIRE(send({"continue"}) == 0);
+  REQUIRE(run.wait(std::chrono::seconds(60)) == 0);
+  const std::string first = run.output();
+  const std::string saved = temp_path("saved.op");
+  ChildProcess replay({MLAB_PATH, "replay", first_log, "--operator-script", saved}, temp_path("saved_replay.txt"));
+  REQUIRE(replay.wait(std::chrono::seconds(60)) == 0);
+  std::ifstream in(saved);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  INFO(text);
+  CHECK(text.find(" joystick 0.5 0.5 unit bravo  # send ") != std::string::npos);
+  // Run again with the saved script: the same trajectory, bit for bit.
+  const Run again = mlab({"--inproc", "--operator", saved, kTestData + "wait.cmdl"}, "saved_again");
+  INFO(first);
+  INFO(again.output);
+  REQUIRE(again.status == 0);
+  CHECK(value_after(again.output, "trajectory hash") == value_after(first, "trajectory hash"));
+}

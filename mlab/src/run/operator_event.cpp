@@ -1,11 +1,17 @@
 #include "cohort/mlab/run/operator_event.hpp"
 
+#include "cohort/support/format_number.hpp"
+
 #include <cstdio>
 
 namespace cohort::mlab {
 
 std::string operator_words(const OperatorEvent& e) {
   return e.unparsed_text.empty() ? format_operator_action(e.action) : e.unparsed_text;
+}
+
+std::string script_line(const OperatorEvent& e) {
+  return "at " + support::shortest_number(e.time_s) + " " + operator_words(e);
 }
 
 std::string operator_line(const OperatorEvent& e) {

@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 namespace cohort::mlab {
@@ -35,6 +36,7 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
   if (!log.good()) return fail("cannot read it as an LCM log");
 
   ReplayResult r;
+  std::string script;  // the operator's actions carried out, as script lines
   render::RunRecord record;
   render::WorldState world;
   bool have_info = false, started = false;
@@ -118,6 +120,7 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       const OperatorEvent event = operator_event_of(a);
       out << operator_line(event) << "\n";
       if (auto mark = picture_mark(event)) record.add_mark(std::move(*mark));
+      if (event.accepted) script += script_line(event) + "  # " + event.action.origin + "\n";
       ++r.operator_actions;
     } else if (e->channel == lcmtypes::kMissionProgressChannel) {
       lcmt_mission_progress p;
@@ -135,6 +138,11 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
     return fail(why);
   if (!options.picture_svg.empty() && !render::render_svg(record, render_options, options.picture_svg, &why))
     return fail(why);
+  if (!options.operator_script.empty()) {
+    std::ofstream file(options.operator_script);
+    file << "# The operator's actions of the run logged in " << log_path << " (mlab replay).\n" << script;
+    if (!file.good()) return fail("cannot write the operator script " + options.operator_script);
+  }
   *result = r;
   return true;
 }

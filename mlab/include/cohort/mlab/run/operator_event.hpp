@@ -33,6 +33,10 @@ std::string operator_line(const OperatorEvent& event);
 /// The event as the COHORT/MLAB/OPERATOR message.
 lcmt_operator_action operator_message(const OperatorEvent& event, std::int64_t utime);
 
+/// The event as a line of an operator script ("at 120 joystick 0 -1"), so that the
+/// actions of a run (live ones included) can be run again with --operator.
+std::string script_line(const OperatorEvent& event);
+
 /// The action's words: format_operator_action's, or the unparsed text.
 std::string operator_words(const OperatorEvent& event);
 

@@ -10,8 +10,11 @@
 namespace cohort::mlab {
 
 struct ReplayOptions {
-  std::string picture_png, picture_svg;  ///< At least one.
+  std::string picture_png, picture_svg;  ///< At least one (or operator_script).
   std::string overlay_path;              ///< "" to use the one the log names.
+  /// Writes the operator's actions that were carried out as an operator script
+  /// (`at T ACTION` lines, by time), to run them again with --operator; "" not.
+  std::string operator_script;
 };
 
 struct ReplayResult {
