@@ -32,6 +32,9 @@ find_program(LCM_GEN_EXECUTABLE lcm-gen REQUIRED)
 find_package(box2d REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(CLI11 2 REQUIRED CONFIG)
+# The web console: Boost.Beast (header-only) for HTTP and WebSocket, nlohmann's JSON.
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(support)
 add_subdirectory(mission)
@@ -43,8 +46,10 @@ add_subdirectory(robots)
 add_subdirectory(body)
 add_subdirectory(odl)
 add_subdirectory(render)
+add_subdirectory(hw)
 add_subdirectory(sim)
 add_subdirectory(mlab)
+add_subdirectory(console)
 
 include(CohortPackage)
 

@@ -17,6 +17,7 @@
 
 #include "operator_parameters.hpp"
 #include "run_pictures.hpp"
+#include "cohort/mlab/run/status_reports.hpp"
 #include "team_joystick.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -41,6 +42,8 @@ struct Robot {
   Clock::time_point last_heard;
   bool dead = false;
   std::string death_reason;
+  lcmt_robot_status status;  // the latest, for the console's display
+  bool has_report = false;
 };
 
 struct Listener final : body::PresenceListener {
@@ -69,6 +72,8 @@ struct Listener final : body::PresenceListener {
     lcmt_robot_status m;
     if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed);
     Robot& r = heard(m.robot_id);
+    r.status = m;
+    r.has_report = true;
     if (m.loop.cycles <= 0) return;  // no perception stepped on yet: no position
     r.has_status = true;
     r.pose = runtime::lcm::from_message(m.pose);
@@ -192,7 +197,7 @@ class RobotsLink final : public TeamLink {
              << (r.dead ? "died (" + r.death_reason + ")" : "no heartbeat for " + std::to_string(silent_s) + " s")
              << "; last at (" << r.pose.position_m.x() << ", " << r.pose.position_m.y() << ")\n";
       }
-      out->robots.push_back({pr.id, r.pose.position_m, !lost_[k]});
+      out->robots.push_back({pr.id, r.pose.position_m, !lost_[k], r.pose.heading_rad});
       render::RobotBody body;
       body.id = pr.id;
       body.pose = r.pose;
@@ -249,6 +254,16 @@ class RobotsLink final : public TeamLink {
       publish_joystick(joystick_.touched());  // a lost release would leave the stick held
     }
     return true;
+  }
+
+  void reports(std::vector<RobotReport>* out) override {
+    out->clear();
+    for (const auto& pr : plan_.robots) {
+      const Robot& r = robot(pr.id);
+      RobotReport report;
+      report.id = pr.id;
+      out->push_back(r.has_report ? report_of(r.status, pr.id) : report);
+    }
   }
 
   /// Closes the picture's record with the last snapshot.
@@ -328,6 +343,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   if (!odl::build_overlay_scene(plan.overlay, drawn, &scene, &why)) scene = {};
   render::WorldState snapshot = render::world_of(std::move(scene));
   const lcmt_run_info info = make_run_info(plan, snapshot, false, utime_now());
+  const render::WorldState snapshot_world = snapshot;
   bus.publish(std::string(lcmtypes::kRunInfoChannel), &info);
 
   RunOperator op = o.operator_setup;
@@ -340,7 +356,10 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   RobotsLink link(plan, o, bus, listener, std::move(lcm_of), std::move(snapshot), err);
   const auto wall_start = Clock::now();
   const OperatorContext context = operator_context(plan, op);
-  run_loop(executor, link, loop_options(o.max_time_s, o.quiet, op, context), stop, wall_start, out);
+  RunLoopOptions loop = loop_options(o.max_time_s, o.quiet, op, context);
+  loop.observer = o.observer;
+  if (o.observer) o.observer->on_start({plan, snapshot_world, false, {}, op.personality ? &*op.personality : nullptr});
+  run_loop(executor, link, loop, stop, wall_start, out);
   bus.handleTimeout(10);  // let the log take the last messages
   link.finish();
 

@@ -6,13 +6,18 @@
 /// events, and lets a tick pass. What differs between runs is a TeamLink. The
 /// operator's actions (OperatorInput) are taken each turn after the executor's
 /// update, so they act on the step it started; a continue moves the mission on at
-/// once (a second update on the same view).
+/// once (a second update on the same view). A RunObserver watches each turn, and a
+/// RunPacer may hold the next tick back (the wall clock's pace, a pause): then the
+/// loop turns without a tick, taking the operator's actions and keeping the link
+/// alive, until the pacer lets it go.
 
 #include "cohort/mlab/operator/check_operator.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
 #include "cohort/mlab/run/operator_event.hpp"
 #include "cohort/mlab/run/operator_input.hpp"
 #include "cohort/mlab/run/progress.hpp"
+#include "cohort/mlab/run/run_observer.hpp"
+#include "cohort/mlab/run/run_pacer.hpp"
 #include "cohort/mlab/run/team_view.hpp"
 
 #include <atomic>
@@ -45,6 +50,11 @@ class TeamLink {
   virtual bool operate(const OperatorAction& action, std::string* why) = 0;
   /// Passes an operator action carried out or refused on (the log, the listeners).
   virtual void operated(const OperatorEvent& event) = 0;
+  /// While a tick is held back: handles what has come (heartbeats) without a tick.
+  virtual void idle() {}
+  /// What the robots report of themselves now, one entry a robot (for observers;
+  /// none by default).
+  virtual void reports(std::vector<RobotReport>* out) { out->clear(); }
 };
 
 struct RunLoopOptions {
@@ -59,6 +69,8 @@ struct RunLoopOptions {
   /// The run's pacing, which takes pause, resume and step (true when it did); unset,
   /// a run has none, and they are refused.
   std::function<bool(const OperatorAction& action, std::string* why)> pacing;
+  RunObserver* observer = nullptr;  ///< Watches every turn; null: none.
+  RunPacer* pacer = nullptr;        ///< Holds ticks back; null: every tick goes at once.
 };
 
 /// Carries `executor`'s plan out over `link` until the mission ends, `stop` is set,
