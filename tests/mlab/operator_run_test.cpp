@@ -265,6 +265,7 @@ TEST_CASE("a run that listens takes mlab send's actions, and the operator's cont
   REQUIRE(records.size() >= 5);
   CHECK(records.back().text == "continue");
   CHECK(records.back().accepted);
+  std::filesystem::remove(log);  // a waiting run logs many ticks
 }
 
 TEST_CASE("mlab replay prints what the operator did and marks it on the trails, as the run's own picture does") {
@@ -320,10 +321,15 @@ TEST_CASE("the actions a run's log records, saved as an operator script, give th
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   INFO(text);
   CHECK(text.find(" joystick 0.5 0.5 unit bravo  # send ") != std::string::npos);
-  // Run again with the saved script: the same trajectory, bit for bit.
-  const Run again = mlab({"--inproc", "--operator", saved, kTestData + "wait.cmdl"}, "saved_again");
+  // Run again with the saved script (and the same time limits): the same trajectory, bit for bit.
+  const Run again = mlab({"--inproc", "--operator", saved, "--step-timeout", "100000000", "--max-time", "1000000000",
+                          kTestData + "wait.cmdl"},
+                         "saved_again");
   INFO(first);
   INFO(again.output);
   REQUIRE(again.status == 0);
   CHECK(value_after(again.output, "trajectory hash") == value_after(first, "trajectory hash"));
+  // Waiting runs log many ticks.
+  std::filesystem::remove(first_log);
+  std::filesystem::remove(again.log);
 }
