@@ -283,7 +283,7 @@ int run_mission(const RunSettings& r) {
   bool unreadable = false;
   // With an operator, the commands that wait for one (TELOP) are carried out.
   mlab::PlanOptions plan_options;
-  plan_options.with_operator = !r.operator_script.empty() || r.listen;
+  plan_options.with_operator = !r.operator_script.empty() || r.listen || !r.serve.endpoint.empty();
   const bool ok = mlab::load_plan(r.mission, &plan, diagnostics, &unreadable, plan_options);
   std::cerr << diagnostics.render();
   if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
