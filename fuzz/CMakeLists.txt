@@ -101,7 +101,8 @@ list(TRANSFORM operator_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
 add_executable(operator_fuzz operator_fuzz.cpp ${operator_sources} ${support_sources})
 target_include_directories(operator_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src ${PROJECT_SOURCE_DIR}/runtime/include
-  ${PROJECT_SOURCE_DIR}/lcmtypes/include ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/mission/include ${PROJECT_SOURCE_DIR}/lcmtypes/include ${PROJECT_SOURCE_DIR}/support/include
+  ${PROJECT_BINARY_DIR}/support/include)
 target_link_libraries(operator_fuzz PRIVATE Eigen3::Eigen)
 target_compile_options(operator_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
