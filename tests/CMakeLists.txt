@@ -42,6 +42,7 @@ add_subdirectory(render)
 add_subdirectory(hw)
 add_subdirectory(sim)
 add_subdirectory(mlab)
+add_subdirectory(console)
 add_subdirectory(tools)
 
 if(COHORT_BUILD_EXAMPLES)

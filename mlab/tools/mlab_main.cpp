@@ -1,15 +1,25 @@
 // mlab: the Cohort console. See docs/mlab.md.
 //
-//   mlab check MISSION
+//   mlab check MISSION [--operator FILE] [--personality FILE]
 //   mlab run [options] MISSION
 //   mlab replay LOG --picture FILE.png [--svg FILE.svg]
+//   mlab send ACTION ...
+//   mlab watch [ADDR:]PORT [options]
 //
 // Exit status: check: 0 the script is valid, 1 it has errors; run: 0 the mission
-// completed, 1 it did not (or the script has errors); replay: 0 drawn; 2 for usage or
-// I/O errors in every command.
+// completed, 1 it did not (or the script has errors); replay: 0 drawn; send: 0 the
+// run carried the action out, 1 it refused it or none answered; watch: 0 when
+// stopped (Ctrl-C); 2 for usage or I/O errors in every command.
 
+#include "cohort/console/run_console.hpp"
+#include "cohort/console/serve_request.hpp"
+#include "cohort/console/watch.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/run/emulated_run.hpp"
+#include "cohort/mlab/operator/check_operator.hpp"
+#include "cohort/mlab/operator/operator_script.hpp"
+#include "cohort/mlab/operator/personality_file.hpp"
+#include "cohort/mlab/run/send_action.hpp"
 #include "cohort/mlab/run/replay.hpp"
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
@@ -24,6 +34,8 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -74,6 +86,11 @@ struct RunSettings {
   std::string lcm_url;
   double seed = 1;
   std::vector<std::pair<std::string, double>> overrides;  // --param
+  std::string operator_script, personality;
+  bool listen = false;
+  console::ServeRequest serve;              // --serve, --token, --public-view
+  std::optional<double> realtime;           // --realtime [FACTOR]
+  bool keep_serving = false;
 };
 
 // --robot NAME=EXECUTABLE and --param KEY=NUMBER.
@@ -93,6 +110,25 @@ void add_mapping_options(CLI::App& run, RunSettings* r) {
       throw CLI::ValidationError("--param needs KEY=NUMBER, got '" + v + "'");
     r->overrides.emplace_back(v.substr(0, eq), value);
   }, "Give every robot this parameter, over NEW-ROBOT's (repeatable)")->type_name("KEY=NUMBER");
+}
+
+// The web console (--serve ...) and the run's pace (--realtime).
+void add_console_options(CLI::App& run, RunSettings* r) {
+  run.add_option("--serve", r->serve.endpoint, "Serve the web console here while the mission runs (docs/console.md)")
+      ->type_name("[ADDR:]PORT");
+  run.add_option("--token", r->serve.token, "What every control must carry (one is made when ADDR is not loopback)")
+      ->type_name("T");
+  run.add_option("--public-view", r->serve.public_view, "Also serve a read-only view here, without the token")
+      ->type_name("[ADDR:]PORT");
+  run.add_flag("--keep-serving", r->keep_serving, "After the run, serve its last state until Ctrl-C");
+  run.add_option_function<std::string>("--realtime", [r](const std::string& text) {
+    double x = 0;
+    if (!support::parse_finite_number(text, &x) || x < 0)
+      throw CLI::ValidationError("--realtime takes a factor >= 0 (mission seconds a wall second), got '" + text +
+                                 "'; write --realtime=FACTOR before the mission");
+    r->realtime = x;
+  }, "Keep mission time to the wall clock times FACTOR (1; 0 as fast as it goes; 1 with --serve)")
+      ->expected(0, 1)->default_str("1")->type_name("[FACTOR]");
 }
 
 void add_run_options(CLI::App& run, RunSettings* r) {
@@ -129,12 +165,67 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   run.add_flag("--solid-boundaries", r->sim.world.solid_boundaries,
                "BOUNDARY lines are walls (MissionLab only drew them)");
   run.add_flag("--quiet", r->quiet, "No progress lines, only the summary");
+  run.add_option("--operator", r->operator_script, "A scripted operator: 'at T ACTION' lines (docs/operator.md)")
+      ->type_name("FILE");
+  run.add_flag("--listen", r->listen, "Take operator actions from mlab send over LCM");
+  run.add_option("--personality", r->personality,
+                 "The personality the operator's sliders move (personality_file beside the mission)")
+      ->type_name("FILE");
+  add_console_options(run, r);
   run.footer("Exit status: 0 the mission completed, 1 it did not (or the script has errors), 2 usage or I/O.");
+}
+
+// The default robot's parameter keys, when every robot of the plan is the default
+// robot (its keys are then known before the run); empty otherwise.
+std::vector<std::string> default_robot_keys(const mlab::Plan& plan, const mlab::ExecutableOptions& executables) {
+  for (const auto& kind : plan.kinds) {
+    if (!mlab::is_default_robot_name(kind.executable)) return {};
+    for (const auto& [name, executable] : executables.mappings)
+      if (name == kind.name || name == kind.executable) return {};
+  }
+  std::string error;
+  auto controller = generated::scout::make_controller(1, &error);
+  if (!controller) return {};
+  std::vector<std::string> keys;
+  for (const auto& p : controller->parameters().parameters()) keys.push_back(p.key);
+  return keys;
+}
+
+// The run's operator: its script (checked against the plan before anything starts),
+// mlab send, the personality. Returns the exit status to stop with, or nothing.
+std::optional<int> set_up_operator(const mlab::Plan& plan, const RunSettings& r, mlab::RunOperator* op,
+                                   std::unique_ptr<mlab::ScriptedOperator>* script) {
+  if (r.operator_script.empty() && !r.listen && r.personality.empty() && r.serve.endpoint.empty()) return std::nullopt;
+  std::string error;
+  bool no_file = false;
+  if (!mlab::load_run_personality(r.personality, r.mission, &op->personality_path, &op->personality, &error,
+                                  &no_file)) {
+    if (no_file) std::cerr << "mlab: " << error << "\n";
+    else std::cerr << error;
+    return no_file ? cli::kExitUsage : cli::kExitBadInput;
+  }
+  if (!op->personality_path.empty() && !r.quiet)
+    std::cout << "mlab: personality " << op->personality_path << " (" << op->personality->sliders.size()
+              << " traits)\n";
+  if (!r.robots) op->parameter_keys = default_robot_keys(plan, r.executables);
+  op->listen = r.listen;
+  if (r.operator_script.empty()) return std::nullopt;
+  support::Diagnostics diagnostics;
+  mlab::OperatorScript parsed;
+  bool unreadable = false;
+  bool ok = mlab::load_operator_script(r.operator_script, &parsed, diagnostics, &unreadable);
+  if (ok) ok = mlab::check_operator_script(parsed, mlab::operator_context(plan, *op), diagnostics);
+  std::cerr << diagnostics.render();
+  if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
+  *script = std::make_unique<mlab::ScriptedOperator>(std::move(parsed));
+  op->inputs.push_back(script->get());
+  return std::nullopt;
 }
 
 // The mission with robots that run on their own; false when it could not run.
 bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                     mlab::RunResult* result, std::string* error) {
+                     const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
+                     std::string* error) {
   mlab::RobotsRunOptions real;
   real.lcm_url = r.lcm_url;
   real.wait_births_s = r.wait_births_s;
@@ -145,13 +236,16 @@ bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::E
   real.picture_png = r.picture;
   real.picture_svg = r.svg;
   real.quiet = r.quiet;
+  real.operator_setup = op;
+  real.observer = observer;
   return mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, result, error);
 }
 
 // The mission on emulated bases, each robot's executable driving its own; false when
 // it could not run.
 bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                  mlab::RunResult* result, std::string* error) {
+                  const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
+                  std::string* error) {
   mlab::EmulatedRunOptions emulated;
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &emulated.kinds, &notes, error)) return false;
@@ -170,11 +264,14 @@ bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::Exec
   real.picture_png = r.picture;
   real.picture_svg = r.svg;
   real.quiet = r.quiet;
+  real.operator_setup = op;
+  real.observer = observer;
   return mlab::run_emulated(plan, emulated, g_stop, std::cout, std::cerr, result, error);
 }
 
 // The mission in the embedded simulator; false when it could not run.
 bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
+                      const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunPacer* pacer,
                       mlab::RunResult* result, std::string* error) {
   mlab::SimRunOptions sim = r.sim;
   std::vector<std::string> notes;
@@ -192,28 +289,79 @@ bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::
   sim.picture_png = r.picture;
   sim.picture_svg = r.svg;
   sim.quiet = r.quiet;
+  sim.operator_setup = op;
+  sim.observer = observer;
+  sim.pacer = pacer;
   return mlab::run_in_simulator(plan, sim, g_stop, std::cout, std::cerr, result, error);
+}
+
+// The web console of the run (--serve); the exit status to stop with when it cannot listen.
+std::optional<int> serve_console(const RunSettings& r, mlab::RunPacer* pacer, std::unique_ptr<console::RunConsole>* web) {
+  console::RunConsoleOptions options;
+  options.pacer = pacer;
+  bool made_token = false;
+  std::string error;
+  if (!console::make_server_config(r.serve, &options.server, &made_token, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  *web = console::RunConsole::create(options, [](const std::string& line) {
+    std::cerr << "mlab: " << line << "\n" << std::flush;
+  }, &error);
+  if (!*web) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  if (made_token) std::cout << "mlab: the console's token is " << options.server.token << "\n";
+  std::cout << "mlab: console at " << (*web)->url() << "\n";
+  if (const auto view = (*web)->public_view_url()) std::cout << "mlab: public view at " << *view << "\n";
+  std::cout << std::flush;
+  return std::nullopt;
 }
 
 int run_mission(const RunSettings& r) {
   support::Diagnostics diagnostics;
   mlab::Plan plan;
   bool unreadable = false;
-  const bool ok = mlab::load_plan(r.mission, &plan, diagnostics, &unreadable);
+  // With an operator, the commands that wait for one (TELOP) are carried out.
+  mlab::PlanOptions plan_options;
+  plan_options.with_operator = !r.operator_script.empty() || r.listen || !r.serve.endpoint.empty();
+  const bool ok = mlab::load_plan(r.mission, &plan, diagnostics, &unreadable, plan_options);
   std::cerr << diagnostics.render();
   if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
   for (const auto& [key, value] : r.overrides) set_parameter(&plan, key, value);
+  mlab::RunOperator op;
+  std::unique_ptr<mlab::ScriptedOperator> script;
+  if (const auto status = set_up_operator(plan, r, &op, &script)) return *status;
+
+  // The pace of a simulated run (--realtime, and the pause of the console or of
+  // mlab send): watched, a run goes in real time unless told otherwise.
+  std::unique_ptr<mlab::RunPacer> pacer;
+  if (!r.robots && (r.realtime || !r.serve.endpoint.empty() || r.listen))
+    pacer = std::make_unique<mlab::RunPacer>(r.realtime.value_or(r.serve.endpoint.empty() ? 0.0 : 1.0));
+  if (pacer) op.pacing = [p = pacer.get()](const mlab::OperatorAction& a, std::string* why) { return p->apply(a, why); };
+  else if (r.robots)
+    op.pacing = [](const mlab::OperatorAction& a, std::string* why) {
+      *why = "the robots run on their own clocks (--robots): mlab cannot " + mlab::format_operator_action(a) + " them";
+      return false;
+    };
+  std::unique_ptr<console::RunConsole> web;
+  if (!r.serve.endpoint.empty()) {
+    if (const auto status = serve_console(r, pacer.get(), &web)) return *status;
+    op.inputs.push_back(&web->input());
+  }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   mlab::ExecutorConfig executor;
   executor.step_timeout_s = r.step_timeout_s;
   executor.stop_on_loss = r.stop_on_loss;
+  executor.operator_attached = mlab::attached(op);
   std::string error;
   mlab::RunResult result;
-  const bool ran = !r.emulate.empty() ? run_emulated(plan, r, executor, &result, &error)
-                   : r.robots        ? run_with_robots(plan, r, executor, &result, &error)
-                                     : run_in_simulator(plan, r, executor, &result, &error);
+  const bool ran = !r.emulate.empty() ? run_emulated(plan, r, executor, op, web.get(), &result, &error)
+                   : r.robots ? run_with_robots(plan, r, executor, op, web.get(), &result, &error)
+                              : run_in_simulator(plan, r, executor, op, web.get(), pacer.get(), &result, &error);
   if (!ran) {
     std::cerr << "mlab: " << error << "\n";
     return cli::kExitUsage;
@@ -221,6 +369,11 @@ int run_mission(const RunSettings& r) {
   mlab::print_summary(plan, result, std::cout);
   if (!r.log.empty()) std::cout << "mlab: log " << r.log << " (" << result.log_events << " events)\n";
   if (!r.picture.empty()) std::cout << "mlab: picture " << r.picture << "\n";
+  if (web && r.keep_serving) {
+    std::cout << "mlab: the run is over; the console serves its last state at " << web->url() << " until Ctrl-C\n"
+              << std::flush;
+    web->serve_until(g_stop);
+  }
   return result.completed ? cli::kExitOk : cli::kExitBadInput;
 }
 
@@ -236,6 +389,9 @@ void add_replay_options(CLI::App& replay, ReplaySettings* r) {
   replay.add_option("--svg", r->options.picture_svg, "Draw the run as SVG")->type_name("FILE.svg");
   replay.add_option("--overlay", r->options.overlay_path, "The overlay, instead of the one the log names")
       ->type_name("FILE.ovl");
+  replay.add_option("--operator-script", r->options.operator_script,
+                    "Write the operator's actions as an operator script (mlab run --operator)")
+      ->type_name("FILE.op");
   replay.footer("Exit status: 0 drawn, 2 usage or I/O.");
 }
 
@@ -247,7 +403,47 @@ int replay_run(const ReplaySettings& r) {
     return cli::kExitUsage;
   }
   std::cout << "mlab: replayed " << result.events << " events, " << result.states << " states of " << result.robots
-            << " robots; mission " << (result.completed ? "completed" : "not completed") << "\n";
+            << " robots";
+  if (result.operator_actions > 0) std::cout << ", " << result.operator_actions << " operator actions";
+  std::cout << "; mission " << (result.completed ? "completed" : "not completed") << "\n";
+  return cli::kExitOk;
+}
+
+// `mlab watch`'s command line.
+struct WatchSettings {
+  console::ServeRequest serve;
+  console::WatchOptions options;
+};
+
+void add_watch_options(CLI::App& watch, WatchSettings* w) {
+  watch.add_option("ADDRESS", w->serve.endpoint, "Where the console listens: [ADDR:]PORT (ADDR 127.0.0.1)")
+      ->required()->type_name("[ADDR:]PORT");
+  watch.add_option("--token", w->serve.token, "What every control must carry (one is made when ADDR is not loopback)")
+      ->type_name("T");
+  watch.add_option("--public-view", w->serve.public_view, "Also serve a read-only view here, without the token")
+      ->type_name("[ADDR:]PORT");
+  watch.add_option("--lcm-url", w->options.lcm_url, "The team's LCM (LCM's default)")->type_name("URL");
+  watch.add_option("--mission", w->options.mission_path, "The mission, for its steps before the run announces itself")
+      ->type_name("MISSION");
+  cli::add_number(watch, "--lost-after", &w->options.lost_after_s, "Silence after which a robot is shown lost (3)")
+      ->type_name("S");
+  watch.footer("Serves until Ctrl-C. Exit status: 0 stopped, 2 usage or I/O.");
+}
+
+int watch_team(WatchSettings& w) {
+  bool made_token = false;
+  std::string error;
+  if (!console::make_server_config(w.serve, &w.options.server, &made_token, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  if (made_token) std::cout << "mlab: the console's token is " << w.options.server.token << "\n";
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!console::watch_team(w.options, g_stop, std::cout, std::cerr, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
   return cli::kExitOk;
 }
 
@@ -258,8 +454,14 @@ int main(int argc, char** argv) {
   cli::set_up(app, "mlab");
   app.require_subcommand(1);
   std::string check_mission;
+  mlab::tools::CheckOptions check_options;
   auto* check = app.add_subcommand("check", "Parse a CMDL script and its overlay, print the plan");
   check->add_option("MISSION", check_mission, "The CMDL script")->required();
+  check->add_option("--operator", check_options.operator_path, "Check this operator script against the plan too")
+      ->type_name("FILE");
+  check->add_option("--personality", check_options.personality_path,
+                    "The operator's personality (personality_file beside the mission)")
+      ->type_name("FILE");
   check->footer("Exit status: 0 the script is valid, 1 it has errors, 2 usage or I/O.");
   RunSettings run_settings;
   run_settings.executables.default_robot = default_robot_path();
@@ -269,20 +471,58 @@ int main(int argc, char** argv) {
   ReplaySettings replay_settings;
   auto* replay = app.add_subcommand("replay", "Draw a run again from its LCM log");
   add_replay_options(*replay, &replay_settings);
+  std::vector<std::string> send_words;
+  mlab::SendOptions send_options;
+  auto* send = app.add_subcommand("send", "Send one operator action to a running mission (mlab run --listen)");
+  send->add_option("ACTION", send_words, "The action's words: joystick 0 1, personality Aggressiveness 0.9, continue, ...")
+      ->required();
+  send->add_option("--lcm-url", send_options.lcm_url, "The run's LCM (LCM's default)")->type_name("URL");
+  cli::add_number(*send, "--wait", [&send_options](double x) {
+    if (x < 0) throw CLI::ValidationError("--wait needs a number of seconds >= 0");
+    send_options.wait_s = x;
+  }, "Wait this long for the run's answer; 0: do not wait (2)")->type_name("S");
+  // Words after ACTION that look like options ("joystick 0 -1") are the action's.
+  send->prefix_command();
+  send->footer("Exit status: 0 the run carried it out, 1 it refused it or no run answered, 2 usage or LCM.");
+  WatchSettings watch_settings;
+  auto* watch = app.add_subcommand("watch", "Serve a web console for a team already running anywhere LCM reaches");
+  add_watch_options(*watch, &watch_settings);
   if (const auto status = cli::parse(app, argc, argv)) return *status;
 
-  if (check->parsed()) return mlab::tools::check_mission(check_mission, std::cout, std::cerr);
+  if (check->parsed()) {
+    if (!check_options.operator_path.empty()) {
+      support::Diagnostics ignored;
+      mlab::Plan plan;
+      if (mlab::load_plan(check_mission, &plan, ignored))
+        check_options.parameter_keys = default_robot_keys(plan, run_settings.executables);
+    }
+    return mlab::tools::check_mission(check_mission, std::cout, std::cerr, check_options);
+  }
+  if (send->parsed()) {
+    std::string words;
+    for (const auto& w : send_words) words += (words.empty() ? "" : " ") + w;
+    for (const auto& w : send->remaining()) words += (words.empty() ? "" : " ") + w;
+    return mlab::send_action(words, send_options, std::cout, std::cerr);
+  }
   if (run->parsed()) {
     if (run_settings.robots && run_settings.sim.inproc)
       return cli::usage_error(app, "--robots and --inproc exclude each other");
-    if (!run_settings.emulate.empty() && (run_settings.robots || run_settings.sim.inproc))
-      return cli::usage_error(app, "--emulate runs the robots itself: not with --robots or --inproc");
+    if (run_settings.robots && run_settings.realtime)
+      return cli::usage_error(app, "--realtime paces mlab's simulator; robots (--robots) run in real time on their own");
+    if (run_settings.serve.endpoint.empty() &&
+        (!run_settings.serve.token.empty() || !run_settings.serve.public_view.empty() || run_settings.keep_serving))
+      return cli::usage_error(app, "--token, --public-view and --keep-serving go with --serve");
+    if (!run_settings.emulate.empty() && (run_settings.robots || run_settings.sim.inproc || run_settings.realtime))
+      return cli::usage_error(app, "--emulate runs the robots itself, in real time: not with --robots, --inproc or "
+                                   "--realtime");
     if (run_settings.robots && !run_settings.overrides.empty())
       return cli::usage_error(app, "--param sets the parameters of robots mlab starts; with --robots give them to "
                                    "the robots");
     return run_mission(run_settings);
   }
-  if (replay_settings.options.picture_png.empty() && replay_settings.options.picture_svg.empty())
-    return cli::usage_error(app, "replay needs --picture or --svg");
+  if (watch->parsed()) return watch_team(watch_settings);
+  if (replay_settings.options.picture_png.empty() && replay_settings.options.picture_svg.empty() &&
+      replay_settings.options.operator_script.empty())
+    return cli::usage_error(app, "replay needs --picture, --svg or --operator-script");
   return replay_run(replay_settings);
 }

@@ -61,5 +61,5 @@ TEST_CASE("mlab run --emulate takes the kinds it knows, and not with --robots or
   CHECK(unknown.output().find("--emulate") != std::string::npos);
   ChildProcess both({MLAB_PATH, "run", "--emulate", "nomad150", "--robots", dir + "/mission"}, dir + "/both.txt");
   CHECK(both.wait(std::chrono::seconds(10)) == 2);
-  CHECK(both.output().find("--emulate runs the robots itself: not with --robots or --inproc") != std::string::npos);
+  CHECK(both.output().find("--emulate runs the robots itself, in real time: not with --robots, --inproc or --realtime") != std::string::npos);
 }

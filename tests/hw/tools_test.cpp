@@ -22,11 +22,13 @@ std::string temp_dir() {
   return dir.string();
 }
 
-// Waits (a hang guard) until `child`'s output has a line holding `text`; that line.
-std::string wait_for_line(const ChildProcess& child, const std::string& text) {
+// Waits (a hang guard) until `child`'s output has `nth` lines holding `text` (the
+// first, by default); the last of them.
+std::string wait_for_line(const ChildProcess& child, const std::string& text, int nth = 1) {
   for (int i = 0; i < 500; ++i) {
     const std::string out = child.output();
-    const auto at = out.find(text);
+    auto at = out.find(text);
+    for (int k = 1; k < nth && at != std::string::npos; ++k) at = out.find(text, at + text.size());
     if (at != std::string::npos) {
       const auto begin = out.rfind('\n', at) == std::string::npos ? 0 : out.rfind('\n', at) + 1;
       const auto end = out.find('\n', at);
@@ -43,6 +45,7 @@ int nomadctl(const std::string& dir, const std::vector<std::string>& args, std::
   ChildProcess ctl(argv, dir + "/nomadctl.txt");
   const int status = ctl.wait(std::chrono::seconds(30));
   *out = ctl.output();
+  UNSCOPED_INFO("nomadctl " << args.back() << ": " << *out);
   return status;
 }
 
@@ -111,7 +114,7 @@ TEST_CASE("nomadctl drives nomad-emulator's base: exit 0 on a State, 1 on a NAK 
   REQUIRE(wait_for_line(emulator, "base 0 unplugged") != "");
   CHECK(nomadctl(dir, {"--port", port, "gs"}, &out) == 2);
   controls.say("plug 0");
-  REQUIRE(wait_for_line(emulator, "nomad-emulator: base 0 on " + port) != "");
+  REQUIRE(wait_for_line(emulator, "nomad-emulator: base 0 on " + port, 2) != "");  // the first came at the start
   CHECK(nomadctl(dir, {"--port", port, "gs"}, &out) == 0);
   // The other base was left alone: it faces north where it was switched on.
   CHECK(nomadctl(dir, {"--port", dir + "/nomad1", "gs"}, &out) == 0);

@@ -118,7 +118,8 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
   std::vector<RobotLaunch> launches;
   for (const auto& robot : plan.robots) {
     const auto& pose = starts[static_cast<std::size_t>(robot.id)].pose;
-    auto a = robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.robots.lcm_url);
+    auto a = robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.robots.lcm_url,
+                             o.robots.operator_setup.personality_path);
     a.insert(a.end(), {"--hw", "nomad150:" + links[static_cast<std::size_t>(robot.id)] +
                                    ",x=" + exact_number(pose.position_m.x()) + ",y=" +
                                    exact_number(pose.position_m.y()) +

@@ -1,22 +1,24 @@
 #include "cohort/mlab/run/replay.hpp"
 
+#include "cohort/mlab/run/run_info.hpp"
+
 #include "cohort/lcmt_mission_progress.hpp"
+#include "cohort/lcmt_operator_action.hpp"
+#include "cohort/mlab/run/operator_event.hpp"
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmtypes/channels.hpp"
-#include "cohort/odl/parser.hpp"
-#include "cohort/odl/scene.hpp"
 #include "cohort/render/render.hpp"
 #include "cohort/render/run_record.hpp"
 #include "cohort/render/world_state.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
-#include "cohort/support/diagnostic.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 namespace cohort::mlab {
@@ -33,6 +35,7 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
   if (!log.good()) return fail("cannot read it as an LCM log");
 
   ReplayResult r;
+  std::string script;  // the operator's actions carried out, as script lines
   render::RunRecord record;
   render::WorldState world;
   bool have_info = false, started = false;
@@ -57,27 +60,11 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       if (info.decode(e->data, 0, size) < 0) return fail("event " + std::to_string(e->eventnum) + ": a damaged run description");
       have_info = true;
       record.set_mission_name(info.mission_name);
-      const std::string overlay_path = options.overlay_path.empty() ? info.overlay_path : options.overlay_path;
-      odl::Overlay overlay;
-      if (!overlay_path.empty()) {
-        support::Diagnostics diags;
-        if (odl::load_overlay(overlay_path, &overlay, diags)) {
-          record.set_overlay(overlay);
-        } else {
-          out << "mlab: replay: the overlay " << overlay_path << " is not readable; drawing without it\n";
-          overlay = {};
-        }
-      }
-      std::string why;
-      odl::SceneOptions drawn;
-      drawn.solid_boundaries = info.solid_boundaries;
-      odl::OverlayScene scene;
-      if (!odl::build_overlay_scene(overlay, drawn, &scene, &why)) scene = {};
-      world = render::world_of(std::move(scene));
-      for (std::size_t i = 0; i < info.obstacle_radii_m.size() && i < info.obstacle_centres_m.size(); ++i) {
-        const render::CircleObstacle o{{info.obstacle_centres_m[i].x, info.obstacle_centres_m[i].y}, info.obstacle_radii_m[i]};
-        if (o.radius_m > 0 && std::isfinite(o.radius_m) && runtime::is_finite(o.centre_m)) world.obstacles.push_back(o);
-      }
+      RunInfoWorld run = world_of_run_info(info, options.overlay_path);
+      if (run.overlay_read) record.set_overlay(run.overlay);
+      else if (!run.overlay_path.empty())
+        out << "mlab: replay: the overlay " << run.overlay_path << " is not readable; drawing without it\n";
+      world = std::move(run.world);
       for (std::size_t i = 0; i < info.robot_ids.size() && i < info.robot_names.size(); ++i)
         record.set_robot_name(info.robot_ids[i], info.robot_names[i]);
       r.robots = info.robot_ids.size();
@@ -110,6 +97,14 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
       world.time_s = std::max(world.time_s, s.perception_time_s);
       world.tick = ++status_ticks;
       take(world);
+    } else if (e->channel == lcmtypes::kOperatorChannel) {
+      lcmt_operator_action a;
+      if (a.decode(e->data, 0, size) < 0) return fail("event " + std::to_string(e->eventnum) + ": a damaged operator action");
+      const OperatorEvent event = operator_event_of(a);
+      out << operator_line(event) << "\n";
+      if (auto mark = picture_mark(event)) record.add_mark(std::move(*mark));
+      if (event.accepted) script += script_line(event) + "  # " + event.action.origin + "\n";
+      ++r.operator_actions;
     } else if (e->channel == lcmtypes::kMissionProgressChannel) {
       lcmt_mission_progress p;
       if (p.decode(e->data, 0, size) < 0) return fail("event " + std::to_string(e->eventnum) + ": a damaged progress report");
@@ -126,6 +121,11 @@ bool replay_log(const std::string& log_path, const ReplayOptions& options, std::
     return fail(why);
   if (!options.picture_svg.empty() && !render::render_svg(record, render_options, options.picture_svg, &why))
     return fail(why);
+  if (!options.operator_script.empty()) {
+    std::ofstream file(options.operator_script);
+    file << "# The operator's actions of the run logged in " << log_path << " (mlab replay).\n" << script;
+    if (!file.good()) return fail("cannot write the operator script " + options.operator_script);
+  }
   *result = r;
   return true;
 }

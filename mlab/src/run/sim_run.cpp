@@ -1,12 +1,17 @@
 #include "cohort/mlab/run/sim_run.hpp"
 
 #include "cohort/lcmt_mission_step.hpp"
+#include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
 #include "cohort/mlab/run/robot_arguments.hpp"
+#include "cohort/mlab/run/lcm_operator_input.hpp"
 #include "cohort/mlab/run/robot_processes.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
+#include "operator_parameters.hpp"
 #include "run_pictures.hpp"
+#include "cohort/mlab/run/status_reports.hpp"
+#include "team_joystick.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
@@ -69,7 +74,8 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   std::vector<RobotLaunch> launches;
   for (const auto& robot : plan.robots)
     launches.push_back(
-        {robot.id, o.kinds[robot.kind].executable, robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.lcm_url)});
+        {robot.id, o.kinds[robot.kind].executable, robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.lcm_url,
+                                                                   o.operator_setup.personality_path)});
   if (!processes.start(launches, why)) {
     processes.stop(0.5);
     return nullptr;
@@ -80,13 +86,24 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   return server;
 }
 
+// Every robot of the run is the default robot (whose parameters mlab knows).
+bool default_robots_only(const SimRunOptions& o) {
+  for (const auto& k : o.kinds)
+    if (!k.default_robot) return false;
+  return true;
+}
+
 // The embedded simulator as the run loop sees it: robots in process (stepped by
 // `team`) or robot processes in lockstep (`server`).
 class SimLink final : public TeamLink {
  public:
-  SimLink(sim::Simulation& simulation, sim::InProcessTeam* team, sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log,
-          RobotProcesses& processes, std::int64_t wall_utime0, std::ostream& err)
-      : simulation_(simulation),
+  SimLink(const Plan& plan, const RunOperator& op, sim::Simulation& simulation, sim::InProcessTeam* team,
+          sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log, RobotProcesses& processes, std::int64_t wall_utime0,
+          std::ostream& err)
+      : plan_(plan),
+        operator_(op),
+        joystick_(plan),
+        simulation_(simulation),
         team_(team),
         server_(server),
         bus_(bus),
@@ -111,12 +128,13 @@ class SimLink final : public TeamLink {
     const sim::WorldState& world = simulation_.state();
     out->time_s = world.time_s;
     out->robots.clear();
-    for (const auto& b : world.robots) out->robots.push_back({b.id, b.pose.position_m, b.alive});
+    for (const auto& b : world.robots) out->robots.push_back({b.id, b.pose.position_m, b.alive, b.pose.heading_rad});
     return true;
   }
 
   void send(const RobotOrder& order) override {
     simulation_.set_mission(order.robot_id, order.step);
+    joystick_.on_order(order.robot_id, order.unit_name);
     if (bus_ || !log_) return;
     runtime::lcm::to_message(order.step, mission_message_);
     mission_message_.unit_name = order.unit_name;
@@ -127,6 +145,32 @@ class SimLink final : public TeamLink {
 
   void progress(const ProgressEvent& event, const std::string& line) override {
     publish(lcmtypes::kMissionProgressChannel, progress_message(event, line, stamp()));
+  }
+
+  void idle() override {
+    if (server_) server_->spin(0);
+  }
+
+  // In process, from the controllers themselves; robot processes, from their STATUS
+  // reports (heard on the bus from the first call on).
+  void reports(std::vector<RobotReport>* out) override {
+    out->clear();
+    if (team_) {
+      const auto& ids = simulation_.robot_ids();
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        RobotReport r;
+        r.id = ids[i];
+        r.reported = true;
+        const runtime::Command& c = team_->command(i);
+        r.fsa_state = std::string(c.fsa_state_name.view());
+        for (const auto& b : c.behaviors) r.behaviors.push_back({std::string(b.name.view()), b.gain});
+        for (const auto& p : team_->controller(i).parameters().parameters()) r.parameters.emplace_back(p.key, *p.value);
+        out->push_back(std::move(r));
+      }
+      return;
+    }
+    if (!statuses_) statuses_ = std::make_unique<StatusReports>(*bus_);
+    for (const auto id : simulation_.robot_ids()) out->push_back(statuses_->of(id));
   }
 
   bool advance() override {
@@ -147,6 +191,44 @@ class SimLink final : public TeamLink {
     return true;
   }
 
+  // The joystick goes into the perceptions directly (both in process and for robot
+  // processes, whose perceptions the embedded server makes), so a scripted operator
+  // gives the same run either way; the TELEOP messages are for the log and viewers.
+  bool operate(const OperatorAction& action, std::string* why) override {
+    if (action.verb == OperatorVerb::joystick || action.verb == OperatorVerb::joystick_off) {
+      const auto ids = joystick_.apply(action);
+      for (const auto id : ids) simulation_.set_teleautonomy(id, joystick_.of(id));
+      for (const auto& m : joystick_.messages(ids, stamp()))
+        publish(lcmtypes::team_channel(m.unit_name, lcmtypes::TeamChannel::teleop), m);
+      return true;
+    }
+    const runtime::Personality* personality = operator_.personality ? &*operator_.personality : nullptr;
+    if (team_) {
+      std::vector<runtime::Controller*> controllers;
+      for (std::size_t i = 0; i < plan_.robots.size(); ++i) controllers.push_back(&team_->controller(i));
+      if (!change_parameters(action, controllers, personality, why)) return false;
+    }
+    // Robot processes apply it themselves (those mlab starts get the personality file).
+    publish(lcmtypes::kParamsChannel,
+            parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS,
+                              stamp()));
+    return true;
+  }
+
+  void operated(const OperatorEvent& event) override {
+    const lcmt_operator_action m = operator_message(event, stamp());
+    publish(lcmtypes::kOperatorChannel, m);
+    if (auto mark = picture_mark(event)) marks_.push_back(std::move(*mark));
+    // In process the log takes it; mlab send's answer goes on the bus it listens on.
+    if (listen_bus_) listen_bus_->publish(std::string(lcmtypes::kOperatorChannel), &m);
+  }
+
+  /// The operator's actions, for the picture.
+  const std::vector<render::RunMark>& marks() const { return marks_; }
+
+  /// In process, the bus `mlab send` reaches the run on (--listen); null when none.
+  void set_listen_bus(::lcm::LCM* bus) { listen_bus_ = bus; }
+
  private:
   void report_losses() {
     for (const auto& [id, why_lost] : processes_.reap()) err_ << "mlab: robot " << id << " process " << why_lost << "\n";
@@ -159,15 +241,21 @@ class SimLink final : public TeamLink {
     }
   }
 
+  const Plan& plan_;
+  const RunOperator& operator_;
+  TeamJoystick joystick_;
   sim::Simulation& simulation_;
   sim::InProcessTeam* team_;
   sim::LcmServer* server_;
   ::lcm::LCM* bus_;
+  ::lcm::LCM* listen_bus_ = nullptr;
+  std::vector<render::RunMark> marks_;
   RunLog* log_;
   RobotProcesses& processes_;
   std::int64_t wall_utime0_;
   std::ostream& err_;
   std::size_t lost_reported_ = 0;
+  std::unique_ptr<StatusReports> statuses_;
   lcmt_sim_state state_message_;
   lcmt_mission_step mission_message_;
 };
@@ -212,13 +300,40 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
 
   for (const auto& robot : plan.robots) simulation->set_robot_name(robot.id, robot.name);
 
+  // `mlab send`: on the robots' bus, or in process on a bus of its own.
+  RunOperator op = o.operator_setup;
+  std::unique_ptr<::lcm::LCM> listen_bus;
+  std::unique_ptr<LcmOperatorInput> listener;
+  if (op.listen) {
+    if (!bus) {
+      listen_bus = std::make_unique<::lcm::LCM>(o.lcm_url);
+      if (!listen_bus->good()) return fail("cannot open LCM at '" + o.lcm_url + "' to listen for mlab send");
+    }
+    listener = std::make_unique<LcmOperatorInput>(bus ? *bus : *listen_bus, !bus);
+    op.inputs.push_back(listener.get());
+  }
+
   const auto wall_start = Clock::now();
   const auto wall_utime0 =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  SimLink link(*simulation, team.get(), server.get(), bus.get(), log.get(), processes, wall_utime0, err);
+  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes,
+               wall_utime0, err);
+  link.set_listen_bus(listen_bus.get());
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
-  run_loop(executor, link, {o.max_time_s, o.quiet}, stop, wall_start, out);
+  std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer
+  if (o.observer) {
+    std::span<const runtime::Parameter> parameters;
+    if (team && !plan.robots.empty()) parameters = team->controller(0).parameters().parameters();
+    else if (default_robots_only(o) && o.default_controller && (probe = o.default_controller(o.seed, &why)))
+      parameters = probe->parameters().parameters();
+    o.observer->on_start({plan, simulation->state(), true, parameters, op.personality ? &*op.personality : nullptr});
+  }
+  const OperatorContext context = operator_context(plan, op);
+  RunLoopOptions loop = loop_options(o.max_time_s, o.quiet, op, context);
+  loop.observer = o.observer;
+  loop.pacer = o.pacer;
+  run_loop(executor, link, loop, stop, wall_start, out);
   if (server) {
     server->publish_quit();
     processes.stop(2.0);
@@ -242,7 +357,11 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   r.trajectory_hash = m.trajectory_hash;
   r.log_events = log ? log->events() : 0;
 
-  write_pictures(plan, simulation->record(), o.picture_png, o.picture_svg, err);
+  if (!o.picture_png.empty() || !o.picture_svg.empty()) {
+    render::RunRecord record = simulation->record();
+    for (const auto& mark : link.marks()) record.add_mark(mark);
+    write_pictures(plan, record, o.picture_png, o.picture_svg, err);
+  }
   return true;
 }
 

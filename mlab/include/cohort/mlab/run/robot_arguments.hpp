@@ -1,6 +1,7 @@
 #pragma once
 /// The command line mlab gives a robot executable it starts: its id, seed, rate and
-/// name, the LCM URL, NEW-ROBOT's parameters (`--param key=value`) and robot type.
+/// name, the LCM URL, NEW-ROBOT's parameters (`--param key=value`), its robot type and
+/// the operator's personality file.
 
 #include "cohort/mlab/plan.hpp"
 
@@ -11,8 +12,8 @@
 namespace cohort::mlab {
 
 /// The arguments (after the executable's name) for `robot` of `plan`: seed `seed` + its
-/// id, control rate `rate_hz`, `lcm_url` unless it is "".
+/// id, control rate `rate_hz`, `lcm_url` and `personality_path` unless they are "".
 std::vector<std::string> robot_arguments(const Plan& plan, const PlanRobot& robot, std::uint64_t seed, double rate_hz,
-                                         const std::string& lcm_url);
+                                         const std::string& lcm_url, const std::string& personality_path);
 
 }  // namespace cohort::mlab

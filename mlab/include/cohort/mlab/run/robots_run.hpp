@@ -10,6 +10,8 @@
 
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/mlab/run/run_observer.hpp"
+#include "cohort/mlab/run/run_operator.hpp"
 #include "cohort/mlab/run/run_result.hpp"
 
 #include <atomic>
@@ -28,6 +30,10 @@ struct RobotsRunOptions {
   std::string log_path;
   std::string picture_png, picture_svg;
   bool quiet = false;
+  RunObserver* observer = nullptr;  ///< Watches the run (the web console); null: none.
+  /// The operator, if any (docs/operator.md). The robots move personality sliders
+  /// with their own personality files (their --personality).
+  RunOperator operator_setup;
   /// The robots were put at their START places (emulated ones, mlab run --emulate):
   /// no note that START cannot move them.
   bool placed_at_start = false;
