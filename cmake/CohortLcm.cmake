@@ -16,6 +16,10 @@
 #                      dependencies of an INTERFACE library pass to whatever links it,
 #                      so a consumer compiles only once the headers exist.
 #
+# The decoders lcm-gen writes are then hardened (CohortLcmHarden.cmake): a count or a
+# string length the message cannot hold makes decode() return -1 instead of throwing
+# or allocating what the count says.
+#
 # lcm-gen writes the type `struct t` of `package a.b;` to <OUTPUT_DIR>/a/b/t.hpp
 # (included as "a/b/t.hpp"). The function reads every file at configure time for its
 # package and struct names to know those outputs, and makes the files configure
@@ -24,6 +28,8 @@
 #
 # Needs LCM_GEN_EXECUTABLE (find_program(LCM_GEN_EXECUTABLE lcm-gen)) and the imported
 # target PkgConfig::LCM (pkg_check_modules(LCM IMPORTED_TARGET lcm)) before the call.
+
+set(_COHORT_LCM_HARDEN "${CMAKE_CURRENT_LIST_DIR}/CohortLcmHarden.cmake")
 
 # _cohort_lcm_outputs(<file> <output_dir> <out_var>): the headers lcm-gen makes of <file>.
 function(_cohort_lcm_outputs file output_dir out_var)
@@ -91,7 +97,8 @@ function(cohort_lcm_generate target)
     OUTPUT ${headers}
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${output_dir}"
     COMMAND "${LCM_GEN_EXECUTABLE}" --cpp --cpp-std c++11 --cpp-hpath "${output_dir}" ${files}
-    DEPENDS ${files} "${LCM_GEN_EXECUTABLE}"
+    COMMAND "${CMAKE_COMMAND}" "-DOUTPUT_DIR=${output_dir}" -P "${_COHORT_LCM_HARDEN}"
+    DEPENDS ${files} "${LCM_GEN_EXECUTABLE}" "${_COHORT_LCM_HARDEN}"
     COMMENT "lcm-gen: C++ headers of ${target}"
     VERBATIM)
   add_custom_target(${target}_generate DEPENDS ${headers})

@@ -27,6 +27,11 @@ int decode_as(const std::vector<std::uint8_t>& bytes, std::size_t length) {
       lcmt_robot_heartbeat, lcmt_robot_death, lcmt_mission_step, lcmt_perception, lcmt_command,         \
       lcmt_robot_status, lcmt_teleautonomy, lcmt_parameter_change, lcmt_sim_control, lcmt_sim_clock
 
+/// Those and the console's and the simulator's state messages: every type there is.
+#define COHORT_EVERY_LCM_TYPE                                                                      \
+  COHORT_ALL_LCM_TYPES, lcmt_mission_progress, lcmt_run_info, lcmt_operator_action, lcmt_operator_request, \
+      lcmt_sim_robot, lcmt_sim_state
+
 TEMPLATE_TEST_CASE("a whole message decodes to exactly its encoded size", "", COHORT_ALL_LCM_TYPES) {
   const std::vector<std::uint8_t> bytes = encode(make<TestType>());
   CHECK(decode_as<TestType>(bytes, bytes.size()) == static_cast<int>(bytes.size()));
@@ -53,6 +58,33 @@ TEMPLATE_TEST_CASE("a message whose fingerprint has any one bit flipped fails to
     damaged[bit / 8] = static_cast<std::uint8_t>(damaged[bit / 8] ^ (1U << (bit % 8)));
     INFO("fingerprint bit " << bit);
     CHECK(decode_as<TestType>(damaged, damaged.size()) < 0);
+  }
+}
+
+/// `bytes` with the big-endian int32 at `at` replaced by `value`.
+std::vector<std::uint8_t> with_int32(std::vector<std::uint8_t> bytes, std::size_t at, std::int32_t value) {
+  const auto u = static_cast<std::uint32_t>(value);
+  for (int k = 0; k < 4; ++k) bytes[at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(u >> (24 - 8 * k));
+  return bytes;
+}
+
+// A message whose type hash is right but whose counts or string lengths were changed
+// (a negative count, a string length of 0 or SIZE_MAX, a count of two billion) once
+// made lcm-gen's decoders throw std::length_error out of LCM's dispatch, or allocate
+// what the count said. Every int32 of the fixture is overwritten in turn: the decoder
+// either refuses the message or reads no more than it was given, and never throws.
+TEMPLATE_TEST_CASE("a count or string length the message cannot hold fails to decode, and nothing throws", "",
+                   COHORT_EVERY_LCM_TYPE) {
+  const std::vector<std::uint8_t> bytes = encode(make<TestType>());
+  const std::int32_t values[] = {-1, 0, 1, -2147483647 - 1, 2147483647, 65536, static_cast<std::int32_t>(bytes.size())};
+  for (std::size_t at = 8; at + 4 <= bytes.size(); ++at) {
+    for (const std::int32_t value : values) {
+      const std::vector<std::uint8_t> damaged = with_int32(bytes, at, value);
+      INFO("int32 at byte " << at << " set to " << value);
+      int decoded = 0;
+      CHECK_NOTHROW(decoded = decode_as<TestType>(damaged, damaged.size()));
+      CHECK(decoded <= static_cast<int>(damaged.size()));
+    }
   }
 }
 

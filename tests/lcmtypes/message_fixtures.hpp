@@ -5,8 +5,11 @@
 
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_loop_stats.hpp"
+#include "cohort/lcmt_mission_progress.hpp"
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_object.hpp"
+#include "cohort/lcmt_operator_action.hpp"
+#include "cohort/lcmt_operator_request.hpp"
 #include "cohort/lcmt_obstacle.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/lcmt_perception.hpp"
@@ -15,8 +18,11 @@
 #include "cohort/lcmt_robot_death.hpp"
 #include "cohort/lcmt_robot_heartbeat.hpp"
 #include "cohort/lcmt_robot_status.hpp"
+#include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_clock.hpp"
 #include "cohort/lcmt_sim_control.hpp"
+#include "cohort/lcmt_sim_robot.hpp"
+#include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmt_teammate.hpp"
 #include "cohort/lcmt_teleautonomy.hpp"
 #include "cohort/lcmt_vec2.hpp"
@@ -442,6 +448,86 @@ inline void check_same(const lcmt_sim_clock& a, const lcmt_sim_clock& b) {
   CHECK(a.tick_period_s == b.tick_period_s);
   CHECK(a.speed_factor == b.speed_factor);
   CHECK(a.paused == b.paused);
+}
+
+// The console's and the simulator's state messages (decode tests only).
+
+template <>
+inline lcmt_mission_progress make<lcmt_mission_progress>() {
+  lcmt_mission_progress m{};
+  m.utime = 1'700'000'100'000'007LL;
+  m.mission_time_s = 12.5;
+  m.event = lcmt_mission_progress::EVENT_STEP_DONE;
+  m.step_index = 2;
+  m.step_label = "scouts MOVETO PP-DELTA1";
+  m.robots_arrived = 3;
+  m.robots_in_step = 4;
+  m.text = "3/4 robots arrived";
+  return m;
+}
+
+template <>
+inline lcmt_run_info make<lcmt_run_info>() {
+  lcmt_run_info m{};
+  m.utime = 1'700'000'110'000'008LL;
+  m.mission_name = "Formation Demo";
+  m.script_path = "example_turn";
+  m.overlay_path = "example_turn.ovl";
+  m.num_robots = 2;
+  m.robot_ids = {0, 1};
+  m.robot_names = {"scouts-1-1", "scouts-1-2"};
+  m.robot_radii_m = {0.5, 0.5};
+  m.num_obstacles = 2;
+  m.obstacle_centres_m = {vec2(1.0, 2.0), vec2(-3.0, 4.0)};
+  m.obstacle_radii_m = {4.0, 10.0};
+  m.solid_boundaries = 1;
+  return m;
+}
+
+template <>
+inline lcmt_operator_action make<lcmt_operator_action>() {
+  lcmt_operator_action m{};
+  m.utime = 1'700'000'120'000'009LL;
+  m.mission_time_s = 120.0;
+  m.text = "joystick 0.0 -1.0";
+  m.origin = "script";
+  m.accepted = 1;
+  m.reason = "";
+  m.has_position = 1;
+  m.position_m = vec2(5.0, 6.0);
+  return m;
+}
+
+template <>
+inline lcmt_operator_request make<lcmt_operator_request>() {
+  lcmt_operator_request m{};
+  m.utime = 1'700'000'130'000'010LL;
+  m.sender = "mlab send 4242";
+  m.text = "continue";
+  return m;
+}
+
+template <>
+inline lcmt_sim_robot make<lcmt_sim_robot>() {
+  lcmt_sim_robot m{};
+  m.robot_id = 3;
+  m.pose = make<lcmt_pose2>();
+  m.speed_mps = 4.5;
+  m.alive = 1;
+  m.obstacle_collisions = 1;
+  m.robot_collisions = 2;
+  return m;
+}
+
+template <>
+inline lcmt_sim_state make<lcmt_sim_state>() {
+  lcmt_sim_state m{};
+  m.utime = 1'700'000'140'000'011LL;
+  m.sim_time_s = 30.0;
+  m.tick = 300;
+  m.num_robots = 2;
+  m.robots = {make<lcmt_sim_robot>(), make<lcmt_sim_robot>()};
+  return m;
 }
 
 /// `message` encoded with its fingerprint, as LCM puts it on the wire.
