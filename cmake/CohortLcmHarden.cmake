@@ -8,7 +8,8 @@
 # wire takes at least one byte, and a string at least its terminating NUL, so:
 #   - before `this->X.resize(this->N);` the decoder returns -1 unless 0 <= N <= the
 #     bytes left;
-#   - a string length is refused unless 1 <= length <= the bytes left.
+#   - a string length is refused unless 1 <= length <= the bytes left, and the string
+#     unless it is a C string: no NUL but the one it ends in.
 # Then a decoder only ever returns -1 on a bad message (the callers count it as
 # malformed). The script fails if the headers have a resize or a length check it does
 # not know, so a different lcm-gen cannot slip past it.
@@ -27,22 +28,39 @@ foreach(header IN LISTS headers)
     text "${text}")
   string(REGEX REPLACE
     "if\\((__[A-Za-z0-9_]*len_*) > maxlen - pos\\) return -1;"
-    "if(\\1 < 1 || \\1 > maxlen - pos) return -1;"
+    "if(\\1 < 1 || \\1 > maxlen - pos || !cohort_lcm_c_string(((const char*)buf) + offset + pos, \\1)) return -1;"
     text "${text}")
   # What is left unbounded would be a form this script does not know. (Semicolons
   # would split the matches into list elements: count on a copy without them.)
   string(REPLACE ";" "@" plain "${text}")
   string(REGEX MATCHALL "\\.resize\\(" resizes "${plain}")
   string(REGEX MATCHALL "> maxlen - pos\\) return -1@\n[ \t]*this->[A-Za-z0-9_]*\\.resize\\(" bounded "${plain}")
-  string(REGEX MATCHALL "_len_* > maxlen - pos\\)" length_checks "${plain}")
-  string(REGEX MATCHALL "_len_* < 1 [|][|] __[A-Za-z0-9_]*_len_* > maxlen - pos\\)" bounded_lengths "${plain}")
+  # A length check of lcm-gen's own form left is one the rewrite did not match.
+  string(REGEX MATCHALL "_len_* > maxlen - pos\\)" unchecked_lengths "${plain}")
   list(LENGTH resizes n_resizes)
   list(LENGTH bounded n_bounded)
-  list(LENGTH length_checks n_checks)
-  list(LENGTH bounded_lengths n_bounded_lengths)
-  if(NOT n_resizes EQUAL n_bounded OR NOT n_checks EQUAL n_bounded_lengths)
+  list(LENGTH unchecked_lengths n_unchecked)
+  if(NOT n_resizes EQUAL n_bounded OR NOT n_unchecked EQUAL 0)
     message(FATAL_ERROR "CohortLcmHarden: ${header}: a resize or a length check of a form it does not know "
-                        "(${n_bounded} of ${n_resizes} resizes, ${n_bounded_lengths} of ${n_checks} lengths bounded)")
+                        "(${n_bounded} of ${n_resizes} resizes bounded, ${n_unchecked} string lengths not)")
+  endif()
+  # The string check, once in every header (the guard keeps it to one definition).
+  set(c_string_check [=[
+#ifndef COHORT_LCM_C_STRING
+#define COHORT_LCM_C_STRING
+// COHORT-HARDENED (cmake/CohortLcmHarden.cmake): a string on the wire is a C string,
+// its `length` bytes ending in the one NUL. One with a NUL inside would decode to a
+// std::string that encodes shorter than getEncodedSize() says.
+inline bool cohort_lcm_c_string(const char* bytes, int length) {
+    for (int i = 0; i + 1 < length; ++i)
+        if (bytes[i] == '\0') return false;
+    return bytes[length - 1] == '\0';
+}
+#endif
+]=])
+  string(REPLACE "#include <lcm/lcm_coretypes.h>" "#include <lcm/lcm_coretypes.h>\n${c_string_check}" text "${text}")
+  if(NOT text MATCHES "COHORT_LCM_C_STRING")
+    message(FATAL_ERROR "CohortLcmHarden: ${header}: no #include <lcm/lcm_coretypes.h> to put the string check after")
   endif()
   file(WRITE "${header}" "// COHORT-HARDENED: lengths bounded by cmake/CohortLcmHarden.cmake\n${text}")
 endforeach()

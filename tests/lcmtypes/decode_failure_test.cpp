@@ -88,6 +88,28 @@ TEMPLATE_TEST_CASE("a count or string length the message cannot hold fails to de
   }
 }
 
+// A string on the wire is a C string: one with a NUL inside (or none at its end) once
+// decoded to a std::string that encoded shorter than getEncodedSize() said, so a
+// message passed on was cut. Every byte of the fixture set to 0 and to 'x' in turn:
+// what still decodes encodes again to exactly the bytes it was read from.
+TEMPLATE_TEST_CASE("whatever decodes encodes again to the bytes it came from", "", COHORT_EVERY_LCM_TYPE) {
+  const std::vector<std::uint8_t> bytes = encode(make<TestType>());
+  for (std::size_t at = 8; at < bytes.size(); ++at) {
+    for (const std::uint8_t value : {std::uint8_t{0}, std::uint8_t{'x'}}) {
+      std::vector<std::uint8_t> damaged = bytes;
+      damaged[at] = value;
+      TestType message{};
+      const int used = message.decode(damaged.data(), 0, static_cast<int>(damaged.size()));
+      if (used < 0) continue;
+      INFO("byte " << at << " set to " << int{value});
+      REQUIRE(message.getEncodedSize() == used);
+      std::vector<std::uint8_t> again(static_cast<std::size_t>(used));
+      CHECK(message.encode(again.data(), 0, used) == used);
+      CHECK(again == std::vector<std::uint8_t>(damaged.begin(), damaged.begin() + used));
+    }
+  }
+}
+
 /// One type's fixture, encoded, and a decoder for the type.
 struct Codec {
   std::string name;
