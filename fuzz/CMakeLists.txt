@@ -134,3 +134,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 target_link_options(cognachrome_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 cohort_set_warnings(cognachrome_fuzz)
+
+# Every LCM message type's decoder (lcm-gen's, hardened: cmake/CohortLcmHarden.cmake),
+# the runtime's checks of what arrives, and its conversions. Built from the sources of
+# cohort_runtime_lcm that do this; the generated headers come from cohort::lcmtypes.
+add_executable(lcm_fuzz lcm_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/lcm/convert.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/lcm/message_check.cpp)
+target_include_directories(lcm_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
+target_link_libraries(lcm_fuzz PRIVATE cohort::lcmtypes cohort::mission cohort::support Eigen3::Eigen)
+target_compile_options(lcm_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(lcm_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(lcm_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(lcm_fuzz)

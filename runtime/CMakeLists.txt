@@ -80,6 +80,7 @@ cohort_set_warnings(cohort_runtime)
 # executables link besides the runtime; controllers themselves know nothing of LCM).
 add_library(cohort_runtime_lcm STATIC
   src/lcm/convert.cpp
+  src/lcm/message_check.cpp
   src/lcm/robot_hardware.cpp
   src/lcm/robot_host.cpp
   src/lcm/robot_main.cpp

@@ -2,6 +2,7 @@
 
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/message_check.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -19,7 +20,7 @@ bool encode_perception(const runtime::Perception& perception, lcmt_perception& s
 }
 
 bool decode_command(const ::lcm::ReceiveBuffer* rb, const std::string& channel, lcmt_command& message) {
-  if (message.decode(rb->data, 0, rb->data_size) < 0) return false;
+  if (message.decode(rb->data, 0, rb->data_size) < 0 || !runtime::lcm::refusal(message).empty()) return false;
   const auto name = lcmtypes::parse_robot_channel(channel);
   return name && name->kind == lcmtypes::RobotChannel::command && name->robot_id == message.robot_id;
 }

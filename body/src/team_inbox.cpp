@@ -2,6 +2,7 @@
 
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/message_check.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -36,7 +37,8 @@ const TeamInbox::Slot* TeamInbox::slot(std::int32_t id) const { return const_cas
 // A mission step for one robot: the robot's id is the channel's.
 void TeamInbox::on_mission(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
   const auto name = lcmtypes::parse_robot_channel(channel);
-  if (!name || mission_message_.decode(rb->data, 0, rb->data_size) < 0) {
+  if (!name || mission_message_.decode(rb->data, 0, rb->data_size) < 0 ||
+      !runtime::lcm::refusal(mission_message_).empty()) {
     ++stats_.malformed;
     return;
   }

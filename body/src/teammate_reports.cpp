@@ -3,6 +3,7 @@
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/message_check.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -18,7 +19,8 @@ TeammateReports::TeammateReports(::lcm::LCM& bus, const runtime::exec::Clock& cl
 
 void TeammateReports::on_status(const ::lcm::ReceiveBuffer* rb, const std::string&) {
   lcmt_robot_status m;
-  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed_);
+  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || !runtime::lcm::refusal(m).empty())
+    return void(++malformed_);
   if (m.loop.cycles <= 0) return;  // no step yet: its pose is not known (lcmt_robot_status)
   Report& r = latest_[m.robot_id];
   r.pose = runtime::lcm::from_message(m.pose);

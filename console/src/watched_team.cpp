@@ -13,6 +13,7 @@
 #include "cohort/odl/scene.hpp"
 #include "cohort/render/robot_palette.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/message_check.hpp"
 #include "cohort/support/diagnostic.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -140,7 +141,8 @@ void WatchedTeam::on_run_info(const ::lcm::ReceiveBuffer* rb, const std::string&
 
 void WatchedTeam::on_sim_state(const ::lcm::ReceiveBuffer* rb, const std::string&) {
   lcmt_sim_state s;
-  if (s.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) return void(++malformed_);
+  if (s.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || !runtime::lcm::refusal(s).empty())
+    return void(++malformed_);
   if (!has_sim_state_ && !base_.pacing) {
     base_.pacing = true;  // mlab's simulator: pause, step and resume can go to the run
     rebuild_scene();
@@ -160,7 +162,8 @@ void WatchedTeam::on_sim_state(const ::lcm::ReceiveBuffer* rb, const std::string
 
 void WatchedTeam::on_status(const ::lcm::ReceiveBuffer* rb, const std::string&) {
   lcmt_robot_status m;
-  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed_);
+  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || !runtime::lcm::refusal(m).empty())
+    return void(++malformed_);
   Robot& r = heard(m.robot_id);
   r.report = mlab::report_of(m, m.robot_id);
   if (m.loop.cycles <= 0 || has_sim_state_) return;  // no position yet, or the simulator's is better

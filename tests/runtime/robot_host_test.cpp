@@ -12,6 +12,8 @@
 #include "cohort/lcmt_sim_control.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <limits>
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
@@ -162,6 +164,26 @@ TEST_CASE("robot host counts and drops malformed perceptions") {
   f.host->spin_once(0);
   CHECK(f.host->stats().malformed == 2);
   CHECK(f.host->stats().commands == 0);
+}
+
+TEST_CASE("robot host counts and drops a perception with a value out of range, and steps on the next good one") {
+  Fixture f;
+  Perception bad = perception_at(0);
+  bad.pose.position_m = Vec2(std::numeric_limits<double>::quiet_NaN(), 20);
+  f.send(bad);
+  Perception far = perception_at(0);
+  far.obstacles[0].radius_m = -2.0;
+  f.send(far);
+  f.host->spin_once(0);
+  CHECK(f.host->stats().malformed == 2);
+  CHECK(f.host->stats().perceptions == 0);
+  f.deliver();
+  CHECK(f.peer.commands.empty());
+  f.send(perception_at(0.1));
+  f.host->spin_once(0);
+  CHECK(f.host->stats().perceptions == 1);
+  f.deliver();
+  CHECK(f.peer.commands.size() == 1);
 }
 
 TEST_CASE("robot host applies parameter changes addressed to it or to all, and refuses bad ones") {

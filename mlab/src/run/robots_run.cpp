@@ -11,6 +11,7 @@
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/message_check.hpp"
 #include "cohort/render/run_record.hpp"
 #include "cohort/render/world_state.hpp"
 #include "cohort/odl/scene.hpp"
@@ -70,7 +71,8 @@ struct Listener final : body::PresenceListener {
   void on_heartbeat(const lcmt_robot_heartbeat& m) override { heard(m.robot_id); }
   void on_status(const ::lcm::ReceiveBuffer* rb, const std::string&) {
     lcmt_robot_status m;
-    if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return void(++malformed);
+    if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || !runtime::lcm::refusal(m).empty())
+      return void(++malformed);
     Robot& r = heard(m.robot_id);
     r.status = m;
     r.has_report = true;

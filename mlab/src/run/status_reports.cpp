@@ -1,6 +1,7 @@
 #include "cohort/mlab/run/status_reports.hpp"
 
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/runtime/lcm/message_check.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -27,7 +28,7 @@ StatusReports::~StatusReports() { bus_.unsubscribe(subscription_); }
 
 void StatusReports::on_status(const ::lcm::ReceiveBuffer* rb, const std::string&) {
   lcmt_robot_status m;
-  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || m.robot_id < 0) return;
+  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0 || !runtime::lcm::refusal(m).empty()) return;
   reports_[m.robot_id] = report_of(m, m.robot_id);
 }
 

@@ -5,6 +5,7 @@
 #include "cohort/runtime/exec/external_tick_clock.hpp"
 #include "cohort/runtime/exec/steady_clock.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/message_check.hpp"
 
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
@@ -86,7 +87,7 @@ struct RobotHost::Impl {
   std::int64_t heartbeat_sequence = 0;
 
   void on_perception(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
-    if (perception_message.decode(buffer->data, 0, buffer->data_size) < 0) {
+    if (perception_message.decode(buffer->data, 0, buffer->data_size) < 0 || !refusal(perception_message).empty()) {
       ++stats.malformed;
       return;
     }

@@ -5,6 +5,7 @@
 #include "cohort/runtime/lcm/robot_host.hpp"
 #include "cohort/support/command_line.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/stop_with_parent.hpp"
 
 #include <climits>
 #include <csignal>
@@ -157,6 +158,7 @@ int robot_main(int argc, char** argv, ControllerFactory make) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  support::stop_with_parent(SIGTERM);  // started by mlab: stop with it
   return host->run(g_stop);
 }
 

@@ -22,8 +22,9 @@ namespace cohort::body {
 /// steady stream does not allocate). False, with `out` empty, when it does not encode.
 bool encode_perception(const runtime::Perception& perception, lcmt_perception& scratch, std::vector<std::uint8_t>& out);
 
-/// Decodes a command into `message`. False when it does not decode, or when the
-/// robot id it carries is not the one its channel names.
+/// Decodes a command into `message`. False when it does not decode, a value in it is
+/// out of range (runtime::lcm::refusal), or the robot id it carries is not the one
+/// its channel names.
 bool decode_command(const ::lcm::ReceiveBuffer* rb, const std::string& channel, lcmt_command& message);
 
 }  // namespace cohort::body
