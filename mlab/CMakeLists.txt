@@ -35,6 +35,7 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/world_setup.cpp
   src/run/robot_executables.cpp
   src/run/robot_processes.cpp
+  src/run/own_lcm_url.cpp
   src/run/run_log.cpp
   src/run/run_info.cpp
   src/run/progress_line.cpp

@@ -11,6 +11,7 @@ add_library(cohort_support STATIC
   src/format_number.cpp
   src/quote.cpp
   src/text.cpp
+  src/stop_with_parent.cpp
 )
 add_library(cohort::support ALIAS cohort_support)
 # cohort/support/version.hpp: the project's version, in one place for every tool.

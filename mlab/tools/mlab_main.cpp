@@ -16,6 +16,7 @@
 #include "cohort/console/watch.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/run/emulated_run.hpp"
+#include "cohort/mlab/run/own_lcm_url.hpp"
 #include "cohort/mlab/operator/check_operator.hpp"
 #include "cohort/mlab/operator/operator_script.hpp"
 #include "cohort/mlab/operator/personality_file.hpp"
@@ -40,6 +41,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace cohort;
 namespace cli = cohort::support::cli;
@@ -144,7 +147,7 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   add_mapping_options(run, r);
   run.add_option("--default-robot", r->executables.default_robot,
                  "The default robot's executable (the built scouts robot)")->type_name("PATH");
-  run.add_option("--lcm-url", r->lcm_url, "LCM for robot processes (LCM's default)")->type_name("URL");
+  run.add_option("--lcm-url", r->lcm_url, "LCM for robot processes (the run's own; LCM's default with --robots or --listen)")->type_name("URL");
   cli::add_number(run, "--seed", [r](double x) {
     if (x < 0 || x != std::floor(x)) throw CLI::ValidationError("--seed needs a whole number >= 0");
     r->seed = x;
@@ -222,6 +225,16 @@ std::optional<int> set_up_operator(const mlab::Plan& plan, const RunSettings& r,
   return std::nullopt;
 }
 
+// The LCM of the robot processes the run starts itself: --lcm-url, else one of the
+// run's own (said at the start), so that runs on one machine do not hear each other.
+// With --listen and no --lcm-url, LCM's default, where `mlab send` looks.
+std::string own_robots_lcm_url(const RunSettings& r) {
+  if (!r.lcm_url.empty() || r.listen) return r.lcm_url;
+  const std::string url = mlab::own_lcm_url(static_cast<long>(getpid()));
+  if (!r.quiet) std::cout << "mlab: the robots are on LCM " << url << " (--lcm-url to choose one)\n";
+  return url;
+}
+
 // The mission with robots that run on their own; false when it could not run.
 bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
                      const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
@@ -255,7 +268,7 @@ bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::Exec
   emulated.world = r.sim.world;
   emulated.world.seed = emulated.seed;
   mlab::RobotsRunOptions& real = emulated.robots;
-  real.lcm_url = r.lcm_url;
+  real.lcm_url = own_robots_lcm_url(r);
   real.wait_births_s = r.wait_births_s;
   real.lost_after_s = r.lost_after_s;
   real.max_time_s = r.max_time_s;
@@ -277,7 +290,7 @@ bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &sim.kinds, &notes, error)) return false;
   for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
-  sim.lcm_url = r.lcm_url;
+  sim.lcm_url = sim.inproc ? r.lcm_url : own_robots_lcm_url(r);
   sim.command_timeout_s = r.command_timeout_s;
   sim.wait_births_s = r.wait_births_s;
   sim.max_time_s = r.max_time_s;

@@ -8,10 +8,17 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/prctl.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 using cohort::test::ChildProcess;
@@ -85,6 +92,28 @@ TEST_CASE("dogleg with robot processes in lockstep gives the in-process run's tr
   require_completed(procs, "6 of 6");
   CHECK_FALSE(hash_of(procs.output).empty());
   CHECK(hash_of(procs.output) == hash_of(inproc.output));
+}
+
+// Two runs started at once with no --lcm-url, each with its own robot processes: each
+// is on an LCM of its own, so neither hears the other's robots, and both give the
+// in-process trajectory (on one LCM they answered each other's server).
+TEST_CASE("two runs with robot processes at once, no --lcm-url given, do not hear each other") {
+  const Run inproc = mlab({"run", "--inproc", "--quiet", kDogleg}, "dogleg_alone");
+  std::vector<std::string> argv{MLAB_PATH, "run", kDogleg};
+  ChildProcess first(argv, temp_path("twin_first.txt"));
+  ChildProcess second(argv, temp_path("twin_second.txt"));
+  const int first_status = first.wait(std::chrono::seconds(600));
+  const int second_status = second.wait(std::chrono::seconds(600));
+  for (const auto* p : {&first, &second}) {
+    const std::string out = p->output();
+    INFO(out);
+    CHECK(out.find("mlab: the robots are on LCM udpm://239.255.76.67:") != std::string::npos);
+    CHECK(steps_of(out) == "6 of 6");
+    CHECK(hash_of(out) == hash_of(inproc.output));
+  }
+  CHECK(first_status == 0);
+  CHECK(second_status == 0);
+  CHECK(value_after(first.output(), "the robots are on LCM") != value_after(second.output(), "the robots are on LCM"));
 }
 
 // Every corpus mission the issue names, in process, to completion (seed 1).
@@ -311,4 +340,36 @@ TEST_CASE("mlab run --robots commands robots started on their own, and reports o
     r->wait(std::chrono::seconds(10));
   }
   std::filesystem::remove_all(dir);
+}
+
+// mlab killed outright (SIGKILL) cannot stop the robot processes it started: they stop
+// with it (support::stop_with_parent). This test process takes the orphans in
+// (PR_SET_CHILD_SUBREAPER), so it sees them end, or finds them still running.
+TEST_CASE("the robot processes mlab started end when mlab is killed with SIGKILL") {
+  REQUIRE(prctl(PR_SET_CHILD_SUBREAPER, 1) == 0);
+  std::vector<std::string> argv{MLAB_PATH, "run", "--lcm-url", lcm_url(17716), "--realtime", "1", kDogleg};
+  ChildProcess p(argv, temp_path("killed.txt"));
+  // Wait (a hang guard) until the mission runs: the robots are up.
+  for (int i = 0; i < 600 && p.output().find("step 1    started") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  INFO(p.output());
+  REQUIRE(p.output().find("step 1    started") != std::string::npos);
+  p.signal(SIGKILL);
+  CHECK(p.wait(std::chrono::seconds(10)) != 0);
+  // Every other child of this process now is one of mlab's robots, handed over.
+  int ended = 0;
+  bool children_left = true;
+  for (int i = 0; i < 400 && children_left; ++i) {
+    int status = 0;
+    const pid_t r = waitpid(-1, &status, WNOHANG);
+    if (r > 0) {
+      ++ended;
+      continue;
+    }
+    children_left = !(r < 0 && errno == ECHILD);
+    if (children_left) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  CHECK_FALSE(children_left);
+  CHECK(ended == 4);  // dogleg's four scouts
+  REQUIRE(prctl(PR_SET_CHILD_SUBREAPER, 0) == 0);
 }

@@ -1,9 +1,13 @@
 #include "cohort/mlab/run/robot_processes.hpp"
 
+#include "cohort/support/stop_with_parent.hpp"
+
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstring>
+#include <string>
+#include <string_view>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -26,6 +30,16 @@ std::string how_it_ended(int status) {
 RobotProcesses::~RobotProcesses() { stop(1.0); }
 
 bool RobotProcesses::start(const std::vector<RobotLaunch>& robots, std::string* error) {
+  // This process's environment, and its pid for the children to stop with it
+  // (support::stop_with_parent): were mlab killed outright, they would run on.
+  std::vector<std::string> variables;
+  const std::string parent_prefix = std::string(support::kParentPidVariable) + "=";
+  for (char** e = environ; *e != nullptr; ++e)
+    if (std::string_view(*e).substr(0, parent_prefix.size()) != parent_prefix) variables.emplace_back(*e);
+  variables.push_back(parent_prefix + std::to_string(getpid()));
+  std::vector<char*> envp;
+  for (auto& v : variables) envp.push_back(v.data());
+  envp.push_back(nullptr);
   for (const auto& r : robots) {
     std::vector<std::string> words{r.executable};
     words.insert(words.end(), r.args.begin(), r.args.end());
@@ -36,7 +50,7 @@ bool RobotProcesses::start(const std::vector<RobotLaunch>& robots, std::string* 
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
     pid_t pid = -1;
-    const int rc = posix_spawn(&pid, r.executable.c_str(), &actions, nullptr, argv.data(), environ);
+    const int rc = posix_spawn(&pid, r.executable.c_str(), &actions, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) {
       if (error) *error = "cannot start " + r.executable + ": " + std::strerror(rc);

@@ -1,0 +1,17 @@
+#pragma once
+/// The LCM a run puts its own robot processes on when no --lcm-url is given, so that
+/// any number of runs share a machine without hearing each other (two `mlab run`s on
+/// LCM's one default URL answered each other's robots).
+
+#include <string>
+
+namespace cohort::mlab {
+
+/// udpm://239.255.76.67:PORT?ttl=0 (LCM's group, kept on this machine) on a UDP port
+/// no socket of this machine holds, the first free one from a place the pid `pid`
+/// picks in 20000..59999. The port is what keeps runs apart: Linux hands a socket
+/// bound to a port the datagrams of every group joined on it, so a group of its own
+/// would not be enough.
+std::string own_lcm_url(long pid);
+
+}  // namespace cohort::mlab

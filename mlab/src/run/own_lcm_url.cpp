@@ -1,0 +1,38 @@
+#include "cohort/mlab/run/own_lcm_url.hpp"
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstdint>
+
+namespace cohort::mlab {
+namespace {
+
+constexpr long kFirstPort = 20000;
+constexpr long kPorts = 40000;
+
+// True when no socket here holds UDP `port`: a bind without SO_REUSEADDR succeeds
+// only then (LCM's sockets, which share theirs, hold it as well).
+bool port_is_free(long port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_ANY);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool free = ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0;
+  ::close(fd);
+  return free;
+}
+
+}  // namespace
+
+std::string own_lcm_url(long pid) {
+  long port = kFirstPort + (pid < 0 ? -pid : pid) % kPorts;
+  for (long tried = 0; tried < kPorts && !port_is_free(port); ++tried)
+    port = kFirstPort + (port - kFirstPort + 1) % kPorts;
+  return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+}
+
+}  // namespace cohort::mlab
