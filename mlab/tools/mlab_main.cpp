@@ -89,6 +89,7 @@ struct RunSettings {
   std::string lcm_url;
   double seed = 1;
   std::vector<std::pair<std::string, double>> overrides;  // --param
+  std::vector<std::string> faults;                        // --fault, read once the plan names the robots
   std::string operator_script, personality;
   bool listen = false;
   console::ServeRequest serve;              // --serve, --token, --public-view
@@ -105,6 +106,10 @@ void add_mapping_options(CLI::App& run, RunSettings* r) {
     r->executables.mappings.emplace_back(v.substr(0, eq), v.substr(eq + 1));
   }, "Run NEW-ROBOT NAME (or an executable the script names) with EXECUTABLE; =ROBOT for the default robot "
      "(repeatable)")->type_name("NAME=EXECUTABLE");
+  cli::add_repeatable(run, "--fault", [r](const std::string& v) { r->faults.push_back(v); },
+                      "Put a fault in: loss=P, partition=ROBOT@T1..T2, kill=ROBOT@T, freeze=ROBOT@T1..T2 "
+                      "(mission seconds; robot processes only; repeatable)")
+      ->type_name("SPEC");
   cli::add_repeatable(run, "--param", [r](const std::string& v) {
     const auto eq = v.find('=');
     double value = 0;
@@ -160,6 +165,9 @@ void add_run_options(CLI::App& run, RunSettings* r) {
       ->type_name("S");
   run.add_flag("--stop-on-loss", r->stop_on_loss, "Stop when a unit has lost all its robots (else go on)");
   cli::add_number(run, "--command-timeout", &r->command_timeout_s, "Lockstep: wait for a tick's commands (2)")
+      ->type_name("S");
+  cli::add_number(run, "--resend-after", &r->sim.resend_after_s,
+                  "Lockstep: send a perception again to a robot that has not answered in this long (0.05; 0 never)")
       ->type_name("S");
   cli::add_number(run, "--wait-births", &r->wait_births_s, "Wait for robots to announce themselves (30)")
       ->type_name("S");
@@ -283,10 +291,11 @@ bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::Exec
 }
 
 // The mission in the embedded simulator; false when it could not run.
-bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                      const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunPacer* pacer,
-                      mlab::RunResult* result, std::string* error) {
+bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const sim::FaultPlan& faults,
+                      const mlab::ExecutorConfig& executor, const mlab::RunOperator& op, mlab::RunObserver* observer,
+                      mlab::RunPacer* pacer, mlab::RunResult* result, std::string* error) {
   mlab::SimRunOptions sim = r.sim;
+  sim.faults = faults;
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &sim.kinds, &notes, error)) return false;
   for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
@@ -343,6 +352,19 @@ int run_mission(const RunSettings& r) {
   std::cerr << diagnostics.render();
   if (!ok) return unreadable ? cli::kExitUsage : cli::kExitBadInput;
   for (const auto& [key, value] : r.overrides) set_parameter(&plan, key, value);
+  mlab::SimRunOptions with_faults;
+  const sim::RobotNamed robot_named = [&plan](std::string_view name) -> std::optional<std::int32_t> {
+    for (const auto& robot : plan.robots)
+      if (robot.name == name || std::to_string(robot.id) == name) return robot.id;
+    return std::nullopt;
+  };
+  for (const auto& spec : r.faults) {
+    std::string why;
+    if (!sim::add_fault(spec, robot_named, &with_faults.faults, &why)) {
+      std::cerr << "mlab: " << why << "\n";
+      return cli::kExitUsage;
+    }
+  }
   mlab::RunOperator op;
   std::unique_ptr<mlab::ScriptedOperator> script;
   if (const auto status = set_up_operator(plan, r, &op, &script)) return *status;
@@ -374,7 +396,8 @@ int run_mission(const RunSettings& r) {
   mlab::RunResult result;
   const bool ran = !r.emulate.empty() ? run_emulated(plan, r, executor, op, web.get(), &result, &error)
                    : r.robots ? run_with_robots(plan, r, executor, op, web.get(), &result, &error)
-                              : run_in_simulator(plan, r, executor, op, web.get(), pacer.get(), &result, &error);
+                              : run_in_simulator(plan, r, with_faults.faults, executor, op, web.get(), pacer.get(),
+                                                 &result, &error);
   if (!ran) {
     std::cerr << "mlab: " << error << "\n";
     return cli::kExitUsage;
@@ -528,6 +551,9 @@ int main(int argc, char** argv) {
     if (!run_settings.emulate.empty() && (run_settings.robots || run_settings.sim.inproc || run_settings.realtime))
       return cli::usage_error(app, "--emulate runs the robots itself, in real time: not with --robots, --inproc or "
                                    "--realtime");
+    if (!run_settings.faults.empty() && (run_settings.robots || run_settings.sim.inproc || !run_settings.emulate.empty()))
+      return cli::usage_error(app, "--fault goes into the traffic of the robot processes mlab runs in its simulator: "
+                                   "not with --robots, --inproc or --emulate");
     if (run_settings.robots && !run_settings.overrides.empty())
       return cli::usage_error(app, "--param sets the parameters of robots mlab starts; with --robots give them to "
                                    "the robots");

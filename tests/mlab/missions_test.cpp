@@ -373,3 +373,55 @@ TEST_CASE("the robot processes mlab started end when mlab is killed with SIGKILL
   CHECK(ended == 4);  // dogleg's four scouts
   REQUIRE(prctl(PR_SET_CHILD_SUBREAPER, 0) == 0);
 }
+
+// --fault: the robot processes' traffic under loss, a robot cut off, a robot killed.
+// In lockstep a lost perception or command is sent again (--resend-after), so a run
+// under loss gives the trajectory of one without.
+TEST_CASE("dogleg under 20% loss of perceptions and commands completes with the trajectory of a run without") {
+  const Run inproc = mlab({"run", "--inproc", "--quiet", kDogleg}, "dogleg_lossless");
+  const Run lossy = mlab({"run", "--quiet", "--fault", "loss=0.2", "--resend-after", "0.005", kDogleg}, "dogleg_loss");
+  require_completed(lossy, "6 of 6");
+  CHECK(hash_of(lossy.output) == hash_of(inproc.output));
+  CHECK(value_after(lossy.output, "mlab: faults:") != "0");
+  CHECK(lossy.output.find("0 commands missed") != std::string::npos);
+}
+
+TEST_CASE("a robot killed mid-mission, or cut off from the network, is lost and the others complete the mission") {
+  const Run killed = mlab({"run", "--quiet", "--fault", "kill=scouts-2-1@100", kDogleg}, "dogleg_kill");
+  require_completed(killed, "6 of 6");
+  CHECK(killed.output.find("mlab: fault: robot 2 killed at t=100") != std::string::npos);
+  CHECK(killed.output.find("mlab: robot 2 lost at t=") != std::string::npos);
+  CHECK(killed.output.find("4 robots, 1 lost") != std::string::npos);
+  const Run cut = mlab({"run", "--quiet", "--fault", "partition=1@50..1000", kDogleg}, "dogleg_partition");
+  require_completed(cut, "6 of 6");
+  CHECK(cut.output.find("mlab: robot 1 lost at t=50") != std::string::npos);
+  CHECK(cut.output.find("4 robots, 1 lost") != std::string::npos);
+}
+
+TEST_CASE("a fault mlab cannot read, or one for a run without robot processes, is refused") {
+  const Run bad = mlab({"run", "--fault", "kill=scouts-9-9@10", kDogleg}, "fault_unknown");
+  CHECK(bad.status == 2);
+  CHECK(bad.output.find("mlab: --fault 'kill=scouts-9-9@10': no robot 'scouts-9-9' in the run") != std::string::npos);
+  const Run inproc = mlab({"run", "--inproc", "--fault", "loss=0.1", kDogleg}, "fault_inproc");
+  CHECK(inproc.status == 2);
+  CHECK(inproc.output.find("--fault goes into the traffic of the robot processes") != std::string::npos);
+}
+
+// The issue's formation missions, from the corpus, under loss and with a robot killed.
+TEST_CASE("example_formation and example_turn complete under 20% loss, and with one robot killed") {
+  const auto demos = corpus_demos();
+  if (!demos) return;
+  for (const std::string mission : {"example_formation", "example_turn"}) {
+    INFO(mission);
+    const Run inproc = mlab({"run", "--inproc", "--quiet", *demos + mission}, mission + "_lossless");
+    const Run lossy =
+        mlab({"run", "--quiet", "--fault", "loss=0.2", "--resend-after", "0.005", *demos + mission}, mission + "_loss");
+    CHECK(lossy.status == 0);
+    CHECK(hash_of(lossy.output) == hash_of(inproc.output));
+    const Run killed = mlab({"run", "--quiet", "--fault", "kill=1@60", *demos + mission}, mission + "_kill");
+    CHECK(killed.status == 0);
+    CHECK(killed.output.find("completed:") != std::string::npos);
+    CHECK(killed.output.find("mlab: robot 1 lost at t=") != std::string::npos);
+    CHECK(killed.output.find(" robots, 1 lost") != std::string::npos);
+  }
+}

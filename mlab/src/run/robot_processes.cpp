@@ -75,6 +75,12 @@ std::vector<std::pair<std::int32_t, std::string>> RobotProcesses::reap() {
   return out;
 }
 
+bool RobotProcesses::signal(std::int32_t id, int signal) {
+  for (const auto& c : children_)
+    if (c.id == id && c.running) return ::kill(c.pid, signal) == 0;
+  return false;
+}
+
 void RobotProcesses::stop(double grace_s) {
   using Clock = std::chrono::steady_clock;
   const auto until = Clock::now() + std::chrono::duration<double>(grace_s);

@@ -24,6 +24,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 
 namespace cohort::mlab {
@@ -67,8 +68,11 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   sc.lcm_url = o.lcm_url;
   sc.lockstep = true;
   sc.command_timeout_s = o.command_timeout_s;
+  sc.resend_after_s = o.resend_after_s;
   sc.wait_births_s = o.wait_births_s;
   sc.shared_lcm = &bus;
+  sc.faults = o.faults;
+  sc.fault_seed = o.seed;
   auto server = sim::LcmServer::create(simulation, sc, why);
   if (!server) return nullptr;
   std::vector<RobotLaunch> launches;
@@ -98,8 +102,8 @@ bool default_robots_only(const SimRunOptions& o) {
 class SimLink final : public TeamLink {
  public:
   SimLink(const Plan& plan, const RunOperator& op, sim::Simulation& simulation, sim::InProcessTeam* team,
-          sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log, RobotProcesses& processes, std::int64_t wall_utime0,
-          std::ostream& err)
+          sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log, RobotProcesses& processes, const sim::FaultPlan& faults,
+          std::int64_t wall_utime0, std::ostream& err)
       : plan_(plan),
         operator_(op),
         joystick_(plan),
@@ -109,6 +113,9 @@ class SimLink final : public TeamLink {
         bus_(bus),
         log_(log),
         processes_(processes),
+        faults_(faults),
+        kills_done_(faults.kills.size(), false),
+        freezes_done_(faults.freezes.size(), 0),
         wall_utime0_(wall_utime0),
         err_(err) {}
 
@@ -182,6 +189,7 @@ class SimLink final : public TeamLink {
         server_->spin(50);
         return true;
       }
+      put_in_faults();
       report_losses();
     }
     if (bus_ || log_) {  // in process without a log nobody takes the world's state
@@ -230,6 +238,28 @@ class SimLink final : public TeamLink {
   void set_listen_bus(::lcm::LCM* bus) { listen_bus_ = bus; }
 
  private:
+  // The processes' faults of the plan (--fault kill, freeze) once their time comes.
+  void put_in_faults() {
+    const double t = simulation_.state().time_s;
+    for (std::size_t k = 0; k < faults_.kills.size(); ++k) {
+      const auto& f = faults_.kills[k];
+      if (kills_done_[k] || t < f.from_s) continue;
+      kills_done_[k] = true;
+      if (processes_.signal(f.robot_id, SIGKILL)) err_ << "mlab: fault: robot " << f.robot_id << " killed at t=" << t << " s\n";
+    }
+    for (std::size_t k = 0; k < faults_.freezes.size(); ++k) {
+      const auto& f = faults_.freezes[k];
+      if (freezes_done_[k] == 0 && t >= f.from_s && processes_.signal(f.robot_id, SIGSTOP)) {
+        freezes_done_[k] = 1;
+        err_ << "mlab: fault: robot " << f.robot_id << " frozen at t=" << t << " s\n";
+      }
+      if (freezes_done_[k] == 1 && t >= f.until_s) {
+        freezes_done_[k] = 2;
+        if (processes_.signal(f.robot_id, SIGCONT)) err_ << "mlab: fault: robot " << f.robot_id << " thawed at t=" << t << " s\n";
+      }
+    }
+  }
+
   void report_losses() {
     for (const auto& [id, why_lost] : processes_.reap()) err_ << "mlab: robot " << id << " process " << why_lost << "\n";
     for (; lost_reported_ < server_->lost().size(); ++lost_reported_) {
@@ -252,6 +282,9 @@ class SimLink final : public TeamLink {
   std::vector<render::RunMark> marks_;
   RunLog* log_;
   RobotProcesses& processes_;
+  const sim::FaultPlan& faults_;
+  std::vector<bool> kills_done_;
+  std::vector<int> freezes_done_;  // 0 to come, 1 frozen, 2 thawed
   std::int64_t wall_utime0_;
   std::ostream& err_;
   std::size_t lost_reported_ = 0;
@@ -316,7 +349,7 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   const auto wall_start = Clock::now();
   const auto wall_utime0 =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes,
+  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes, o.faults,
                wall_utime0, err);
   link.set_listen_bus(listen_bus.get());
   link.publish(lcmtypes::kRunInfoChannel,
@@ -337,6 +370,11 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   if (server) {
     server->publish_quit();
     processes.stop(2.0);
+    if (!o.faults.empty()) {
+      const auto& s = server->stats();
+      out << "mlab: faults: " << s.dropped_by_fault << " perceptions and commands dropped, " << s.perceptions_resent
+          << " perceptions sent again, " << s.missed_commands << " commands missed\n";
+    }
   }
   simulation->finish();
 

@@ -5,6 +5,7 @@
 #include "cohort/body/team_inbox.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/rng.hpp"
 
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_perception.hpp"
@@ -57,6 +58,15 @@ struct LcmServer::Impl final : body::PresenceListener {
   double previous_tick_time_s = -1.0;  // lockstep: the tick before, and who answered it
   std::vector<bool> answered_previous;  // by robot position
   Clock::time_point next_realtime_tick = Clock::now();
+  runtime::Rng fault_rng{1};
+
+  // Whether the fault plan drops a message to or from robot `id` now.
+  bool fault_drops(std::int32_t id) {
+    const bool dropped = config.faults.partitioned(id, tick_time_s) ||
+                         (config.faults.loss > 0.0 && fault_rng.uniform() < config.faults.loss);
+    if (dropped) ++stats.dropped_by_fault;
+    return dropped;
+  }
 
   void on_command(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
     if (!body::decode_command(rb, channel, command_message)) {
@@ -64,6 +74,7 @@ struct LcmServer::Impl final : body::PresenceListener {
       return;
     }
     const std::int32_t id = command_message.robot_id;
+    if (fault_drops(id)) return;
     roster.on_presence(id);
     if (config.lockstep && command_message.perception_time_s != tick_time_s) {
       // The tick before, answered already: the answer to a perception sent again.
@@ -151,6 +162,7 @@ struct LcmServer::Impl final : body::PresenceListener {
       if (const runtime::Teleautonomy t = inbox->teleop(ids[i]); t.active) perception.teleop = t;
       if (!body::encode_perception(perception, perception_message, encoded)) continue;
       sent_at[i] = Clock::now();
+      if (fault_drops(ids[i])) continue;  // kept for the resend
       bus->publish(perception_channels[i], encoded.data(), static_cast<unsigned>(encoded.size()));
       ++stats.perceptions_sent;
     }
@@ -164,6 +176,7 @@ struct LcmServer::Impl final : body::PresenceListener {
     for (std::size_t i = 0; i < ids.size(); ++i) {
       const auto* e = roster.find(ids[i]);
       if (e == nullptr || e->answered || e->liveness == RobotLiveness::lost || sent_perception[i].empty()) continue;
+      if (fault_drops(ids[i])) continue;
       bus->publish(perception_channels[i], sent_perception[i].data(), static_cast<unsigned>(sent_perception[i].size()));
       ++stats.perceptions_resent;
     }
@@ -190,6 +203,7 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
   impl->sim = &simulation;
   impl->config = config;
   impl->roster = Roster(RosterConfig{config.lost_after_misses});
+  impl->fault_rng = runtime::Rng(config.fault_seed);
   if (config.shared_lcm) {
     impl->bus = config.shared_lcm;
   } else {

@@ -32,6 +32,8 @@ class RobotProcesses {
   /// Waits up to `grace_s` for every process to exit, then terminates the rest.
   void stop(double grace_s);
   std::size_t running() const;
+  /// Sends `signal` to robot `id`'s process; false when it is not running.
+  bool signal(std::int32_t id, int signal);
 
  private:
   struct Child {

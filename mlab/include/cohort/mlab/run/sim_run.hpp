@@ -4,6 +4,7 @@
 /// command), or as controllers stepped in mlab's own process (`--inproc`). Either
 /// way the same seed gives the same run, bit for bit.
 
+#include "cohort/sim/server/fault_plan.hpp"
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
 #include "cohort/mlab/run/robot_executables.hpp"
@@ -30,6 +31,7 @@ struct SimRunOptions {
   bool inproc = false;
   std::string lcm_url;              ///< Robot processes: LCM's URL ("" is LCM's default).
   double command_timeout_s = 2.0;   ///< Lockstep: how long a tick waits for commands.
+  double resend_after_s = 0.05;     ///< Lockstep: a perception unanswered this long is sent again.
   double wait_births_s = 30.0;      ///< How long to wait for the robot processes to start.
   double max_time_s = 7200.0;       ///< Mission time after which the run stops, failed.
   std::uint64_t seed = 1;           ///< Sensors get it; robot n gets seed + n.
@@ -43,6 +45,7 @@ struct SimRunOptions {
   RunObserver* observer = nullptr;  ///< Watches the run (the web console); null: none.
   RunPacer* pacer = nullptr;        ///< Paces it (--realtime, pause); null: as fast as it goes.
   RunOperator operator_setup;       ///< The operator, if any (docs/operator.md).
+  sim::FaultPlan faults;            ///< Robot processes: faults put in on purpose (--fault).
 };
 
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.

@@ -13,6 +13,7 @@
 /// time: ticks follow the wall clock (times the speed factor) and act on the latest
 /// command of each robot.
 
+#include "cohort/sim/server/fault_plan.hpp"
 #include "cohort/sim/server/roster.hpp"
 #include "cohort/sim/server/simulation.hpp"
 
@@ -42,6 +43,10 @@ struct LcmServerConfig {
   double wait_births_s = 30.0;      ///< How long to wait for every robot to announce itself.
   double speed_factor = 1.0;        ///< Real time: simulated seconds per wall second.
   ::lcm::LCM* shared_lcm = nullptr; ///< Tests: use this instance instead of opening lcm_url.
+  /// Loss and partitions put in on purpose (fault_plan.hpp); kills and freezes are
+  /// for whoever holds the processes.
+  FaultPlan faults;
+  std::uint64_t fault_seed = 1;     ///< The loss's draws.
 };
 
 struct LcmServerStats {
@@ -55,6 +60,7 @@ struct LcmServerStats {
   std::uint64_t controls = 0;
   std::uint64_t missions = 0;          ///< Mission steps set on a robot of the world.
   std::uint64_t unknown_missions = 0;  ///< For a robot id the world does not have (dropped).
+  std::uint64_t dropped_by_fault = 0;  ///< Perceptions and commands the fault plan dropped.
   /// Lockstep: for each command, microseconds from publishing the robot's perception
   /// to receiving its answer (wall clock: LCM, the robot's step and the way back;
   /// for a robot sent its perception again, from the first sending).
