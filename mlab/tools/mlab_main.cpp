@@ -107,8 +107,8 @@ void add_mapping_options(CLI::App& run, RunSettings* r) {
   }, "Run NEW-ROBOT NAME (or an executable the script names) with EXECUTABLE; =ROBOT for the default robot "
      "(repeatable)")->type_name("NAME=EXECUTABLE");
   cli::add_repeatable(run, "--fault", [r](const std::string& v) { r->faults.push_back(v); },
-                      "Put a fault in: loss=P, partition=ROBOT@T1..T2, kill=ROBOT@T, freeze=ROBOT@T1..T2 "
-                      "(mission seconds; robot processes only; repeatable)")
+                      "Put a fault in: loss=P, teammates-latency=T, partition=ROBOT@T1..T2, kill=ROBOT@T, "
+                      "freeze=ROBOT@T1..T2 (mission seconds; repeatable; docs/mlab.md)")
       ->type_name("SPEC");
   cli::add_repeatable(run, "--param", [r](const std::string& v) {
     const auto eq = v.find('=');
@@ -296,6 +296,8 @@ bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const sim::F
                       mlab::RunPacer* pacer, mlab::RunResult* result, std::string* error) {
   mlab::SimRunOptions sim = r.sim;
   sim.faults = faults;
+  // Late teammate reports are the sensors' (in process too); the rest, the traffic's.
+  sim.world.teammate_delay_s = faults.teammates_latency_s;
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &sim.kinds, &notes, error)) return false;
   for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
@@ -364,6 +366,11 @@ int run_mission(const RunSettings& r) {
       std::cerr << "mlab: " << why << "\n";
       return cli::kExitUsage;
     }
+  }
+  if (r.sim.inproc && !with_faults.faults.sensors_only()) {
+    std::cerr << "mlab: --fault loss, partition, kill and freeze go into the robot processes' traffic: not with "
+                 "--inproc (teammates-latency does)\n";
+    return cli::kExitUsage;
   }
   mlab::RunOperator op;
   std::unique_ptr<mlab::ScriptedOperator> script;
@@ -551,9 +558,8 @@ int main(int argc, char** argv) {
     if (!run_settings.emulate.empty() && (run_settings.robots || run_settings.sim.inproc || run_settings.realtime))
       return cli::usage_error(app, "--emulate runs the robots itself, in real time: not with --robots, --inproc or "
                                    "--realtime");
-    if (!run_settings.faults.empty() && (run_settings.robots || run_settings.sim.inproc || !run_settings.emulate.empty()))
-      return cli::usage_error(app, "--fault goes into the traffic of the robot processes mlab runs in its simulator: "
-                                   "not with --robots, --inproc or --emulate");
+    if (!run_settings.faults.empty() && (run_settings.robots || !run_settings.emulate.empty()))
+      return cli::usage_error(app, "--fault goes into mlab's simulator: not with --robots or --emulate");
     if (run_settings.robots && !run_settings.overrides.empty())
       return cli::usage_error(app, "--param sets the parameters of robots mlab starts; with --robots give them to "
                                    "the robots");

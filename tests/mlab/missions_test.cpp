@@ -67,6 +67,14 @@ std::string steps_of(const std::string& output) {
 
 std::string hash_of(const std::string& output) { return value_after(output, "trajectory hash"); }
 
+// The mission time of the summary's "... steps in 449.3 s simulated".
+double mission_seconds(const std::string& output) {
+  const auto at = output.find(" s simulated");
+  if (at == std::string::npos) return -1.0;
+  const auto from = output.rfind(" in ", at);
+  return std::stod(output.substr(from + 4, at - from - 4));
+}
+
 void require_completed(const Run& r, const std::string& steps) {
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -404,7 +412,8 @@ TEST_CASE("a fault mlab cannot read, or one for a run without robot processes, i
   CHECK(bad.output.find("mlab: --fault 'kill=scouts-9-9@10': no robot 'scouts-9-9' in the run") != std::string::npos);
   const Run inproc = mlab({"run", "--inproc", "--fault", "loss=0.1", kDogleg}, "fault_inproc");
   CHECK(inproc.status == 2);
-  CHECK(inproc.output.find("--fault goes into the traffic of the robot processes") != std::string::npos);
+  CHECK(inproc.output.find("--fault loss, partition, kill and freeze go into the robot processes' traffic") !=
+        std::string::npos);
 }
 
 // The issue's formation missions, from the corpus, under loss and with a robot killed.
@@ -424,4 +433,17 @@ TEST_CASE("example_formation and example_turn complete under 20% loss, and with 
     CHECK(killed.output.find("mlab: robot 1 lost at t=") != std::string::npos);
     CHECK(killed.output.find(" robots, 1 lost") != std::string::npos);
   }
+}
+
+// The teammates' reports late (the UGVs' radios): the same robots steer by where their
+// teammates were, so the run differs, and its formation is measured.
+TEST_CASE("teammates' position reports 3 s late change the run, which still completes and reports its formation") {
+  const Run prompt = mlab({"run", "--inproc", "--quiet", kDogleg}, "dogleg_prompt");
+  const Run late = mlab({"run", "--inproc", "--quiet", "--fault", "teammates-latency=3", kDogleg}, "dogleg_late");
+  require_completed(late, "6 of 6");
+  CHECK(hash_of(late.output) != hash_of(prompt.output));
+  CHECK(prompt.output.find("mlab: formation error mean ") != std::string::npos);
+  CHECK(late.output.find("mlab: formation error mean ") != std::string::npos);
+  // Steering by stale positions, the unit takes longer (dogleg: 449.3 s, 525.8 s).
+  CHECK(mission_seconds(late.output) > mission_seconds(prompt.output));
 }

@@ -28,10 +28,12 @@ TEST_CASE("every kind of fault reads its robot by name or number and its mission
   FaultPlan plan;
   std::string error;
   REQUIRE(cohort::sim::add_fault("loss=0.2", named, &plan, &error));
+  REQUIRE(cohort::sim::add_fault("teammates-latency=7", named, &plan, &error));
   REQUIRE(cohort::sim::add_fault("partition=scouts-2@100..150.5", named, &plan, &error));
   REQUIRE(cohort::sim::add_fault("kill=0@60", named, &plan, &error));
   REQUIRE(cohort::sim::add_fault("freeze=scouts-1@10..20", named, &plan, &error));
   CHECK(plan.loss == 0.2);
+  CHECK(plan.teammates_latency_s == 7.0);
   REQUIRE(plan.partitions.size() == 1);
   CHECK(plan.partitions[0].robot_id == 1);
   CHECK(plan.partitions[0].from_s == 100.0);
@@ -42,7 +44,7 @@ TEST_CASE("every kind of fault reads its robot by name or number and its mission
   REQUIRE(plan.freezes.size() == 1);
   CHECK(plan.freezes[0].until_s == 20.0);
   CHECK(cohort::sim::describe_faults(plan) ==
-        "loss=0.2\npartition=robot 1@100..150.5\nkill=robot 0@60\nfreeze=robot 0@10..20\n");
+        "loss=0.2\nteammates-latency=7\npartition=robot 1@100..150.5\nkill=robot 0@60\nfreeze=robot 0@10..20\n");
 }
 
 TEST_CASE("a robot is cut off from the start of its partition until, not including, its end") {
@@ -58,10 +60,12 @@ TEST_CASE("a robot is cut off from the start of its partition until, not includi
 
 TEST_CASE("a fault that cannot be read is refused with what is wrong, naming the spec") {
   CHECK(refusal("loss") ==
-        "--fault 'loss': takes KIND=VALUE: loss=P, partition=ROBOT@T1..T2, kill=ROBOT@T or freeze=ROBOT@T1..T2");
+        "--fault 'loss': takes KIND=VALUE: loss=P, teammates-latency=T, partition=ROBOT@T1..T2, kill=ROBOT@T or "
+        "freeze=ROBOT@T1..T2");
   CHECK(refusal("loss=1.5") == "--fault 'loss=1.5': loss is a probability from 0 to 1");
   CHECK(refusal("loss=nan") == "--fault 'loss=nan': loss is a probability from 0 to 1");
-  CHECK(refusal("drop=0.1") == "--fault 'drop=0.1': no fault 'drop' (loss, partition, kill, freeze)");
+  CHECK(refusal("drop=0.1") == "--fault 'drop=0.1': no fault 'drop' (loss, teammates-latency, partition, kill, freeze)");
+  CHECK(refusal("teammates-latency=-1") == "--fault 'teammates-latency=-1': teammates-latency is a number of seconds >= 0");
   CHECK(refusal("kill=scouts-9@10") == "--fault 'kill=scouts-9@10': no robot 'scouts-9' in the run");
   CHECK(refusal("kill=scouts-1") == "--fault 'kill=scouts-1': takes ROBOT@T");
   CHECK(refusal("kill=scouts-1@-3") == "--fault 'kill=scouts-1@-3': the time '-3' is not a number of seconds >= 0");

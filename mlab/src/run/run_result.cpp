@@ -19,6 +19,12 @@ void print_summary(const Plan& plan, const RunResult& r, std::ostream& out) {
   else
     std::snprintf(line, sizeof line, "mlab: %zu robots, %zu lost\n", r.robots, r.robots_lost);
   out << line;
+  if (r.simulated && r.formation_samples > 0) {
+    std::snprintf(line, sizeof line,
+                  "mlab: formation error mean %.2f m, max %.2f m; out of formation %.1f%% of the time\n",
+                  r.mean_formation_error_m, r.max_formation_error_m, 100.0 * r.out_of_formation_share);
+    out << line;
+  }
 }
 
 }  // namespace cohort::mlab

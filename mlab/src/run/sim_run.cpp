@@ -393,6 +393,12 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   // With processes, the server knows every robot lost (including those never born).
   r.robots_lost = server ? server->lost().size() : plan.robots.size() - m.robots_alive;
   r.trajectory_hash = m.trajectory_hash;
+  r.formation_samples = m.formation_samples;
+  r.mean_formation_error_m = m.mean_formation_error_m;
+  r.max_formation_error_m = m.max_formation_error_m;
+  r.out_of_formation_share =
+      m.formation_samples > 0 ? static_cast<double>(m.out_of_formation_samples) / static_cast<double>(m.formation_samples)
+                              : 0.0;
   r.log_events = log ? log->events() : 0;
 
   if (!o.picture_png.empty() || !o.picture_svg.empty()) {

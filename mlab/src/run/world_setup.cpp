@@ -50,6 +50,8 @@ std::optional<sim::SimulationConfig> make_world_config(const Plan& plan,
   c.sensor.obstacle_range_m = options.sensor_range_m;
   c.sensor.object_range_m = options.sensor_range_m;
   c.sensor.teammate_delay_s = options.teammate_delay_s;
+  // A report that arrives late is still taken: kept at least 3 s past its delay.
+  c.sensor.teammate_max_age_s = std::max(c.sensor.teammate_max_age_s, options.teammate_delay_s + 3.0);
   c.sensor.teammate_drop_rate = options.teammate_drop_rate;
   c.sensor.seed = options.seed;
   c.formation.spacing_m = defaults.formation_spacing_m;

@@ -53,9 +53,17 @@ bool add_fault(std::string_view spec, const RobotNamed& robot_named, FaultPlan* 
     return false;
   };
   const auto eq = spec.find('=');
-  if (eq == std::string_view::npos) return fail("takes KIND=VALUE: loss=P, partition=ROBOT@T1..T2, kill=ROBOT@T or freeze=ROBOT@T1..T2");
+  if (eq == std::string_view::npos)
+    return fail("takes KIND=VALUE: loss=P, teammates-latency=T, partition=ROBOT@T1..T2, kill=ROBOT@T or "
+                "freeze=ROBOT@T1..T2");
   const std::string_view kind = spec.substr(0, eq);
   const std::string_view value = spec.substr(eq + 1);
+  if (kind == "teammates-latency") {
+    const auto t = number(value);
+    if (!t || *t < 0.0) return fail("teammates-latency is a number of seconds >= 0");
+    plan->teammates_latency_s = *t;
+    return true;
+  }
   if (kind == "loss") {
     const auto p = number(value);
     if (!p || *p < 0.0 || *p > 1.0) return fail("loss is a probability from 0 to 1");
@@ -64,7 +72,7 @@ bool add_fault(std::string_view spec, const RobotNamed& robot_named, FaultPlan* 
   }
   const bool span = kind == "partition" || kind == "freeze";
   if (!span && kind != "kill")
-    return fail("no fault '" + std::string(kind) + "' (loss, partition, kill, freeze)");
+    return fail("no fault '" + std::string(kind) + "' (loss, teammates-latency, partition, kill, freeze)");
   FaultSpan f;
   if (const std::string why = robot_at(value, span, robot_named, &f); !why.empty()) return fail(why);
   (kind == "partition" ? plan->partitions : kind == "kill" ? plan->kills : plan->freezes).push_back(f);
@@ -74,6 +82,8 @@ bool add_fault(std::string_view spec, const RobotNamed& robot_named, FaultPlan* 
 std::string describe_faults(const FaultPlan& plan) {
   std::string out;
   if (plan.loss > 0.0) out += "loss=" + support::shortest_number(plan.loss) + "\n";
+  if (plan.teammates_latency_s > 0.0)
+    out += "teammates-latency=" + support::shortest_number(plan.teammates_latency_s) + "\n";
   auto spans = [&](const char* kind, const std::vector<FaultSpan>& list, bool span) {
     for (const auto& f : list) {
       out += std::string(kind) + "=robot " + std::to_string(f.robot_id) + "@" + support::shortest_number(f.from_s);

@@ -196,6 +196,7 @@ void Simulation::measure() {
     const double e = (f.station_m - r->pose.position_m).norm();
     formation_error_sum_m_ += e;
     ++metrics_.formation_samples;
+    if (e > formation.slop_m) ++metrics_.out_of_formation_samples;
     metrics_.max_formation_error_m = std::max(metrics_.max_formation_error_m, e);
   }
   if (metrics_.formation_samples > 0)

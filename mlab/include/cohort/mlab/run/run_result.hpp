@@ -23,6 +23,12 @@ struct RunResult {
   std::uint64_t trajectory_hash = 0;
   bool simulated = true;              ///< False with --robots: no trajectory hash.
   std::uint64_t log_events = 0;
+  /// Simulated: how well the units kept their formations, over the robot-ticks that
+  /// had a station (none: 0 samples, and no line in the summary).
+  std::uint64_t formation_samples = 0;
+  double mean_formation_error_m = 0.0;
+  double max_formation_error_m = 0.0;
+  double out_of_formation_share = 0.0;  ///< Of those robot-ticks, farther than the slop.
 };
 
 /// The summary lines every run ends with.

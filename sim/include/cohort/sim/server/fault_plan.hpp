@@ -5,7 +5,9 @@
 ///                          dropped with probability P (0..1), seeded by the run's seed;
 ///   partition=ROBOT@T1..T2 nothing goes to or comes from ROBOT from T1 until T2;
 ///   kill=ROBOT@T           ROBOT's process is killed (SIGKILL) at T;
-///   freeze=ROBOT@T1..T2    ROBOT's process is stopped (SIGSTOP) at T1, continued at T2.
+///   freeze=ROBOT@T1..T2    ROBOT's process is stopped (SIGSTOP) at T1, continued at T2;
+///   teammates-latency=T    the teammates' position reports arrive T seconds late (as
+///                          over the UGVs' radios: report, section 2.6), the rest on time.
 /// The server carries out loss and partitions; kill and freeze need the processes,
 /// which only mlab has.
 
@@ -27,11 +29,16 @@ struct FaultSpan {
 
 struct FaultPlan {
   double loss = 0.0;
+  double teammates_latency_s = 0.0;
   std::vector<FaultSpan> partitions;
   std::vector<FaultSpan> kills;
   std::vector<FaultSpan> freezes;
 
-  bool empty() const { return loss == 0.0 && partitions.empty() && kills.empty() && freezes.empty(); }
+  bool empty() const {
+    return loss == 0.0 && teammates_latency_s == 0.0 && partitions.empty() && kills.empty() && freezes.empty();
+  }
+  /// Whether only the sensors' faults are asked for (which a run in process has too).
+  bool sensors_only() const { return loss == 0.0 && partitions.empty() && kills.empty() && freezes.empty(); }
   /// Whether `robot_id` is cut off at mission time `t_s`.
   bool partitioned(std::int32_t robot_id, double t_s) const;
 };

@@ -54,6 +54,9 @@ struct SimulationMetrics {
   double mean_formation_error_m = 0.0;      ///< Mean |station - position| over robot-ticks with a station.
   double max_formation_error_m = 0.0;
   std::uint64_t formation_samples = 0;
+  /// Robot-ticks with a station farther from it than the formation's slop: the share
+  /// of time out of formation is this over formation_samples.
+  std::uint64_t out_of_formation_samples = 0;
   std::uint64_t robot_collisions = 0;
   std::uint64_t obstacle_collisions = 0;
   std::uint64_t trajectory_hash = 0;        ///< FNV-1a over the world hash after every tick.
