@@ -9,6 +9,7 @@ add_library(cohort_cdl STATIC
   src/elaborate_behaviors.cpp
   src/elaborate_coordination.cpp
   src/elaborate_fsa.cpp
+  src/elaborate_personality.cpp
   src/elaborate_cnl.cpp
   src/dump.cpp
   src/diagnostic_kinds.cpp

@@ -9,6 +9,7 @@ set(COHORT_LCM_FILES
   lcmt_teammate.lcm
   lcmt_object.lcm
   lcmt_loop_stats.lcm
+  lcmt_trait.lcm
   # Robot lifecycle.
   lcmt_robot_birth.lcm
   lcmt_robot_heartbeat.lcm
@@ -21,6 +22,7 @@ set(COHORT_LCM_FILES
   lcmt_mission_step.lcm
   lcmt_teleautonomy.lcm
   lcmt_parameter_change.lcm
+  lcmt_parameter_refusal.lcm
   # Simulator.
   lcmt_sim_control.lcm
   lcmt_sim_clock.lcm

@@ -48,6 +48,7 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/team_joystick.cpp
   src/run/operator_parameters.cpp
   src/run/lcm_operator_input.cpp
+  src/run/robot_refusals.cpp
   src/run/send_action.cpp
   src/run/run_pictures.cpp
   src/run/sim_run.cpp

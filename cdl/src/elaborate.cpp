@@ -40,6 +40,7 @@ std::string join(const std::vector<std::string>& items) {
 bool Elaborator::run(const std::string& robot_override, std::vector<CompiledRobot>& out) {
   const std::size_t errors_before = d_.error_count();
   index();
+  check_personalities();
   std::map<std::string, int> bindings_per_agent;
   for (const auto& b : p_.bindings) ++bindings_per_agent[b.agent];
   for (const auto& b : p_.bindings) {
@@ -165,6 +166,7 @@ bool Elaborator::bind(const Binding& b, const std::string& robot_override, bool 
     for (auto& n : nodes_)
       if (n.name == state_node_) n.is_public = true;
   keys_unlike_nodes();
+  traits_cnl_ = personality_cnl(*agent);
   if (d_.error_count() > errors_before) return false;
 
   out.agent = agent->name;

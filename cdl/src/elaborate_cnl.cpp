@@ -1,5 +1,5 @@
 // The network written as CNL: the banner, the architecture's library files, the robot's
-// parameter keys and their aliases, then every node in the order it was made.
+// parameter keys and their aliases, its personality's traits, then every node in the order it was made.
 
 #include "elaborator.hpp"
 
@@ -15,6 +15,7 @@ std::string Elaborator::render(const CompiledRobot& r) const {
   out += "\nnetwork " + r.network + ";\n\n";
   for (const auto& [key, k] : keys_) out += "param number " + key + " = " + support::exact_number(k.value) + ";\n";
   for (const auto& [alias, a] : aliases_) out += "param number " + alias + " = " + a.key + ";\n";
+  if (!traits_cnl_.empty()) out += "\n" + traits_cnl_;
   out += "\n";
   for (const auto& n : nodes_) {
     out += std::string(n.is_public ? "public " : "") + "node " + n.name + " is " + n.procedure;

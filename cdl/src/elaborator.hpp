@@ -8,6 +8,7 @@
 //                               gains, sensors and shared nodes
 //   elaborate_coordination.cpp  contributions into the architecture's Command node
 //   elaborate_fsa.cpp           FSAs and their triggers
+//   elaborate_personality.cpp   the traits an agent declares, as CNL traits
 //   elaborate_cnl.cpp           the network written as CNL
 
 #include "cohort/cdl/compiler.hpp"
@@ -154,6 +155,11 @@ class Elaborator {
   const Primitive* trigger_primitive(const Call& c);
   TriggerParts trigger_parts(const Call& c, const Primitive& prim, const Scope& scope);
 
+  // elaborate_personality.cpp: personalities, checked once (personalities_), and
+  // the bound agent's traits as CNL (reporting keys it does not have).
+  void check_personalities();
+  std::string personality_cnl(const Definition& agent);
+
   // elaborate_cnl.cpp: the network as CNL.
   std::string render(const CompiledRobot& r) const;
 
@@ -162,6 +168,7 @@ class Elaborator {
   std::map<std::string, const Architecture*> architectures_;
   std::map<std::string, const RobotType*> robots_;
   std::map<std::string, const Definition*> definitions_;
+  std::map<std::string, const PersonalityDecl*> personalities_;  // by agent, the first of each
   std::set<std::string> used_;
 
   const Architecture* arch_ = nullptr;
@@ -179,6 +186,7 @@ class Elaborator {
   bool fsa_claimed_ = false;
   int counter_ = 0;
   std::set<std::string> missing_keys_;
+  std::string traits_cnl_;  // the bound agent's traits, as render() writes them
   bool abandoned_ = false;  ///< the binding met an error after which cdlc stops elaborating it
   static constexpr std::size_t kMaxAssemblageDepth = 256;
   static constexpr std::size_t kMaxNodes = 20000;  // one robot's controller; the formation robot has 34

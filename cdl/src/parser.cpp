@@ -33,7 +33,7 @@ namespace {
 
 bool is_top_level(const Token& t) {
   if (t.kind != TokenKind::identifier) return false;
-  for (const char* k : {"import", "architecture", "robot", "assemblage", "agent", "society", "bind"})
+  for (const char* k : {"import", "architecture", "robot", "assemblage", "agent", "society", "bind", "personality"})
     if (t.text == k) return true;
   return false;
 }
@@ -141,8 +141,10 @@ class Parser {
     if (at("assemblage") || at("agent")) return definition();
     if (at("society")) return society();
     if (at("bind")) return bind();
+    if (at("personality")) return personality();
     fail(kinds::expected_definition,
-         "expected a definition (import, architecture, robot, assemblage, agent, society or bind), found " +
+         "expected a definition (import, architecture, robot, assemblage, agent, society, bind or personality), "
+         "found " +
              show(token_));
   }
 
@@ -648,6 +650,72 @@ class Parser {
     b.robot = name(kinds::expected_bind_robot, "the robot type", &b.robot_where);
     expect(kinds::expected_after_binding, TokenKind::semicolon, "after the binding");
     program_.bindings.push_back(std::move(b));
+  }
+
+  // personality AGENT { trait NAME [= POSITION] { KEY [base B] weight W; ... } ... }
+  void personality() {
+    PersonalityDecl p;
+    p.where = here();
+    take();
+    p.agent = name(kinds::expected_personality_head, "the agent whose personality this is (personality AGENT {)",
+                   &p.agent_where);
+    expect(kinds::expected_personality_head, TokenKind::left_brace, "after the agent's name (personality AGENT {)");
+    constexpr const char* trait_form = " (trait NAME [= POSITION] { KEY [base B] weight W; ... })";
+    while (!at(TokenKind::right_brace)) {
+      if (!at("trait"))
+        fail(kinds::expected_trait, "expected a trait or '}' in the personality of '" + p.agent + "'" + trait_form +
+                                        ", found " + show(token_));
+      take();
+      PersonalityDecl::Trait t;
+      t.name = name(kinds::expected_trait, std::string("the trait's name") + trait_form, &t.where);
+      if (at(TokenKind::equals)) {
+        take();
+        t.position_where = here();
+        if (!at(TokenKind::number))
+          fail(kinds::expected_trait, "expected the default position of trait '" + t.name + "' (0 to 1), found " +
+                                          show(token_));
+        t.has_position = true;
+        t.default_position = token_.number;
+        take();
+      }
+      if (!at(TokenKind::left_brace))
+        fail(kinds::expected_trait, "expected '{' before the parameters trait '" + t.name + "' moves, found " +
+                                        show(token_));
+      take();
+      if (at(TokenKind::right_brace))
+        fail(kinds::expected_trait_parameter, "trait '" + t.name + "' moves no parameter: expected one (KEY [base B] "
+                                              "weight W;), found " + show(token_));
+      while (!at(TokenKind::right_brace)) {
+        constexpr const char* form = " (KEY [base B] weight W;)";
+        PersonalityDecl::Moved m;
+        m.key = name(kinds::expected_trait_parameter,
+                     "a parameter trait '" + t.name + "' moves, or '}'" + std::string(form), &m.where);
+        if (at("base")) {
+          take();
+          if (!at(TokenKind::number))
+            fail(kinds::expected_trait_parameter, "expected the base value of '" + m.key + "' (a number), found " +
+                                                      show(token_));
+          m.has_base = true;
+          m.base = token_.number;
+          take();
+        }
+        if (!at("weight"))
+          fail(kinds::expected_trait_parameter,
+               "expected 'weight' after '" + m.key + "'" + std::string(form) + ", found " + show(token_));
+        take();
+        if (!at(TokenKind::number))
+          fail(kinds::expected_trait_parameter, "expected the weight of '" + m.key + "' (a number), found " +
+                                                    show(token_));
+        m.weight = token_.number;
+        take();
+        expect(kinds::expected_trait_parameter, TokenKind::semicolon, "after the weight of '" + m.key + "'");
+        t.moves.push_back(std::move(m));
+      }
+      take();
+      p.traits.push_back(std::move(t));
+    }
+    take();
+    program_.personalities.push_back(std::move(p));
   }
 
   Program& program_;

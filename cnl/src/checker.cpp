@@ -3,6 +3,7 @@
 #include "cohort/cnl/diagnostic_kinds.hpp"
 #include "cohort/cnl/emitter.hpp"
 #include "cohort/support/format_number.hpp"
+#include "cohort/support/text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -38,6 +39,7 @@ class Checker {
     procedures();
     names();
     params();
+    traits();
     nodes();
     if (failed()) return false;
     schedule();
@@ -206,6 +208,28 @@ class Checker {
       if (!fresh)
         report(kinds::name_declared_twice, n.where,
                "'" + n.name + "' is declared twice (first at " + show(it->second.where) + ")");
+    }
+  }
+
+  void traits() {
+    for (std::size_t i = 0; i < program_.traits.size(); ++i) {
+      const auto& t = program_.traits[i];
+      for (std::size_t j = 0; j < i; ++j)
+        if (support::same_text_ignoring_case(program_.traits[j].name, t.name)) {
+          report(kinds::trait_declared_twice, t.where,
+                 "trait '" + t.name + "' is declared twice (first at " + show(program_.traits[j].where) + ")");
+          break;
+        }
+      if (!(t.default_position >= 0.0 && t.default_position <= 1.0))
+        report(kinds::trait_position_out_of_range, t.position_where,
+               "trait '" + t.name + "': its default position " + support::shortest_number(t.default_position) +
+                   " is not a slider's position (0 to 1)");
+      for (const auto& m : t.moves) {
+        const auto it = sources_.find(m.key);
+        if (it == sources_.end() || !it->second.param)
+          report(kinds::trait_unknown_key, m.where,
+                 "trait '" + t.name + "' moves '" + m.key + "', which is not a parameter");
+      }
     }
   }
 

@@ -167,7 +167,10 @@ class Emitter {
     w << "  " << class_ << "& operator=(" << class_ << "&&) = delete;\n\n";
     w << "  void step(const cohort::runtime::Perception& perception, cohort::runtime::Command& command) override;\n";
     w << "  cohort::runtime::ParameterStore& parameters() override { return store_; }\n";
-    w << "  std::string_view name() const override { return \"" << network_.name << "\"; }\n\n";
+    w << "  std::string_view name() const override { return \"" << network_.name << "\"; }\n";
+    if (!program_.traits.empty())
+      w << "  const cohort::runtime::Personality& personality() const override { return personality_; }\n";
+    w << "\n";
     w << "  /// Runs every node's check section on its current inputs.\n";
     w << "  bool validate(std::string* error) const;\n\n";
     w << "  /// The public nodes' outputs, by name.\n";
@@ -182,6 +185,18 @@ class Emitter {
       if (r.decl->is_public) w << "    f(std::string_view(\"" << r.decl->name << "\"), " << member(r.decl->name) << ".output);\n";
     w << "  }\n\n private:\n  " << class_ << "() = default;\n  bool bind_parameters(std::string* error);\n\n";
     w << "  cohort::runtime::ParameterStore store_;\n";
+    if (!program_.traits.empty()) {
+      // The traits, as the personality file's sliders are: {title, {{key, base, inc}...}, default position}.
+      w << "  const cohort::runtime::Personality personality_{{\n";
+      for (const auto& t : program_.traits) {
+        w << "      {" << support::double_quoted(t.name) << ", {";
+        for (std::size_t i = 0; i < t.moves.size(); ++i)
+          w << (i ? ", " : "") << "{" << support::double_quoted(t.moves[i].key) << ", " << number(t.moves[i].base)
+            << ", " << number(t.moves[i].weight) << "}";
+        w << "}, " << number(t.default_position) << "},\n";
+      }
+      w << "  }};\n";
+    }
     for (const auto& p : program_.params)
       if (p.alias_of.empty()) w << "  double p_" << p.name << "_ = " << number(p.value) << ";\n";
     for (int i : network_.schedule) {

@@ -11,8 +11,8 @@
 namespace cohort::cnl {
 namespace {
 
-constexpr std::array<std::string_view, 9> kTopLevel{"use", "init", "type", "procedure", "param", "node", "public",
-                                                     "network", "nend"};
+constexpr std::array<std::string_view, 10> kTopLevel{"use", "init", "type", "procedure", "param", "trait", "node",
+                                                      "public", "network", "nend"};
 
 bool is_top_level(const Token& t) {
   if (t.kind != TokenKind::identifier) return false;
@@ -118,6 +118,7 @@ class Parser {
     if (at("type")) return type();
     if (at("procedure")) return procedure();
     if (at("param")) return param();
+    if (at("trait")) return trait();
     if (at("public") || at("node")) return node();
     if (at("network")) return network();
     if (is_section_keyword(token_) || at("pend") || at("iend")) {
@@ -129,7 +130,7 @@ class Parser {
       return;
     } else {
       error_here(kinds::expected_statement,
-                 "expected a statement (use, init, type, procedure, param, node, public node or network), found " +
+                 "expected a statement (use, init, type, procedure, param, trait, node, public node or network), found " +
                      show(token_));
     }
     take();
@@ -377,6 +378,52 @@ class Parser {
     }
     if (!expect(kinds::expected_after_param, TokenKind::semicolon, "after the parameter")) return recover();
     program_.params.push_back(std::move(p));
+  }
+
+  // trait NAME = POSITION moves KEY = BASE weight W, ... ;
+  void trait() {
+    take();
+    TraitDecl t;
+    constexpr const char* form = " (trait NAME = POSITION moves KEY = BASE weight W, ...;)";
+    auto fail = [&](const std::string& what) {
+      error_here(kinds::expected_trait, "expected " + what + form + ", found " + show(token_));
+      recover();
+    };
+    if (token_.kind != TokenKind::identifier) return fail("the trait's name");
+    t.name = token_.text;
+    t.where = here();
+    take();
+    if (token_.kind != TokenKind::equals) return fail("'=' after the trait's name");
+    take();
+    if (token_.kind != TokenKind::number) return fail("the trait's default position (a number from 0 to 1)");
+    t.default_position = token_.number;
+    t.position_where = here();
+    take();
+    if (!at("moves")) return fail("'moves' after the trait's position");
+    take();
+    for (;;) {
+      TraitDecl::Moved m;
+      if (token_.kind != TokenKind::identifier) return fail("a parameter the trait moves");
+      m.key = token_.text;
+      m.where = here();
+      take();
+      if (token_.kind != TokenKind::equals) return fail("'=' after the parameter '" + m.key + "'");
+      take();
+      if (token_.kind != TokenKind::number) return fail("the base value of '" + m.key + "' (a number)");
+      m.base = token_.number;
+      take();
+      if (!at("weight")) return fail("'weight' after the base value of '" + m.key + "'");
+      take();
+      if (token_.kind != TokenKind::number) return fail("the weight of '" + m.key + "' (a number)");
+      m.weight = token_.number;
+      take();
+      t.moves.push_back(std::move(m));
+      if (token_.kind != TokenKind::comma) break;
+      take();
+    }
+    if (token_.kind != TokenKind::semicolon) return fail("',' or ';' after a parameter the trait moves");
+    take();
+    program_.traits.push_back(std::move(t));
   }
 
   bool source(Wiring& w) {

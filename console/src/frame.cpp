@@ -14,11 +14,14 @@ json report_json(const mlab::RobotReport& r) {
   for (const auto& b : r.behaviors) behaviors.push_back({b.name, thousandths(b.gain)});
   json parameters = json::object();
   for (const auto& [key, value] : r.parameters) parameters[key] = value;
+  json traits = json::array();
+  for (const auto& t : r.traits) traits.push_back({{"title", t.name}, {"position", t.position}, {"keys", t.keys}});
   return {{"id", r.id},
           {"reported", r.reported},
           {"state", r.fsa_state},
           {"behaviors", std::move(behaviors)},
-          {"parameters", std::move(parameters)}};
+          {"parameters", std::move(parameters)},
+          {"traits", std::move(traits)}};
 }
 
 json event_json(const FrameEvent& e) {

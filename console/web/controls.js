@@ -1,7 +1,8 @@
 // The operator's controls (shown when the console takes controls from this page):
 // pause, single step and resume; the joystick for the whole team or one unit;
-// "continue"; a slider for each personality trait; each parameter on its own. What
-// the robots report back is shown beside each.
+// "continue"; a slider for each personality trait (the run's personality file's, and
+// those the robots report they declare, merged by title); each parameter on its own.
+// What the robots report back is shown beside each.
 
 import * as act from './actions.js';
 import { Joystick } from './joystick.js';
@@ -26,6 +27,7 @@ export class Controls {
     this.sender = sender;
     this.scene = null;
     this.parameters = new Map();  // robot id -> {key: value}
+    this.traits = new Map();      // robot id -> [{title, position, keys}]
     this.traitRows = [];
     this.paramRows = new Map();   // key -> {value, input}
     this.replies = document.getElementById('replies');
@@ -60,20 +62,39 @@ export class Controls {
     this.paramRobot.replaceChildren(new Option('every robot', ''),
       ...scene.robots.map((r) => new Option(`${r.name} (robot ${r.id})`, String(r.id))));
     this.parameters.clear();
-    this.buildTraits();
+    this.traits.clear();
+    this.buildTraits(scene.traits);
     this.buildParameters(scene.parameters.map((p) => p.key));
   }
 
-  buildTraits() {
+  // The scene's traits, then those the robots report that it does not have, each
+  // title once (case-insensitively) with every key any of them moves.
+  mergedTraits() {
+    const byTitle = new Map();
+    const add = (title, keys) => {
+      const id = title.toLowerCase();
+      if (!byTitle.has(id)) byTitle.set(id, { title, keys: [] });
+      const t = byTitle.get(id);
+      for (const k of keys) if (!t.keys.includes(k)) t.keys.push(k);
+    };
+    for (const t of this.scene.traits) add(t.title, t.keys);
+    for (const ts of this.traits.values()) for (const t of ts) add(t.title, t.keys);
+    return [...byTitle.values()];
+  }
+
+  buildTraits(traits) {
     const box = document.getElementById('traits');
     box.replaceChildren();
-    this.traitRows = this.scene.traits.map((t) => {
+    this.traitRows = traits.map((t) => {
       const row = element('div', 'trait');
+      row.dataset.trait = t.title;
       const label = element('label', 'trait-title', t.title);
       const input = element('input');
       Object.assign(input, { type: 'range', min: '0', max: '1', step: '0.01', value: '0.5' });
       input.dataset.trait = t.title;
       const value = element('span', 'trait-value', '0.5');
+      const position = element('span', 'trait-reported', '');
+      position.title = 'where the robots report the slider';
       const keys = element('ul', 'trait-keys');
       const keyRows = t.keys.map((k) => {
         const li = element('li', '', '');
@@ -82,16 +103,23 @@ export class Controls {
         return { key: k, reported: li.lastChild };
       });
       let timer = null;
+      let moved = false;
       const send = () => { timer = null; this.sender.send(act.personality(t.title, input.value)); };
       input.addEventListener('input', () => {
+        moved = true;
         value.textContent = input.value;
         if (!timer) timer = setTimeout(send, 250);
       });
       input.addEventListener('change', () => { clearTimeout(timer); send(); });
-      label.append(input, value);
+      label.append(input, value, position);
       row.append(label, keys);
       box.append(row);
-      return { keyRows };
+      // Until the operator moves it, the slider stands where the robots say it is.
+      const show = (positions) => {
+        position.textContent = positions.length ? `robots: ${reported(positions)}` : '';
+        if (!moved && positions.length) { input.value = String(positions[0]); value.textContent = input.value; }
+      };
+      return { title: t.title.toLowerCase(), keyRows, show };
     });
   }
 
@@ -132,10 +160,24 @@ export class Controls {
     return v;
   }
 
-  // Reports carry each robot's parameters: the values shown are what robots report.
+  // Where the robots that have trait `title` report its slider.
+  positions(title) {
+    const v = [];
+    for (const ts of this.traits.values())
+      for (const t of ts) if (t.title.toLowerCase() === title) v.push(t.position);
+    return v;
+  }
+
+  // Reports carry each robot's parameters and traits: the values shown are what robots report.
   setReports(reports) {
     let fresh = false;
+    let freshTraits = false;
     for (const r of reports) {
+      if (r.traits && r.traits.length) {
+        this.traits.set(r.id, r.traits);
+        const shown = new Set(this.traitRows.map((t) => t.title));
+        for (const t of r.traits) if (!shown.has(t.title.toLowerCase())) freshTraits = true;
+      }
       if (!r.parameters || !Object.keys(r.parameters).length) continue;
       this.parameters.set(r.id, r.parameters);
       for (const k of Object.keys(r.parameters)) if (!this.paramRows.has(k)) fresh = true;
@@ -145,7 +187,11 @@ export class Controls {
       for (const ps of this.parameters.values()) for (const k of Object.keys(ps)) keys.add(k);
       this.buildParameters(keys);
     }
-    for (const t of this.traitRows) for (const k of t.keyRows) k.reported.textContent = reported(this.values(k.key));
+    if (freshTraits) this.buildTraits(this.mergedTraits());
+    for (const t of this.traitRows) {
+      for (const k of t.keyRows) k.reported.textContent = reported(this.values(k.key));
+      t.show(this.positions(t.title));
+    }
     for (const [key, row] of this.paramRows) row.value.textContent = reported(this.values(key));
   }
 

@@ -175,9 +175,13 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   run.footer("Exit status: 0 the mission completed, 1 it did not (or the script has errors), 2 usage or I/O.");
 }
 
-// The default robot's parameter keys, when every robot of the plan is the default
-// robot (its keys are then known before the run); empty otherwise.
-std::vector<std::string> default_robot_keys(const mlab::Plan& plan, const mlab::ExecutableOptions& executables) {
+// What mlab knows of the robots before the run, when every robot of the plan is the
+// default robot: its parameter keys and the traits it declares; empty otherwise.
+struct KnownRobots {
+  std::vector<std::string> keys;
+  std::vector<std::string> traits;
+};
+KnownRobots known_robots(const mlab::Plan& plan, const mlab::ExecutableOptions& executables) {
   for (const auto& kind : plan.kinds) {
     if (!mlab::is_default_robot_name(kind.executable)) return {};
     for (const auto& [name, executable] : executables.mappings)
@@ -186,9 +190,10 @@ std::vector<std::string> default_robot_keys(const mlab::Plan& plan, const mlab::
   std::string error;
   auto controller = generated::scout::make_controller(1, &error);
   if (!controller) return {};
-  std::vector<std::string> keys;
-  for (const auto& p : controller->parameters().parameters()) keys.push_back(p.key);
-  return keys;
+  KnownRobots known;
+  for (const auto& p : controller->parameters().parameters()) known.keys.push_back(p.key);
+  for (const auto& slider : controller->personality().sliders) known.traits.push_back(slider.title);
+  return known;
 }
 
 // The run's operator: its script (checked against the plan before anything starts),
@@ -207,7 +212,11 @@ std::optional<int> set_up_operator(const mlab::Plan& plan, const RunSettings& r,
   if (!op->personality_path.empty() && !r.quiet)
     std::cout << "mlab: personality " << op->personality_path << " (" << op->personality->sliders.size()
               << " traits)\n";
-  if (!r.robots) op->parameter_keys = default_robot_keys(plan, r.executables);
+  if (!r.robots) {
+    auto known = known_robots(plan, r.executables);
+    op->parameter_keys = std::move(known.keys);
+    op->robot_traits = std::move(known.traits);
+  }
   op->listen = r.listen;
   if (r.operator_script.empty()) return std::nullopt;
   support::Diagnostics diagnostics;
@@ -493,8 +502,11 @@ int main(int argc, char** argv) {
     if (!check_options.operator_path.empty()) {
       support::Diagnostics ignored;
       mlab::Plan plan;
-      if (mlab::load_plan(check_mission, &plan, ignored))
-        check_options.parameter_keys = default_robot_keys(plan, run_settings.executables);
+      if (mlab::load_plan(check_mission, &plan, ignored)) {
+        auto known = known_robots(plan, run_settings.executables);
+        check_options.parameter_keys = std::move(known.keys);
+        check_options.robot_traits = std::move(known.traits);
+      }
     }
     return mlab::tools::check_mission(check_mission, std::cout, std::cerr, check_options);
   }

@@ -35,9 +35,10 @@ cohort_set_warnings(operator_check)
 # The operator in runs of the mlab executable: in process and with robot processes.
 cohort_add_test(mlab_operator_run_tests SOURCES operator_run_test.cpp LIBS cohort::lcmtypes PkgConfig::LCM)
 target_compile_definitions(mlab_operator_run_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
+                           TEMPERAMENT_PATH="$<TARGET_FILE:temperament>"
                            COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                            COHORT_OPERATOR_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/operator")
-add_dependencies(mlab_operator_run_tests mlab scouts)
+add_dependencies(mlab_operator_run_tests mlab scouts temperament)
 # The report's teleautonomy experiments on the corpus missions, with the shipped
 # operator scripts (missions/operators).
 cohort_add_test(mlab_operator_experiments_tests CORPUS SOURCES operator_experiments_test.cpp LIBS)

@@ -2,7 +2,7 @@
 // `mlab check MISSION --operator FILE` (check_mission) run into strings, for the
 // operator golden tests and scripts/regen-operator-golden: the mission is
 // testdata/operator/mission.cmdl, or the one the script's first line names
-// ("# mission: bare/mission.cmdl"), and the robots' keys are the scouts'.
+// ("# mission: bare/mission.cmdl"), and the robots' keys and traits are the scouts'.
 
 #include "cohort/mlab/tools/check_mission.hpp"
 #include "scouts.hpp"
@@ -19,13 +19,12 @@ struct OperatorChecked {
   std::string out, err;
 };
 
-// The scouts' parameter keys, as mlab knows them for the default robot.
-inline std::vector<std::string> scout_keys() {
+// The scouts' parameter keys and declared traits, as mlab knows them for the default robot.
+inline void scout_keys(tools::CheckOptions* options) {
   std::string error;
   auto controller = generated::scout::make_controller(1, &error);
-  std::vector<std::string> keys;
-  for (const auto& p : controller->parameters().parameters()) keys.push_back(p.key);
-  return keys;
+  for (const auto& p : controller->parameters().parameters()) options->parameter_keys.push_back(p.key);
+  for (const auto& s : controller->personality().sliders) options->robot_traits.push_back(s.title);
 }
 
 // The mission a golden operator script is checked against (paths relative to testdata/operator).
@@ -40,7 +39,7 @@ inline std::string mission_of(const std::string& script) {
 inline OperatorChecked check_operator_file(const std::string& script) {
   tools::CheckOptions options;
   options.operator_path = script;
-  options.parameter_keys = scout_keys();
+  scout_keys(&options);
   std::ostringstream out, err;
   OperatorChecked c;
   c.status = tools::check_mission(mission_of(script), out, err, options);

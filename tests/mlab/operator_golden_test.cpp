@@ -52,7 +52,10 @@ std::vector<cohort::support::Diagnostic> diagnostics_of(const std::string& name)
   OperatorContext context;
   context.plan = &plan;
   context.personality = personality ? &*personality : nullptr;
-  context.parameter_keys = cohort::mlab::test::scout_keys();
+  tools::CheckOptions scouts;
+  cohort::mlab::test::scout_keys(&scouts);
+  context.parameter_keys = scouts.parameter_keys;
+  context.robot_traits = scouts.robot_traits;
   check_operator_script(script, context, diags);
   return diags.all();
 }

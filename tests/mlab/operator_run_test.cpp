@@ -333,3 +333,42 @@ TEST_CASE("the actions a run's log records, saved as an operator script, give th
   std::filesystem::remove(first_log);
   std::filesystem::remove(again.log);
 }
+
+TEST_CASE("robots with a CDL-declared personality move a declared trait, and say which changes they refuse") {
+  // examples/temperament's rovers declare Boldness (move_to_goal_gain 1, weight 1) and
+  // Restlessness; run.cmdl's personality_file beside it adds Aggressiveness and
+  // Wanderlust, which move keys the rovers do not have.
+  const std::string op = script("declared", "at 5 personality Boldness 1\nat 8 param no_such_key 1\n"
+                                            "at 10 personality Aggressiveness 1\n");
+  const Run r = mlab({"--lcm-url", lcm_url(7747), "--operator", op, "--robot", std::string("ROBOT=") + TEMPERAMENT_PATH,
+                      kRun},
+                     "declared");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("mlab: operator  t=5.0 s  personality Boldness 1") != std::string::npos);
+  // What each rover reports: its traits (the file's, then its own) and the keys Boldness moved.
+  std::map<int, cohort::lcmt_robot_status> last;
+  for (const auto& s : statuses(r.log))
+    if (s.perception_time_s > 5.2) last[s.robot_id] = s;
+  REQUIRE(last.size() == 4);
+  for (const auto& [id, s] : last) {
+    INFO("robot " << id);
+    std::map<std::string, double> parameters;
+    for (std::size_t i = 0; i < s.parameter_keys.size(); ++i) parameters[s.parameter_keys[i]] = s.parameter_values[i];
+    CHECK(parameters["move_to_goal_gain"] == 2.0);          // twice its default at the right end
+    CHECK(parameters["avoid_obstacle_sphere"] == Approx(12.0));  // 20 * (1 - 0.4)
+    std::map<std::string, double> traits;
+    for (const auto& t : s.traits) traits[t.name] = t.position;
+    CHECK(traits == std::map<std::string, double>{{"Aggressiveness", 0.5}, {"Boldness", 1.0}, {"Restlessness", 0.5},
+                                                  {"Wanderlust", 0.5}});
+  }
+  // The key and the file's trait the rovers do not have: refused by each, and said so.
+  CHECK(r.output.find("param no_such_key 1  (robot 0)  REFUSED: robot 0 refused it: unknown parameter") !=
+        std::string::npos);
+  CHECK(r.output.find("personality Aggressiveness 1  (robot 3)  REFUSED: robot 3 refused it: slider "
+                      "'Aggressiveness' drives unknown parameter navigation_move_to_goal_gain") != std::string::npos);
+  int refusals = 0;
+  for (const auto& record : operator_records(r.log))
+    if (!record.accepted && record.origin.rfind("robot ", 0) == 0) ++refusals;
+  CHECK(refusals == 8);
+}

@@ -162,6 +162,26 @@ TEST_CASE("slider moves only the parameters whose inc says so, around the base a
   CHECK(slider_value(SliderParameter{"k", 2, -1}, 1.0) == Approx(0.0));
 }
 
+TEST_CASE("a declared trait's slider is at its base at its default position, which need not be the middle") {
+  SliderParameter moving{"k", 0.8, 1};
+  CHECK(slider_value(moving, 0.25, 0.25) == Approx(0.8));
+  CHECK(slider_value(moving, 0.75, 0.25) == Approx(1.6));
+  CHECK(slider_value(moving, 0.0, 0.25) == Approx(0.4));
+  CHECK(slider_value(moving, 0.9) == slider_value(moving, 0.9, 0.5));  // a file's slider: the middle
+}
+
+TEST_CASE("a personality file's traits win over a robot's declared traits of the same title") {
+  Personality file, declared;
+  file.sliders.push_back({"Aggressiveness", {{"a", 1, 1}}, 0.5});
+  declared.sliders.push_back({"aggressiveness", {{"b", 2, 1}}, 0.5});
+  declared.sliders.push_back({"Boldness", {{"c", 3, 1}}, 0.25});
+  const Personality merged = merge_personalities(file, declared);
+  REQUIRE(merged.sliders.size() == 2);
+  CHECK(merged.sliders[0].parameters[0].key == "a");
+  CHECK(merged.sliders[1].title == "Boldness");
+  CHECK(merged.sliders[1].default_position == 0.25);
+}
+
 TEST_CASE("applying a slider sets every parameter it drives in the store") {
   Personality p;
   std::string error;

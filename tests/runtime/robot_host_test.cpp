@@ -6,6 +6,7 @@
 
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
 #include "cohort/lcmt_robot_death.hpp"
 #include "cohort/lcmt_robot_status.hpp"
@@ -28,6 +29,10 @@ struct Peer {
   std::vector<lcmt_robot_birth> births;
   std::vector<lcmt_robot_death> deaths;
   std::vector<lcmt_robot_status> statuses;
+  std::vector<lcmt_parameter_refusal> refusals;
+  void on_refusal(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_parameter_refusal* m) {
+    refusals.push_back(*m);
+  }
   void on_command(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_command* m) { commands.push_back(*m); }
   void on_birth(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_robot_birth* m) { births.push_back(*m); }
   void on_death(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_robot_death* m) { deaths.push_back(*m); }
@@ -193,6 +198,55 @@ TEST_CASE("robot host applies parameter changes addressed to it or to all, and r
   const auto at = std::find(s.parameter_keys.begin(), s.parameter_keys.end(), "navigation_noise_gain");
   REQUIRE(at != s.parameter_keys.end());
   CHECK(s.parameter_values[static_cast<std::size_t>(at - s.parameter_keys.begin())] == 0.2);
+}
+
+TEST_CASE("robot host says which parameter changes it refuses and why, and reports its traits and their positions") {
+  std::string error;
+  auto robot = FormationRobot::create({}, &error);
+  REQUIRE(robot);
+  Personality personality;
+  personality.sliders.push_back({"Aggressiveness", {{"navigation_move_to_goal_gain", 0.8, 1.0}}, 0.5});
+  ::lcm::LCM bus{"memq://"};
+  Peer peer;
+  rl::RobotHostConfig config;
+  config.id = 3;
+  config.shared_lcm = &bus;
+  config.status_period_s = 0.0;
+  config.personality = &personality;
+  auto host = rl::RobotHost::create(*robot, config, &error);
+  REQUIRE(host);
+  bus.subscribe(std::string(lcmtypes::kParamsRefusedChannel), &Peer::on_refusal, &peer);
+  bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::status), &Peer::on_status, &peer);
+  auto send = [&](std::int8_t kind, const char* name, double value, std::int64_t utime) {
+    lcmt_parameter_change c{};
+    c.utime = utime;
+    c.target_robot_id = lcmt_parameter_change::ALL_ROBOTS;
+    c.kind = kind;
+    (kind == lcmt_parameter_change::KIND_SLIDER ? c.slider_title : c.key) = name;
+    (kind == lcmt_parameter_change::KIND_SLIDER ? c.slider_position : c.value) = value;
+    bus.publish(std::string(lcmtypes::kParamsChannel), &c);
+    host->spin_once(0);
+    while (bus.handleTimeout(0) > 0) {}
+  };
+  send(lcmt_parameter_change::KIND_KEY_VALUE, "no_such_key", 1.0, 11);
+  send(lcmt_parameter_change::KIND_SLIDER, "Timidity", 0.2, 12);
+  send(lcmt_parameter_change::KIND_SLIDER, "aggressiveness", 0.75, 13);
+  REQUIRE(peer.refusals.size() == 2);
+  CHECK(peer.refusals[0].robot_id == 3);
+  CHECK(peer.refusals[0].change_utime == 11);
+  CHECK(peer.refusals[0].change == "param no_such_key 1");
+  CHECK(peer.refusals[0].reason == "unknown parameter no_such_key");
+  CHECK(peer.refusals[1].change == "personality Timidity 0.2");
+  CHECK(peer.refusals[1].reason == "unknown personality slider 'Timidity'");
+  CHECK(robot->parameters().get("navigation_move_to_goal_gain") == Approx(1.2));
+  host->publish_status();
+  while (bus.handleTimeout(0) > 0) {}
+  REQUIRE(!peer.statuses.empty());
+  const lcmt_robot_status& s = peer.statuses.back();
+  REQUIRE(s.num_traits == 1);
+  CHECK(s.traits[0].name == "Aggressiveness");
+  CHECK(s.traits[0].position == 0.75);
+  CHECK(s.traits[0].keys == std::vector<std::string>{"navigation_move_to_goal_gain"});
 }
 
 TEST_CASE("robot host announces birth and death and stops on the simulator's QUIT") {

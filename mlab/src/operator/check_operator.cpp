@@ -2,6 +2,7 @@
 
 #include "cohort/mlab/operator/diagnostic_kinds.hpp"
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/text.hpp"
 
 #include <algorithm>
 
@@ -20,20 +21,25 @@ std::optional<OperatorMismatch> check_operator_action(const OperatorAction& a, c
                                 "the mission has no unit '" + a.unit + "' (its units: " + units + ")"};
       }
       return std::nullopt;
-    case OperatorVerb::personality:
-      if (c.personality == nullptr)
+    case OperatorVerb::personality: {
+      if (c.personality != nullptr && c.personality->find(a.name) != nullptr) return std::nullopt;
+      // Robots mlab does not know may declare the trait themselves.
+      if (c.parameter_keys.empty()) return std::nullopt;
+      std::string traits;
+      if (c.personality != nullptr)
+        for (const auto& s : c.personality->sliders) traits += (traits.empty() ? "" : ", ") + s.title;
+      for (const auto& t : c.robot_traits) {
+        if (support::same_text_ignoring_case(t, a.name)) return std::nullopt;
+        if (c.personality == nullptr || c.personality->find(t) == nullptr) traits += (traits.empty() ? "" : ", ") + t;
+      }
+      if (c.personality == nullptr && c.robot_traits.empty())
         return OperatorMismatch{op::kinds::no_personality, 0,
                                 "personality " + a.name +
                                     ": the run has no personality file (--personality FILE, or personality_file "
-                                    "beside the mission)"};
-      if (c.personality->find(a.name) == nullptr) {
-        std::string traits;
-        for (const auto& s : c.personality->sliders) traits += (traits.empty() ? "" : ", ") + s.title;
-        if (traits.empty()) traits = "none";
-        return OperatorMismatch{op::kinds::unknown_trait, 1,
-                                "the personality has no trait '" + a.name + "' (its traits: " + traits + ")"};
-      }
-      return std::nullopt;
+                                    "beside the mission), and its robots declare no traits"};
+      return OperatorMismatch{op::kinds::unknown_trait, 1,
+                              "the personality has no trait '" + a.name + "' (its traits: " + traits + ")"};
+    }
     case OperatorVerb::param:
       if (!c.parameter_keys.empty() &&
           std::find(c.parameter_keys.begin(), c.parameter_keys.end(), a.name) == c.parameter_keys.end())

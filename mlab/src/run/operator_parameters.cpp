@@ -5,12 +5,11 @@
 namespace cohort::mlab {
 namespace {
 
-// The keys an action changes.
-std::vector<std::string> keys_of(const OperatorAction& a, const runtime::Personality* personality) {
+// The keys an action changes on a robot with `personality`.
+std::vector<std::string> keys_of(const OperatorAction& a, const runtime::Personality& personality) {
   if (a.verb == OperatorVerb::param) return {a.name};
   std::vector<std::string> keys;
-  if (personality == nullptr) return keys;
-  if (const runtime::Slider* slider = personality->find(a.name))
+  if (const runtime::Slider* slider = personality.find(a.name))
     for (const auto& p : slider->parameters) keys.push_back(p.key);
   return keys;
 }
@@ -19,11 +18,7 @@ std::vector<std::string> keys_of(const OperatorAction& a, const runtime::Persona
 
 bool change_parameters(const OperatorAction& a, const std::vector<runtime::Controller*>& controllers,
                        const runtime::Personality* personality, std::string* why) {
-  if (a.verb == OperatorVerb::personality && personality == nullptr) {
-    *why = "the run has no personality file";
-    return false;
-  }
-  const auto keys = keys_of(a, personality);
+  const runtime::Personality none;
   // What each controller had, to put back when one refuses.
   std::vector<std::pair<std::size_t, std::vector<std::pair<std::string, double>>>> before;
   auto undo = [&] {
@@ -31,22 +26,33 @@ bool change_parameters(const OperatorAction& a, const std::vector<runtime::Contr
       for (auto kv = it->second.rbegin(); kv != it->second.rend(); ++kv)
         controllers[it->first]->parameters().set(kv->first, kv->second, nullptr);
   };
+  bool trait_found = false;
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     if (a.verb == OperatorVerb::param && a.robot_id >= 0 && static_cast<std::size_t>(a.robot_id) != i) continue;
+    // The run's personality file, and the traits the robot declares that it does not have.
+    const runtime::Personality traits =
+        runtime::merge_personalities(personality ? *personality : none, controllers[i]->personality());
+    // A trait moves on the robots that have it.
+    if (a.verb == OperatorVerb::personality && traits.find(a.name) == nullptr) continue;
+    trait_found = true;
     runtime::ParameterStore& store = controllers[i]->parameters();
     std::vector<std::pair<std::string, double>> old;
-    for (const auto& key : keys)
+    for (const auto& key : keys_of(a, traits))
       if (const auto v = store.get(key)) old.emplace_back(key, *v);
     std::string error;
-    const bool ok = a.verb == OperatorVerb::param
-                        ? store.set(a.name, a.value, &error)
-                        : runtime::apply_slider(*personality, a.name, a.value, store, &error);
+    const bool ok = a.verb == OperatorVerb::param ? store.set(a.name, a.value, &error)
+                                                  : runtime::apply_slider(traits, a.name, a.value, store, &error);
     if (!ok) {
       undo();
       *why = "robot " + std::to_string(i) + ": " + error;
       return false;
     }
     before.emplace_back(i, std::move(old));
+  }
+  if (a.verb == OperatorVerb::personality && !trait_found) {
+    *why = personality == nullptr ? "the run has no personality file, and no robot declares trait '" + a.name + "'"
+                                  : "neither the personality file nor any robot has trait '" + a.name + "'";
+    return false;
   }
   if (a.verb == OperatorVerb::param && a.robot_id >= 0 && static_cast<std::size_t>(a.robot_id) >= controllers.size()) {
     *why = "no robot " + std::to_string(a.robot_id);

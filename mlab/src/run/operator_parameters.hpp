@@ -18,7 +18,8 @@ namespace cohort::mlab {
 /// Carries out a personality or param action on `controllers` (a param with a
 /// robot id: only on the controller at that index). All or nothing: when one
 /// refuses, every controller is put back as it was, and `why` names the robot.
-/// `personality` is needed for a personality action.
+/// A personality action moves the trait on every controller that has it: in the
+/// run's `personality` file (null: none), or else among its own declared traits.
 bool change_parameters(const OperatorAction& action, const std::vector<runtime::Controller*>& controllers,
                        const runtime::Personality* personality, std::string* why);
 

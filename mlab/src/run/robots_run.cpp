@@ -6,6 +6,7 @@
 #include "cohort/lcmt_robot_status.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/run/lcm_operator_input.hpp"
+#include "cohort/mlab/run/robot_refusals.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
 #include "cohort/mlab/run/run_info.hpp"
@@ -348,6 +349,11 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
 
   RunOperator op = o.operator_setup;
   std::unique_ptr<LcmOperatorInput> send_input;  // mlab send, on the robots' bus
+  std::unique_ptr<RobotRefusals> refusals;       // the changes robots refuse, when an operator makes them
+  if (attached(op)) {
+    refusals = std::make_unique<RobotRefusals>(bus);
+    op.inputs.push_back(refusals.get());
+  }
   if (op.listen) {
     send_input = std::make_unique<LcmOperatorInput>(bus, false);
     op.inputs.push_back(send_input.get());

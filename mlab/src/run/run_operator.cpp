@@ -7,6 +7,7 @@ OperatorContext operator_context(const Plan& plan, const RunOperator& op) {
   c.plan = &plan;
   c.personality = op.personality ? &*op.personality : nullptr;
   c.parameter_keys = op.parameter_keys;
+  c.robot_traits = op.robot_traits;
   return c;
 }
 

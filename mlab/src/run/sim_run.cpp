@@ -6,6 +6,7 @@
 #include "cohort/mlab/run/progress_line.hpp"
 #include "cohort/mlab/run/robot_arguments.hpp"
 #include "cohort/mlab/run/lcm_operator_input.hpp"
+#include "cohort/mlab/run/robot_refusals.hpp"
 #include "cohort/mlab/run/robot_processes.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
 #include "operator_parameters.hpp"
@@ -208,7 +209,8 @@ class SimLink final : public TeamLink {
       for (std::size_t i = 0; i < plan_.robots.size(); ++i) controllers.push_back(&team_->controller(i));
       if (!change_parameters(action, controllers, personality, why)) return false;
     }
-    // Robot processes apply it themselves (those mlab starts get the personality file).
+    // Robot processes apply it themselves (those mlab starts get the personality file),
+    // and say which they refuse (RobotRefusals).
     publish(lcmtypes::kParamsChannel,
             parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS,
                               stamp()));
@@ -302,6 +304,11 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
 
   // `mlab send`: on the robots' bus, or in process on a bus of its own.
   RunOperator op = o.operator_setup;
+  std::unique_ptr<RobotRefusals> refusals;  // the changes robot processes refuse, when an operator makes them
+  if (bus && attached(op)) {
+    refusals = std::make_unique<RobotRefusals>(*bus);
+    op.inputs.push_back(refusals.get());
+  }
   std::unique_ptr<::lcm::LCM> listen_bus;
   std::unique_ptr<LcmOperatorInput> listener;
   if (op.listen) {

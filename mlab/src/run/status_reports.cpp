@@ -15,6 +15,7 @@ RobotReport report_of(const lcmt_robot_status& m, std::int32_t id) {
     r.behaviors.push_back({m.active_behaviors[i], m.active_gains[i]});
   for (std::size_t i = 0; i < m.parameter_keys.size() && i < m.parameter_values.size(); ++i)
     r.parameters.emplace_back(m.parameter_keys[i], m.parameter_values[i]);
+  for (const auto& t : m.traits) r.traits.push_back({t.name, t.position, t.keys});
   return r;
 }
 

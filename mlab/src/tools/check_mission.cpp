@@ -63,6 +63,7 @@ int check_mission(const std::string& path, std::ostream& out, std::ostream& err,
     context.plan = &plan;
     context.personality = personality ? &*personality : nullptr;
     context.parameter_keys = options.parameter_keys;
+    context.robot_traits = options.robot_traits;
     if (!check_operator_script(script, context, diags)) script_ok = false;
   }
   err << diags.render();

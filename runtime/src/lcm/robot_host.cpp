@@ -5,9 +5,11 @@
 #include "cohort/runtime/exec/external_tick_clock.hpp"
 #include "cohort/runtime/exec/steady_clock.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/support/format_number.hpp"
 
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
 #include "cohort/lcmt_robot_death.hpp"
@@ -18,6 +20,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string_view>
@@ -84,6 +87,10 @@ struct RobotHost::Impl {
   bool suspended = false;  // the device is faulted: silent, no steps
   RobotHostStats stats;
   std::int64_t heartbeat_sequence = 0;
+  // The traits the console may move: the personality file's (config.personality),
+  // then the controller's own that the file does not have; and where each slider is.
+  Personality personality;
+  std::vector<double> trait_positions;
 
   void on_perception(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
     if (perception_message.decode(buffer->data, 0, buffer->data_size) < 0) {
@@ -106,12 +113,31 @@ struct RobotHost::Impl {
     std::string error;
     bool ok;
     if (change.kind == lcmt_parameter_change::KIND_SLIDER) {
-      ok = config.personality != nullptr &&
-           apply_slider(*config.personality, change.slider_title, change.slider_position, controller.parameters(), &error);
+      ok = apply_slider(personality, change.slider_title, change.slider_position, controller.parameters(), &error);
+      if (ok) {
+        const Slider* slider = personality.find(change.slider_title);
+        trait_positions[static_cast<std::size_t>(slider - personality.sliders.data())] =
+            std::isfinite(change.slider_position) ? std::clamp(change.slider_position, 0.0, 1.0)
+                                                  : slider->default_position;
+      }
     } else {
       ok = controller.parameters().set(change.key, change.value, &error);
     }
     ++(ok ? stats.parameter_changes : stats.refused_parameter_changes);
+    if (!ok) refuse(change, error);
+  }
+
+  // Tells the console a change was refused, and why (COHORT/PARAMS/REFUSED).
+  void refuse(const lcmt_parameter_change& change, const std::string& reason) {
+    lcmt_parameter_refusal refusal;
+    refusal.utime = wall_utime();
+    refusal.robot_id = config.id;
+    refusal.change_utime = change.utime;
+    refusal.change = change.kind == lcmt_parameter_change::KIND_SLIDER
+                         ? "personality " + change.slider_title + " " + support::shortest_number(change.slider_position)
+                         : "param " + change.key + " " + support::shortest_number(change.value);
+    refusal.reason = reason;
+    lcm.publish(std::string(lcmtypes::kParamsRefusedChannel), &refusal);
   }
 
   void on_control(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
@@ -185,6 +211,7 @@ struct RobotHost::Impl {
     const auto parameters = controller.parameters().parameters();
     for (std::size_t i = 0; i < parameters.size() && i < m.parameter_values.size(); ++i)
       m.parameter_values[i] = *parameters[i].value;
+    for (std::size_t i = 0; i < trait_positions.size(); ++i) m.traits[i].position = trait_positions[i];
     fill_loop_stats(m.loop);
     // Cycles with no perception yet are no steps: the pose is not known (see the message).
     if (!stepped_once) m.loop.cycles = 0;
@@ -339,6 +366,17 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
   for (const auto& parameter : controller.parameters().parameters()) p->status_message.parameter_keys.push_back(parameter.key);
   p->status_message.num_parameters = static_cast<std::int32_t>(p->status_message.parameter_keys.size());
   p->status_message.parameter_values.resize(p->status_message.parameter_keys.size());
+  p->personality = merge_personalities(config.personality ? *config.personality : Personality{}, controller.personality());
+  for (const auto& slider : p->personality.sliders) {
+    lcmt_trait trait;
+    trait.name = slider.title;
+    trait.position = slider.default_position;
+    for (const auto& parameter : slider.parameters) trait.keys.push_back(parameter.key);
+    trait.num_keys = static_cast<std::int32_t>(trait.keys.size());
+    p->status_message.traits.push_back(std::move(trait));
+    p->trait_positions.push_back(slider.default_position);
+  }
+  p->status_message.num_traits = static_cast<std::int32_t>(p->status_message.traits.size());
   if (p->config.name.empty()) p->config.name = std::string(controller.name());
   p->lcm.subscribe(p->perception_channel, &Impl::on_perception, p);
   p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);

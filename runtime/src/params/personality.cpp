@@ -182,9 +182,16 @@ bool parse_personality(std::string_view text, std::string_view file_name, Person
   return true;
 }
 
-double slider_value(const SliderParameter& p, double position) {
-  const double x = std::isfinite(position) ? std::clamp(position, 0.0, 1.0) : 0.5;
-  return p.base * (1.0 + p.inc * (2.0 * x - 1.0));
+double slider_value(const SliderParameter& p, double position, double default_position) {
+  const double x = std::isfinite(position) ? std::clamp(position, 0.0, 1.0) : default_position;
+  return p.base * (1.0 + p.inc * (2.0 * x - 2.0 * default_position));
+}
+
+Personality merge_personalities(const Personality& file, const Personality& declared) {
+  Personality merged = file;
+  for (const auto& slider : declared.sliders)
+    if (file.find(slider.title) == nullptr) merged.sliders.push_back(slider);
+  return merged;
 }
 
 bool apply_slider(const Personality& personality, std::string_view title, double position, ParameterStore& store,
@@ -205,7 +212,7 @@ bool apply_slider(const Personality& personality, std::string_view title, double
   for (std::size_t i = 0; i < slider->parameters.size(); ++i) {
     const auto& p = slider->parameters[i];
     old.push_back(*store.get(p.key));
-    if (!store.set(p.key, slider_value(p, position), error)) {
+    if (!store.set(p.key, slider_value(p, position, slider->default_position), error)) {
       // Undo in reverse order: each step returns to a state that was valid before.
       for (std::size_t j = i; j-- > 0;) store.set(slider->parameters[j].key, old[j], nullptr);
       if (error) *error = "slider '" + slider->title + "': " + *error;

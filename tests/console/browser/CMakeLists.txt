@@ -13,6 +13,8 @@ set(COHORT_BROWSER_SCENARIOS
   "pause stops simulated time"
   "dragging the joystick east turns the team east"
   "the Aggressiveness slider changes the robots reported parameters"
+  "a trait the robots declare gets a slider that moves them, and their refusals show"
+  "robots out there move on the page and a slider reaches them"
   "mlab watch shows a running team and forwards its pause to the run"
   "without the token the handshake gets 401 and the robots receive nothing"
 )
@@ -22,7 +24,7 @@ foreach(scenario IN LISTS COHORT_BROWSER_SCENARIOS)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties("console_browser::${scenario}" PROPERTIES
     LABELS browser
-    ENVIRONMENT "MLAB=$<TARGET_FILE:mlab>;COHORT_MISSIONS_DIR=${PROJECT_SOURCE_DIR}/missions;COHORT_CORPUS_DIR=${COHORT_CORPUS_DIR};PUPPETEER_SKIP_DOWNLOAD=1"
+    ENVIRONMENT "MLAB=$<TARGET_FILE:mlab>;TEMPERAMENT=$<TARGET_FILE:temperament>;SIMSERVER=$<TARGET_FILE:simserver>;SCOUTS=$<TARGET_FILE:scouts>;COHORT_MISSIONS_DIR=${PROJECT_SOURCE_DIR}/missions;COHORT_CORPUS_DIR=${COHORT_CORPUS_DIR};PUPPETEER_SKIP_DOWNLOAD=1"
     SKIP_REGULAR_EXPRESSION "skipped: the MissionLab corpus is not at "
     TIMEOUT 300)
 endforeach()

@@ -8,6 +8,7 @@
 // scenario without the corpus prints the corpus skip line and exits 0 (ctest counts
 // it as skipped).
 
+import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
@@ -171,6 +172,97 @@ const scenarios = {
       check(shown === '1.6', `the page shows what the robots report (${shown})`);
     } finally {
       await mlab.stop();
+    }
+  },
+
+  // Robot processes whose CDL declares a personality (examples/temperament): the page
+  // shows a slider for each trait they report beside the personality file's, the
+  // declared one moves what they report, and a file's trait they do not have comes
+  // back refused, in the page's log.
+  async 'a trait the robots declare gets a slider that moves them, and their refusals show'(browser) {
+    const lcm = `udpm://239.255.76.67:${7500 + (process.pid % 200)}?ttl=0`;
+    const mlab = new Mlab(['run', '--serve', '127.0.0.1:0', '--realtime=5', '--lcm-url', lcm,
+      '--robot', `ROBOT=${process.env.TEMPERAMENT}`, dogleg]);
+    try {
+      const page = await openConsole(browser, await mlab.url());
+      await until('a slider for the trait the robots declare', async () =>
+        (await page.$('input[data-trait="Boldness"]')) !== null);
+      const titles = await page.$$eval('#traits input[type=range]', (inputs) => inputs.map((i) => i.dataset.trait));
+      check(['Aggressiveness', 'Wanderlust', 'Boldness', 'Restlessness'].every((t) => titles.includes(t)),
+        `the file's traits and the robots' own, merged by name (${titles})`);
+      const key = 'move_to_goal_gain';
+      const reported = () => page.evaluate((k) => window.cohortConsole.reported(k), key);
+      await until('the robots to report their parameters', async () => (await reported()).length === 4);
+      check((await reported()).every((v) => v === 1), `${key} starts at 1`);
+      await page.$eval('input[data-trait="Boldness"]', (input) => {
+        input.value = '1';
+        input.dispatchEvent(new Event('input'));
+        input.dispatchEvent(new Event('change'));
+      });
+      check((await lastReply(page, 'personality Boldness 1')).ok, 'the slider is carried out');
+      await until(`every robot to report ${key} 2`, async () =>
+        (await reported()).length === 4 && (await reported()).every((v) => Math.abs(v - 2) < 1e-9));
+      await until('the page to show where the robots have the slider', async () =>
+        (await page.$eval('[data-trait="Boldness"] .trait-reported', (e) => e.textContent)) === 'robots: 1');
+      await page.$eval('input[data-trait="Aggressiveness"]', (input) => {
+        input.value = '1';
+        input.dispatchEvent(new Event('input'));
+        input.dispatchEvent(new Event('change'));
+      });
+      await until('the robots\' refusals in the page\'s log', async () =>
+        (await page.$$eval('#events li.log-refused', (items) => items.map((li) => li.textContent)))
+          .filter((t) => t.includes('REFUSED: robot') && t.includes('Aggressiveness')).length === 4);
+    } finally {
+      await mlab.stop();
+    }
+  },
+
+  // mlab run --robots --serve: robots out there (scouts processes the test starts on a
+  // simserver of their own, in real time) move on the page, and a slider reaches them.
+  async 'robots out there move on the page and a slider reaches them'(browser) {
+    const lcm = `udpm://239.255.76.67:${7300 + (process.pid % 200)}?ttl=0`;
+    const personality = path.join(MISSIONS, 'personality_file');
+    const script = path.join(tmp, 'out_there');
+    fs.writeFileSync(script, [
+      'MISSION NAME "Robots out there"',
+      `OVERLAY "${path.join(MISSIONS, 'dogleg.ovl')}"`,
+      'UNIT <trio> ROBOT ROBOT ROBOT',
+      'COMMAND LIST:',
+      ' 0. UNIT trio START AA-Staging 0 20',
+      ' 1. UNIT trio MOVETO PP-Bend FORMATION Line',
+      ' 2. Quit',
+      ''].join('\n'));
+    const children = [spawn(process.env.SIMSERVER, [path.join(MISSIONS, 'dogleg.ovl'), '--robots', '3', '--start',
+      'AA-Staging', '--goal', 'AA-Staging', '--realtime', '--speed-factor', '5', '--max-time', '3000', '--linger',
+      '3000', '--lcm-url', lcm, '--quiet'], { stdio: 'ignore' })];
+    for (let id = 0; id < 3; ++id)
+      children.push(spawn(process.env.SCOUTS, ['--id', String(id), '--lcm-url', lcm, '--realtime', '--seed',
+        String(1 + id), '--personality', personality], { stdio: 'ignore' }));
+    const mlab = new Mlab(['run', '--robots', '--serve', '127.0.0.1:0', '--lcm-url', lcm, '--personality',
+      personality, script]);
+    try {
+      const page = await openConsole(browser, await mlab.url());
+      await until('the three robots on the page', async () => (await lastFrame(page)).robots.length === 3);
+      const before = await teamCentre(page);
+      await until('the robots to move on the page', async () => {
+        const now = await teamCentre(page);
+        return Math.hypot(now[0] - before[0], now[1] - before[1]) > 5;
+      });
+      const key = 'navigation_move_to_goal_gain';
+      const reported = () => page.evaluate((k) => window.cohortConsole.reported(k), key);
+      await until('the robots to report their parameters', async () => (await reported()).length === 3);
+      check((await reported()).every((v) => v === 0.8), `${key} starts at 0.8`);
+      await page.$eval('input[data-trait="Aggressiveness"]', (input) => {
+        input.value = '1';
+        input.dispatchEvent(new Event('input'));
+        input.dispatchEvent(new Event('change'));
+      });
+      check((await lastReply(page, 'personality Aggressiveness 1')).ok, 'the slider is carried out');
+      await until(`every robot out there to report ${key} 1.6`, async () =>
+        (await reported()).length === 3 && (await reported()).every((v) => Math.abs(v - 1.6) < 1e-9));
+    } finally {
+      await mlab.stop();
+      for (const child of children) child.kill('SIGTERM');
     }
   },
 

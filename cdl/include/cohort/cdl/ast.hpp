@@ -220,6 +220,32 @@ struct Binding {
   Where robot_where;
 };
 
+/// `personality AGENT { trait NAME [= POSITION] { KEY [base B] weight W; ... } ... }`:
+/// the traits an operator's sliders move on the agent's robots (docs/cdl.md). At
+/// POSITION (0..1, 0.5 when not written) every KEY is at its base (B, or the key's
+/// default), and the slider moves it as a personality file's `inc` W says.
+struct PersonalityDecl {
+  std::string agent;
+  struct Moved {
+    std::string key;
+    bool has_base = false;
+    double base = 0.0;
+    double weight = 0.0;
+    Where where;
+  };
+  struct Trait {
+    std::string name;
+    bool has_position = false;
+    double default_position = 0.5;
+    std::vector<Moved> moves;
+    Where where;
+    Where position_where;
+  };
+  std::vector<Trait> traits;
+  Where where;
+  Where agent_where;
+};
+
 /// `import "file.cdl";`
 struct Import {
   std::string path;
@@ -235,6 +261,7 @@ struct Program {
   std::vector<Definition> definitions;
   std::vector<Society> societies;
   std::vector<Binding> bindings;
+  std::vector<PersonalityDecl> personalities;
   int main_file = 0;
 };
 

@@ -83,6 +83,23 @@ struct ParamDecl {
   Where range_where;
 };
 
+/// `trait NAME = POSITION moves KEY = BASE weight W, ...;`: a personality trait the
+/// console's slider moves (runtime::Slider): at POSITION (0..1) every KEY is at its
+/// BASE, and the slider moves it by W (the personality file's `inc`).
+struct TraitDecl {
+  std::string name;
+  double default_position = 0.5;
+  struct Moved {
+    std::string key;
+    double base = 0.0;
+    double weight = 0.0;
+    Where where;
+  };
+  std::vector<Moved> moves;
+  Where where;
+  Where position_where;
+};
+
 /// One source wired to an input: another node or a parameter by name, or a C++
 /// constant (`{expr}` or a number).
 struct Source {
@@ -130,6 +147,7 @@ struct Program {
   std::vector<TypeDecl> types;
   std::vector<ProcedureDecl> procedures;
   std::vector<ParamDecl> params;
+  std::vector<TraitDecl> traits;
   std::vector<NodeDecl> nodes;
   std::vector<UseDecl> uses;
   NetworkDecl network;

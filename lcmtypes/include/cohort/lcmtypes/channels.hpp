@@ -36,6 +36,8 @@ inline constexpr std::string_view kBirthChannel = "COHORT/BIRTH";
 inline constexpr std::string_view kDeathChannel = "COHORT/DEATH";
 /// lcmt_parameter_change, console -> robots (the message names its target robot).
 inline constexpr std::string_view kParamsChannel = "COHORT/PARAMS";
+/// Robots -> console: a parameter change a robot refused (lcmt_parameter_refusal).
+inline constexpr std::string_view kParamsRefusedChannel = "COHORT/PARAMS/REFUSED";
 /// lcmt_sim_control, console -> simulation server.
 inline constexpr std::string_view kSimControlChannel = "COHORT/SIM/CONTROL";
 /// lcmt_sim_clock, simulation server -> everyone.

@@ -5,6 +5,7 @@
 
 #include "cohort/runtime/command.hpp"
 #include "cohort/runtime/params/parameter_store.hpp"
+#include "cohort/runtime/params/personality.hpp"
 #include "cohort/runtime/perception.hpp"
 
 #include <string_view>
@@ -21,6 +22,12 @@ class Controller {
   virtual ParameterStore& parameters() = 0;
   /// The configuration's name, for births and logs.
   virtual std::string_view name() const = 0;
+  /// The personality traits the configuration declares (CDL's `personality`), which
+  /// the console's sliders move; none unless the controller has some.
+  virtual const Personality& personality() const {
+    static const Personality none;
+    return none;
+  }
 };
 
 }  // namespace cohort::runtime

@@ -1,7 +1,7 @@
 #pragma once
 /// Operator actions checked against the mission they are for: the units a joystick
 /// names, the robots a param names, the personality's traits and, where mlab knows
-/// them, the robots' parameter keys. A script is checked before the run starts; a
+/// them, the robots' parameter keys and the traits they declare. A script is checked before the run starts; a
 /// live action (`mlab send`, the web console) when it arrives, and refused then.
 
 #include "cohort/mlab/operator/operator_action.hpp"
@@ -24,8 +24,11 @@ struct OperatorContext {
   const Plan* plan = nullptr;                           ///< Required.
   const runtime::Personality* personality = nullptr;    ///< The run's; null: it has none.
   /// Every key the robots have, when mlab knows them (every robot is the default
-  /// robot); empty: keys are left to the robots.
+  /// robot); empty: keys, and traits the personality file does not have, are left
+  /// to the robots (those that do not have them refuse, and say so).
   std::vector<std::string> parameter_keys;
+  /// The traits those robots declare in their CDL (when parameter_keys is not empty).
+  std::vector<std::string> robot_traits;
 };
 
 /// Why an action does not fit its mission.

@@ -29,6 +29,8 @@ struct RunOperator {
   std::optional<runtime::Personality> personality;  ///< Read from personality_path.
   /// Every parameter key the robots have, when mlab knows them; empty otherwise.
   std::vector<std::string> parameter_keys;
+  /// The traits those robots declare in their CDL (with parameter_keys).
+  std::vector<std::string> robot_traits;
   /// The run's pacing (pause, resume, step); unset: the run has none.
   std::function<bool(const OperatorAction& action, std::string* why)> pacing;
 };

@@ -32,8 +32,17 @@ struct BehaviorReport {
   friend bool operator==(const BehaviorReport&, const BehaviorReport&) = default;
 };
 
+/// A personality trait a robot has (its CDL's, or the run's personality file's), with
+/// where its slider is.
+struct TraitReport {
+  std::string name;
+  double position = 0.5;          ///< 0..1.
+  std::vector<std::string> keys;  ///< The parameters it moves.
+  friend bool operator==(const TraitReport&, const TraitReport&) = default;
+};
+
 /// What one robot reports of itself: its FSA state, the behaviors that state runs,
-/// its parameters. Robots in process report through their controllers; robot
+/// its parameters and personality traits. Robots in process report through their controllers; robot
 /// processes and real robots through their STATUS messages.
 struct RobotReport {
   std::int32_t id = -1;            ///< Plan id.
@@ -42,6 +51,8 @@ struct RobotReport {
   std::vector<BehaviorReport> behaviors;
   /// Parameter keys and values, by key; empty when the robot does not report them.
   std::vector<std::pair<std::string, double>> parameters;
+  /// Its traits; empty when it has none (or does not report them: robots in process).
+  std::vector<TraitReport> traits;
   friend bool operator==(const RobotReport&, const RobotReport&) = default;
 };
 

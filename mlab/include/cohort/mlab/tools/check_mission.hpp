@@ -18,6 +18,8 @@ struct CheckOptions {
   std::string personality_path;  ///< Its personality file; "" personality_file beside the mission, if any.
   /// The robots' parameter keys, when known (the default robot's); empty: not checked.
   std::vector<std::string> parameter_keys;
+  /// The traits those robots declare (with parameter_keys).
+  std::vector<std::string> robot_traits;
 };
 
 /// Loads the script at `path` and its plan (load_plan). Valid: writes the warnings, if

@@ -2,8 +2,9 @@
 /// Hosts one controller as a robot process on LCM: announces its birth, steps the
 /// controller for each perception (lockstep) or at its rate (real time), publishes
 /// the command, heartbeats with its loop statistics, its status (where it is, the
-/// mission step it carries out, its FSA state) for the console, applies parameter
-/// changes, and announces its death when it stops. What a robot executable's main runs.
+/// mission step it carries out, its FSA state, its parameters and personality
+/// traits) for the console, applies parameter changes (and says which it refuses,
+/// and why, on COHORT/PARAMS/REFUSED), and announces its death when it stops. What a robot executable's main runs.
 
 #include "cohort/runtime/controller.hpp"
 #include "cohort/runtime/exec/clock.hpp"
@@ -34,7 +35,9 @@ struct RobotHostConfig {
   double status_period_s = 0.2;
   std::string name;             ///< For the birth message; defaults to the controller's name.
   std::string robot_type;       ///< "holonomic", "nomad150", ...
-  const Personality* personality = nullptr;  ///< Sliders the console may move, if any.
+  /// A personality file's sliders the console may move, if any; they win over the
+  /// controller's own traits of the same title. Must outlive create().
+  const Personality* personality = nullptr;
   /// When set, the host uses this LCM instead of opening `lcm_url` (a memq:// test
   /// shares one instance between the host and its peer). Must outlive the host.
   ::lcm::LCM* shared_lcm = nullptr;
