@@ -46,14 +46,16 @@ cohort_set_warnings(cnl_fuzz)
 # cdlc's load, parse and elaborate on any main file, with the CDL library (cdl/lib, and
 # the golden files' golden_arch.cdl) and the CNL library (cnl/lib) read at start and
 # served from memory; every accepted binding's network must compile with cnlc. Built
-# from cohort_cdl's and cohort_cnl's own sources.
+# from cohort_cdl's and cohort_cnl's own sources (and the mission module's table of
+# mission commands, which the elaborator reads).
 get_target_property(cohort_cdl_sources cohort_cdl SOURCES)
 list(TRANSFORM cohort_cdl_sources PREPEND "${PROJECT_SOURCE_DIR}/cdl/")
-add_executable(cdl_fuzz cdl_fuzz.cpp ${cohort_cdl_sources} ${cohort_cnl_sources} ${support_sources})
+add_executable(cdl_fuzz cdl_fuzz.cpp ${cohort_cdl_sources} ${cohort_cnl_sources}
+  ${PROJECT_SOURCE_DIR}/mission/src/mission_command.cpp ${support_sources})
 target_include_directories(cdl_fuzz PRIVATE
   ${PROJECT_SOURCE_DIR}/cdl/include ${PROJECT_SOURCE_DIR}/cdl/src
   ${PROJECT_SOURCE_DIR}/cnl/include ${PROJECT_SOURCE_DIR}/cnl/src ${PROJECT_SOURCE_DIR}/support/include
-  ${PROJECT_BINARY_DIR}/support/include)
+  ${PROJECT_SOURCE_DIR}/mission/include ${PROJECT_BINARY_DIR}/support/include)
 target_compile_definitions(cdl_fuzz PRIVATE COHORT_CDL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cdl/lib"
   COHORT_CNL_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/cnl/lib"
   COHORT_CDL_GOLDEN_ARCH="${PROJECT_SOURCE_DIR}/tests/cdl/testdata/golden_arch.cdl")
