@@ -329,12 +329,17 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
   std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer
+  runtime::Personality traits;                 // the file's traits, and those the default robot declares
   if (o.observer) {
     std::span<const runtime::Parameter> parameters;
-    if (team && !plan.robots.empty()) parameters = team->controller(0).parameters().parameters();
+    runtime::Controller* known = nullptr;
+    if (team && !plan.robots.empty()) known = &team->controller(0);
     else if (default_robots_only(o) && o.default_controller && (probe = o.default_controller(o.seed, &why)))
-      parameters = probe->parameters().parameters();
-    o.observer->on_start({plan, simulation->state(), true, parameters, op.personality ? &*op.personality : nullptr});
+      known = probe.get();
+    if (known) parameters = known->parameters().parameters();
+    traits = runtime::merge_personalities(op.personality ? *op.personality : runtime::Personality{},
+                                          known ? known->personality() : runtime::Personality{});
+    o.observer->on_start({plan, simulation->state(), true, parameters, traits.sliders.empty() ? nullptr : &traits});
   }
   const OperatorContext context = operator_context(plan, op);
   RunLoopOptions loop = loop_options(o.max_time_s, o.quiet, op, context);
