@@ -6,6 +6,7 @@
 #include "cohort/mlab/run/progress_line.hpp"
 #include "cohort/mlab/run/robot_arguments.hpp"
 #include "cohort/mlab/run/lcm_operator_input.hpp"
+#include "cohort/mlab/run/robot_refusals.hpp"
 #include "cohort/mlab/run/robot_processes.hpp"
 #include "cohort/mlab/run/run_loop.hpp"
 #include "operator_parameters.hpp"
@@ -216,7 +217,8 @@ class SimLink final : public TeamLink {
       for (std::size_t i = 0; i < plan_.robots.size(); ++i) controllers.push_back(&team_->controller(i));
       if (!change_parameters(action, controllers, personality, why)) return false;
     }
-    // Robot processes apply it themselves (those mlab starts get the personality file).
+    // Robot processes apply it themselves (those mlab starts get the personality file),
+    // and say which they refuse (RobotRefusals).
     publish(lcmtypes::kParamsChannel,
             parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS,
                               stamp()));
@@ -335,6 +337,11 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
 
   // `mlab send`: on the robots' bus, or in process on a bus of its own.
   RunOperator op = o.operator_setup;
+  std::unique_ptr<RobotRefusals> refusals;  // the changes robot processes refuse, when an operator makes them
+  if (bus && attached(op)) {
+    refusals = std::make_unique<RobotRefusals>(*bus);
+    op.inputs.push_back(refusals.get());
+  }
   std::unique_ptr<::lcm::LCM> listen_bus;
   std::unique_ptr<LcmOperatorInput> listener;
   if (op.listen) {
@@ -355,12 +362,17 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
   std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer
+  runtime::Personality traits;                 // the file's traits, and those the default robot declares
   if (o.observer) {
     std::span<const runtime::Parameter> parameters;
-    if (team && !plan.robots.empty()) parameters = team->controller(0).parameters().parameters();
+    runtime::Controller* known = nullptr;
+    if (team && !plan.robots.empty()) known = &team->controller(0);
     else if (default_robots_only(o) && o.default_controller && (probe = o.default_controller(o.seed, &why)))
-      parameters = probe->parameters().parameters();
-    o.observer->on_start({plan, simulation->state(), true, parameters, op.personality ? &*op.personality : nullptr});
+      known = probe.get();
+    if (known) parameters = known->parameters().parameters();
+    traits = runtime::merge_personalities(op.personality ? *op.personality : runtime::Personality{},
+                                          known ? known->personality() : runtime::Personality{});
+    o.observer->on_start({plan, simulation->state(), true, parameters, traits.sliders.empty() ? nullptr : &traits});
   }
   const OperatorContext context = operator_context(plan, op);
   RunLoopOptions loop = loop_options(o.max_time_s, o.quiet, op, context);
