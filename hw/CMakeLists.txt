@@ -21,6 +21,7 @@ add_library(cohort_hw STATIC
   src/cognachrome/vision_board.cpp
   src/hummer/register_bus.cpp
   src/hummer/port_io_bus.cpp
+  src/hummer/controller.cpp
 )
 add_library(cohort::hw ALIAS cohort_hw)
 target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -45,6 +46,7 @@ add_library(cohort_hw_emulators STATIC
   src/emulator/cognachrome_board.cpp
   src/emulator/emulator.cpp
   src/emulator/emulated_bus.cpp
+  src/emulator/lm629_chip.cpp
 )
 add_library(cohort::hw_emulators ALIAS cohort_hw_emulators)
 target_link_libraries(cohort_hw_emulators PUBLIC cohort::hw cohort::odl util)
