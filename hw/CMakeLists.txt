@@ -22,6 +22,11 @@ add_library(cohort_hw STATIC
   src/hummer/register_bus.cpp
   src/hummer/port_io_bus.cpp
   src/hummer/controller.cpp
+  src/hummer/brake.cpp
+  src/hummer/steer.cpp
+  src/hummer/throttle.cpp
+  src/hummer/counter.cpp
+  src/hummer/speed.cpp
 )
 add_library(cohort::hw ALIAS cohort_hw)
 target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -47,6 +52,7 @@ add_library(cohort_hw_emulators STATIC
   src/emulator/emulator.cpp
   src/emulator/emulated_bus.cpp
   src/emulator/lm629_chip.cpp
+  src/emulator/hummer_vehicle.cpp
 )
 add_library(cohort::hw_emulators ALIAS cohort_hw_emulators)
 target_link_libraries(cohort_hw_emulators PUBLIC cohort::hw cohort::odl util)

@@ -22,3 +22,4 @@ target_compile_definitions(hw_emulate_run_tests PRIVATE MLAB_PATH="$<TARGET_FILE
 add_dependencies(hw_emulate_run_tests mlab scouts nomad-emulator)
 cohort_add_test(hw_hummer_bus_tests SOURCES hummer_bus_test.cpp LIBS cohort::hw_emulators LABELS hw)
 cohort_add_test(hw_hummer_controller_tests SOURCES hummer_controller_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_hummer_classes_tests SOURCES hummer_classes_test.cpp LIBS cohort::hw_emulators LABELS hw)
