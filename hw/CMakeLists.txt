@@ -27,6 +27,8 @@ add_library(cohort_hw STATIC
   src/hummer/throttle.cpp
   src/hummer/counter.cpp
   src/hummer/speed.cpp
+  src/hummer/hummer_stack.cpp
+  src/hummer/hummer_body.cpp
 )
 add_library(cohort::hw ALIAS cohort_hw)
 target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -1,0 +1,98 @@
+#pragma once
+/// The Hummer as a robot's body (body/body.hpp), on its PC104 stack (HummerStack).
+/// - Sense: the compass gives the heading, the counter's pulses the distance, and the
+///   pose is their dead reckoning from the start pose (the compass's heading unless
+///   one is given); the speed is the Speed class's; the wheels' angle the steering's
+///   encoder. The body's loop runs here, at the server's rate (10 Hz, more than the
+///   report's 4 Hz): Speed toward the set speed (or its stop), and the wheels to
+///   their angle once the vehicle goes 1 mph.
+/// - Act: a steer-and-speed command (UGV) is the wheels' angle and the set speed; a
+///   velocity command (AuRA; the operator's compass heading and mph) is a heading loop
+///   on the compass (the wheels turned `heading_gain` times the heading error) and the
+///   vector's length as the set speed.
+/// - The safe state (the server's: the robot's commands stopped for its timeout, the
+///   robot gone, a fault): the throttle closed and the brake pressed to a steady stop,
+///   held until the next command.
+/// - Faults, latched: a chip's command error or a device that does not answer (the
+///   class's error), a stuck brake (its chip's position error), a slipping steering belt
+///   (the compass turns much less than the wheels' encoder says it should), the counter's
+///   pulses lost (Speed). Then sense fails, the body stays in its safe state, and
+///   faulted() says why, for the robot's status.
+
+#include "cohort/body/body.hpp"
+#include "cohort/hw/hummer/hummer_stack.hpp"
+#include "cohort/runtime/geometry.hpp"
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace cohort::hw::hummer {
+
+/// The robot's commands stopped this long, the body is put in its safe state (the
+/// server's timeout for a Hummer), s.
+inline constexpr double kCommandTimeoutS = 0.25;
+
+struct HummerBodyConfig {
+  /// Where the vehicle stands when the body starts (world frame); without one the
+  /// dead reckoning starts at the origin. The heading is the compass's unless
+  /// `start_heading_given`.
+  runtime::Vec2 start_position_m = runtime::Vec2::Zero();
+  bool start_heading_given = false;
+  double start_heading_rad = 0.0;
+  double max_speed_mps = 20.0 * 0.44704;  ///< No set speed above this.
+  double heading_gain = 1.0;              ///< Wheel angle per heading error (rad/rad).
+  double wheelbase_m = 3.3;               ///< For the belt's check.
+};
+
+struct HummerBodyStats {
+  std::uint64_t senses = 0;
+  std::uint64_t steer_moves = 0;
+  std::uint64_t safe_stops = 0;
+};
+
+class HummerBody final : public body::Body {
+ public:
+  /// Serves `stack` (set up). Null with `error` when its first reads fail.
+  static std::unique_ptr<HummerBody> create(std::unique_ptr<HummerStack> stack, const HummerBodyConfig& config,
+                                            std::string* error);
+  std::string_view type() const override { return "hummer"; }
+  bool sense(double time_s, runtime::Perception& out) override;
+  void act(double time_s, const runtime::Command& command) override;
+  void safe_stop(double time_s) override;
+  bool faulted(std::string* why) const override;
+
+  HummerStack& stack() { return *stack_; }
+  /// In the safe state now.
+  bool safe() const { return safe_; }
+  const HummerBodyStats& stats() const { return stats_; }
+
+ private:
+  HummerBody(std::unique_ptr<HummerStack> stack, const HummerBodyConfig& config);
+  bool read_heading(double* heading_rad);
+  void fault(const std::string& why);
+  void check_belt(double time_s, double heading_rad, double wheel_deg);
+
+  std::unique_ptr<HummerStack> stack_;
+  HummerBodyConfig config_;
+  runtime::Pose2 pose_;
+  double heading_offset_rad_ = 0.0;  // the start pose's heading less the compass's then
+  std::uint32_t last_pulses_ = 0;
+  bool safe_ = true;
+  bool heading_mode_ = false;       // a velocity command: steer by the heading
+  double wanted_heading_rad_ = 0.0;
+  double wanted_wheel_deg_ = 0.0;
+  double set_speed_mps_ = 0.0;
+  // The belt's check over windows of a second.
+  double window_start_s_ = -1.0;
+  double expected_turn_rad_ = 0.0;
+  double measured_turn_rad_ = 0.0;
+  double last_heading_rad_ = 0.0;
+  double last_time_s_ = -1.0;
+  int slipping_windows_ = 0;
+  mutable std::mutex fault_mutex_;
+  std::string fault_;
+  HummerBodyStats stats_;
+};
+
+}  // namespace cohort::hw::hummer
