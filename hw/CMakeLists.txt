@@ -27,8 +27,10 @@ add_library(cohort_hw STATIC
   src/hummer/throttle.cpp
   src/hummer/counter.cpp
   src/hummer/speed.cpp
+  src/hummer/stream_bus.cpp
   src/hummer/hummer_stack.cpp
   src/hummer/hummer_body.cpp
+  src/hummer/hummer_spec.cpp
 )
 add_library(cohort::hw ALIAS cohort_hw)
 target_include_directories(cohort_hw PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -55,6 +57,7 @@ add_library(cohort_hw_emulators STATIC
   src/emulator/emulated_bus.cpp
   src/emulator/lm629_chip.cpp
   src/emulator/hummer_vehicle.cpp
+  src/emulator/bus_server.cpp
 )
 add_library(cohort::hw_emulators ALIAS cohort_hw_emulators)
 target_link_libraries(cohort_hw_emulators PUBLIC cohort::hw cohort::odl util)
@@ -69,3 +72,13 @@ cohort_set_warnings(nomadctl)
 add_executable(nomad-emulator tools/nomad_emulator_main.cpp)
 target_link_libraries(nomad-emulator PRIVATE cohort::hw_emulators cohort::command_line)
 cohort_set_warnings(nomad-emulator)
+
+# hummer-emulator: Hummers' stacks and vehicles, each stack's register bus on a pty.
+add_executable(hummer-emulator tools/hummer_emulator_main.cpp)
+target_link_libraries(hummer-emulator PRIVATE cohort::hw_emulators cohort::command_line)
+cohort_set_warnings(hummer-emulator)
+
+# hummerctl: one command to a Hummer's stack, its state printed (the actuator test program).
+add_executable(hummerctl tools/hummerctl_main.cpp)
+target_link_libraries(hummerctl PRIVATE cohort::hw_emulators cohort::command_line)
+cohort_set_warnings(hummerctl)

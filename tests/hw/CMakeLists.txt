@@ -24,3 +24,8 @@ cohort_add_test(hw_hummer_bus_tests SOURCES hummer_bus_test.cpp LIBS cohort::hw_
 cohort_add_test(hw_hummer_controller_tests SOURCES hummer_controller_test.cpp LIBS cohort::hw_emulators LABELS hw)
 cohort_add_test(hw_hummer_classes_tests SOURCES hummer_classes_test.cpp LIBS cohort::hw_emulators LABELS hw)
 cohort_add_test(hw_hummer_body_tests SOURCES hummer_body_test.cpp LIBS cohort::hw_emulators LABELS hw)
+cohort_add_test(hw_hummer_robot_tests SOURCES hummer_robot_test.cpp LIBS cohort::hw_emulators cohort::runtime_lcm LABELS hw)
+target_compile_definitions(hw_hummer_robot_tests PRIVATE HUMMERCTL_PATH="$<TARGET_FILE:hummerctl>"
+                           HUMMER_EMULATOR_PATH="$<TARGET_FILE:hummer-emulator>"
+                           HUMMER_PLATOON_PATH="$<TARGET_FILE:hummer_platoon>")
+add_dependencies(hw_hummer_robot_tests hummerctl hummer-emulator hummer_platoon)

@@ -3,7 +3,11 @@
 // (cmake/CohortCnl.cmake), so the runtime itself stays free of drivers.
 
 #include "cohort/body/hosted_body.hpp"
+#include "cohort/hw/hummer/hummer_spec.hpp"
+#include "cohort/hw/hummer/port_io_bus.hpp"
+#include "cohort/hw/hummer/stream_bus.hpp"
 #include "cohort/hw/nomad/nomad_body.hpp"
+#include "cohort/hw/serial_port_stream.hpp"
 #include "cohort/hw/nomad/nomad_spec.hpp"
 #include "cohort/runtime/lcm/robot_hardware.hpp"
 
@@ -24,11 +28,36 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_nomad150(const runtime::lcm::H
   return body::HostedBody::start(std::move(base), request.robot_id, server, error);
 }
 
+std::unique_ptr<runtime::lcm::RobotHardware> open_hummer(const runtime::lcm::HardwareRequest& request,
+                                                         std::string* error) {
+  hw::hummer::HummerSpec spec;
+  if (!hw::hummer::parse_hummer_spec(request.spec, &spec, error)) return nullptr;
+  std::unique_ptr<hw::hummer::RegisterBus> bus;
+  if (spec.serial.empty()) {
+    bus = hw::hummer::PortIoBus::open(spec.port, error);
+  } else if (auto line = hw::SerialPortStream::open(spec.serial, 38400, error)) {
+    bus = std::make_unique<hw::hummer::StreamBus>(std::move(line));
+  }
+  if (!bus) return nullptr;
+  auto stack = hw::hummer::HummerStack::open(std::move(bus), error);
+  if (!stack) return nullptr;
+  auto vehicle = hw::hummer::HummerBody::create(std::move(stack), spec.body, error);
+  if (!vehicle) return nullptr;
+  body::BodyServerConfig server;
+  server.lcm_url = request.lcm_url;
+  server.rate_hz = request.rate_hz;
+  // The report's safety case: no command for 250 ms and the vehicle brakes to a stop.
+  server.command_timeout_s = hw::hummer::kCommandTimeoutS;
+  return body::HostedBody::start(std::move(vehicle), request.robot_id, server, error);
+}
+
 [[maybe_unused]] const bool registered = runtime::lcm::register_hardware_kind(
     {"nomad150",
      "nomad150:DEVICE[,baud=N][,timeout=S][,max_speed=M/S][,fault_after=S][,x=M,y=M[,heading=DEG]]"
      "[,teammates=status|vision]"
      "[,vision=DEVICE[,vision_baud=N][,fov=DEG][,a=COLOUR][,a_size=PX][,a_robot=ID]...]",
-     &open_nomad150});
+     &open_nomad150}) &&
+    runtime::lcm::register_hardware_kind(
+        {"hummer", "hummer[:serial=DEVICE|port=DEVICE][,x=M,y=M[,heading=DEG]][,max_speed=M/S]", &open_hummer});
 
 }  // namespace
