@@ -14,7 +14,6 @@
 #include "cohort/hw/hummer/port_io_bus.hpp"
 #include "cohort/hw/hummer/stack_map.hpp"
 #include "cohort/hw/hummer/stream_bus.hpp"
-#include "cohort/hw/serial_port_stream.hpp"
 #include "cohort/support/command_line.hpp"
 #include "cohort/support/parse_number.hpp"
 
@@ -152,8 +151,7 @@ int main(int argc, char** argv) {
     vehicle = std::make_unique<emulator::HummerVehicle>(emulator::HummerVehicleDef{});
     bus = &vehicle->bus();
   } else if (!serial.empty()) {
-    auto line = SerialPortStream::open(serial, 38400, &error);
-    if (line) owned = std::make_unique<hummer::StreamBus>(std::move(line));
+    owned = hummer::StreamBus::open(serial, &error);
   } else {
     owned = hummer::PortIoBus::open(port, &error);
   }

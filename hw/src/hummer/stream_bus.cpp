@@ -1,12 +1,37 @@
 #include "cohort/hw/hummer/stream_bus.hpp"
 
+#include "cohort/hw/fd_stream.hpp"
+
+#include <fcntl.h>
+#include <termios.h>
+#include <unistd.h>
+
 #include <array>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 
 namespace cohort::hw::hummer {
 
 StreamBus::StreamBus(std::unique_ptr<ByteStream> stream, int reply_timeout_ms)
     : stream_(std::move(stream)), reply_timeout_ms_(reply_timeout_ms) {}
+
+std::unique_ptr<StreamBus> StreamBus::open(const std::string& device, std::string* error) {
+  const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) {
+    if (error) *error = "cannot open " + device + ": " + std::strerror(errno);
+    return nullptr;
+  }
+  // Raw, 8N1 at 38400: every byte as it is, none waited for by the line discipline.
+  termios t{};
+  if (::tcgetattr(fd, &t) == 0) {
+    ::cfmakeraw(&t);
+    ::cfsetspeed(&t, B38400);
+    t.c_cflag |= CLOCAL | CREAD;
+    ::tcsetattr(fd, TCSANOW, &t);
+  }
+  return std::make_unique<StreamBus>(std::make_unique<FdStream>(fd, device));
+}
 
 bool StreamBus::write(std::uint16_t port, std::uint8_t value) {
   const std::array<std::uint8_t, 4> request{kBusWrite, static_cast<std::uint8_t>(port >> 8),

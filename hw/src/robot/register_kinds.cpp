@@ -7,7 +7,6 @@
 #include "cohort/hw/hummer/port_io_bus.hpp"
 #include "cohort/hw/hummer/stream_bus.hpp"
 #include "cohort/hw/nomad/nomad_body.hpp"
-#include "cohort/hw/serial_port_stream.hpp"
 #include "cohort/hw/nomad/nomad_spec.hpp"
 #include "cohort/runtime/lcm/robot_hardware.hpp"
 
@@ -35,8 +34,8 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_hummer(const runtime::lcm::Har
   std::unique_ptr<hw::hummer::RegisterBus> bus;
   if (spec.serial.empty()) {
     bus = hw::hummer::PortIoBus::open(spec.port, error);
-  } else if (auto line = hw::SerialPortStream::open(spec.serial, 38400, error)) {
-    bus = std::make_unique<hw::hummer::StreamBus>(std::move(line));
+  } else {
+    bus = hw::hummer::StreamBus::open(spec.serial, error);
   }
   if (!bus) return nullptr;
   auto stack = hw::hummer::HummerStack::open(std::move(bus), error);
