@@ -70,8 +70,9 @@ cohort_set_warnings(cohort_mlab)
 # its controller for --inproc, its executable for robot processes.
 add_executable(mlab tools/mlab_main.cpp)
 target_link_libraries(mlab PRIVATE cohort::mlab cohort::console scouts_controller cohort::command_line)
-# --emulate nomad150 starts the built nomad-emulator (hw/).
+# --emulate nomad150 (hummer) starts the built nomad-emulator (hummer-emulator) (hw/).
 target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>"
-                           COHORT_NOMAD_EMULATOR="$<TARGET_FILE:nomad-emulator>")
-add_dependencies(mlab scouts nomad-emulator)
+                           COHORT_NOMAD_EMULATOR="$<TARGET_FILE:nomad-emulator>"
+                           COHORT_HUMMER_EMULATOR="$<TARGET_FILE:hummer-emulator>")
+add_dependencies(mlab scouts nomad-emulator hummer-emulator)
 cohort_set_warnings(mlab)

@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
     vehicle = std::make_unique<emulator::HummerVehicle>(emulator::HummerVehicleDef{});
     bus = &vehicle->bus();
   } else if (!serial.empty()) {
-    owned = hummer::StreamBus::open(serial, &error);
+    owned = hummer::StreamBus::open(serial, 1000, &error);
   } else {
     owned = hummer::PortIoBus::open(port, &error);
   }

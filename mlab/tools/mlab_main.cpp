@@ -72,12 +72,17 @@ std::string nomad_emulator_path() {
   return COHORT_NOMAD_EMULATOR;
 }
 
+std::string hummer_emulator_path() {
+  if (const char* env = std::getenv("COHORT_HUMMER_EMULATOR"); env != nullptr && *env != '\0') return env;
+  return COHORT_HUMMER_EMULATOR;
+}
+
 // `mlab run`'s command line.
 struct RunSettings {
   std::string mission;
   bool robots = false;
-  std::string emulate;   // --emulate KIND: "nomad150"
-  std::string emulator;  // nomad-emulator's path
+  std::string emulate;   // --emulate KIND: "nomad150" or "hummer"
+  std::string emulator;  // the emulator's path ("": the built one for the kind)
   mlab::SimRunOptions sim;
   mlab::ExecutableOptions executables;
   std::string picture, svg, log;
@@ -136,10 +141,12 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   run.add_flag("--inproc", r->sim.inproc, "Step the robots inside mlab instead of one process each");
   run.add_flag("--robots", r->robots, "No simulator: command robots that announce themselves on LCM");
   run.add_option("--emulate", r->emulate,
-                 "Each robot an emulated base on a pty, driven by its executable with --hw (nomad150)")
+                 "Each robot an emulated vehicle on a pty, driven by its executable with --hw (nomad150, hummer)")
       ->type_name("KIND")
-      ->check(CLI::IsMember({"nomad150"}));
-  run.add_option("--emulator", r->emulator, "nomad-emulator's path (the built one; also COHORT_NOMAD_EMULATOR)")
+      ->check(CLI::IsMember({"nomad150", "hummer"}));
+  run.add_option("--emulator", r->emulator,
+                 "The emulator's path (the built nomad-emulator or hummer-emulator; also COHORT_NOMAD_EMULATOR, "
+                 "COHORT_HUMMER_EMULATOR)")
       ->type_name("PATH");
   add_mapping_options(run, r);
   run.add_option("--default-robot", r->executables.default_robot,
@@ -250,7 +257,9 @@ bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::Exec
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &emulated.kinds, &notes, error)) return false;
   for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
-  emulated.emulator = r.emulator;
+  emulated.kind = r.emulate;
+  emulated.emulator = !r.emulator.empty() ? r.emulator : r.emulate == "hummer" ? hummer_emulator_path()
+                                                                               : nomad_emulator_path();
   emulated.seed = static_cast<std::uint64_t>(r.seed);
   emulated.world = r.sim.world;
   emulated.world.seed = emulated.seed;
@@ -465,7 +474,6 @@ int main(int argc, char** argv) {
   check->footer("Exit status: 0 the script is valid, 1 it has errors, 2 usage or I/O.");
   RunSettings run_settings;
   run_settings.executables.default_robot = default_robot_path();
-  run_settings.emulator = nomad_emulator_path();
   auto* run = app.add_subcommand("run", "Carry the mission out in the embedded simulator (or with robots: --robots)");
   add_run_options(*run, &run_settings);
   ReplaySettings replay_settings;

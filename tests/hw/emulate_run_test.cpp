@@ -54,6 +54,36 @@ TEST_CASE("mlab run --emulate nomad150 carries out a mission on an emulated Noma
   CHECK(std::filesystem::file_size(dir + "/run.png") > 1000);
 }
 
+TEST_CASE("mlab run --emulate hummer carries out a column, then a wedge, on two emulated Hummers") {
+  const std::string dir = temp_dir();
+  write(dir + "/lot.ovl",
+        "SCENARIO \"Emulated Hummers\"\nMISSION-AREA 300 200\nCONTROL MEASURES:\n"
+        "AA Staging 20 20  80 20  80 80  20 80\nPP Column-End 150 50 30\nPP Wedge-End 250 50 30\n");
+  write(dir + "/mission",
+        "MISSION NAME \"Column and wedge\"\n"
+        "OVERLAY \"" + dir + "/lot.ovl\"\n"
+        "NEW-ROBOT hummer \"hummer_platoon\" ( robot_type = HUMMER, formation_spacing = 25, formation_slop = 10 )\n"
+        "UNIT <hummers> hummer hummer\n"
+        "COMMAND LIST:\n"
+        " 0. UNIT hummers START AA-Staging 0 15\n"
+        " 1. UNIT hummers MOVETO Column-End FORMATION Column\n"
+        " 2. UNIT hummers MOVETO Wedge-End FORMATION Wedge\n"
+        " 3. UNIT hummers STOP\n"
+        " 4. QUIT\n");
+  ChildProcess console({MLAB_PATH, "run", "--emulate", "hummer", "--robot", std::string("hummer=") + HUMMER_PLATOON_PATH,
+                        "--lcm-url", cohort::hw::test::own_lcm_url(1), "--max-time", "300", "--picture",
+                        dir + "/hummers.png", dir + "/mission"},
+                       dir + "/mlab-hummer.txt", "/dev/null");
+  const int status = console.wait(std::chrono::seconds(400));
+  const std::string out = console.output();
+  INFO(out);
+  CHECK(status == 0);
+  CHECK(out.find("2 emulated Hummers on ptys") != std::string::npos);
+  CHECK(out.find("completed: 5 of 5 steps") != std::string::npos);
+  CHECK(out.find("2 robots, 0 lost") != std::string::npos);
+  CHECK(std::filesystem::file_size(dir + "/hummers.png") > 1000);
+}
+
 TEST_CASE("mlab run --emulate takes the kinds it knows, and not with --robots or --inproc") {
   const std::string dir = temp_dir();
   ChildProcess unknown({MLAB_PATH, "run", "--emulate", "denning", dir + "/mission"}, dir + "/unknown.txt");

@@ -26,6 +26,9 @@ bool parse_hummer_spec(std::string_view spec, HummerSpec* out, std::string* erro
     if (key == "serial" || key == "port") {
       if (!need(!value.empty(), "needs a device")) return false;
       (key == "serial" ? s.serial : s.port) = std::string(value);
+    } else if (key == "timeout") {
+      if (!need(number && x > 0 && x <= 60, "needs seconds, more than 0 and at most 60")) return false;
+      s.reply_timeout_s = x;
     } else if (key == "x" || key == "y") {
       if (!need(number, "needs a number (metres)")) return false;
       (key == "x" ? s.body.start_position_m.x() : s.body.start_position_m.y()) = x;
@@ -38,7 +41,7 @@ bool parse_hummer_spec(std::string_view spec, HummerSpec* out, std::string* erro
       if (!need(number && x > 0, "needs a speed in m/s > 0")) return false;
       s.body.max_speed_mps = x;
     } else {
-      return fail("unknown key '" + key + "' (serial, port, x, y, heading, max_speed)");
+      return fail("unknown key '" + key + "' (serial, timeout, port, x, y, heading, max_speed)");
     }
   }
   if (has_x != has_y) return fail(has_x ? "x= without y=" : "y= without x=");

@@ -16,7 +16,7 @@ namespace cohort::hw::hummer {
 StreamBus::StreamBus(std::unique_ptr<ByteStream> stream, int reply_timeout_ms)
     : stream_(std::move(stream)), reply_timeout_ms_(reply_timeout_ms) {}
 
-std::unique_ptr<StreamBus> StreamBus::open(const std::string& device, std::string* error) {
+std::unique_ptr<StreamBus> StreamBus::open(const std::string& device, int reply_timeout_ms, std::string* error) {
   const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) {
     if (error) *error = "cannot open " + device + ": " + std::strerror(errno);
@@ -30,7 +30,7 @@ std::unique_ptr<StreamBus> StreamBus::open(const std::string& device, std::strin
     t.c_cflag |= CLOCAL | CREAD;
     ::tcsetattr(fd, TCSANOW, &t);
   }
-  return std::make_unique<StreamBus>(std::make_unique<FdStream>(fd, device));
+  return std::make_unique<StreamBus>(std::make_unique<FdStream>(fd, device), reply_timeout_ms);
 }
 
 bool StreamBus::write(std::uint16_t port, std::uint8_t value) {

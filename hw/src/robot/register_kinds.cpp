@@ -35,7 +35,7 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_hummer(const runtime::lcm::Har
   if (spec.serial.empty()) {
     bus = hw::hummer::PortIoBus::open(spec.port, error);
   } else {
-    bus = hw::hummer::StreamBus::open(spec.serial, error);
+    bus = hw::hummer::StreamBus::open(spec.serial, static_cast<int>(spec.reply_timeout_s * 1000.0), error);
   }
   if (!bus) return nullptr;
   auto stack = hw::hummer::HummerStack::open(std::move(bus), error);
@@ -57,6 +57,6 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_hummer(const runtime::lcm::Har
      "[,vision=DEVICE[,vision_baud=N][,fov=DEG][,a=COLOUR][,a_size=PX][,a_robot=ID]...]",
      &open_nomad150}) &&
     runtime::lcm::register_hardware_kind(
-        {"hummer", "hummer[:serial=DEVICE|port=DEVICE][,x=M,y=M[,heading=DEG]][,max_speed=M/S]", &open_hummer});
+        {"hummer", "hummer[:serial=DEVICE[,timeout=S]|port=DEVICE][,x=M,y=M[,heading=DEG]][,max_speed=M/S]", &open_hummer});
 
 }  // namespace

@@ -62,12 +62,12 @@ bool wait_for_links(const std::vector<std::string>& links, RobotProcesses& emula
     for (const auto& l : links) all = all && std::filesystem::exists(l);
     if (all) return true;
     for (const auto& [id, how] : emulator.reap()) {
-      if (error) *error = "nomad-emulator " + how;
+      if (error) *error = "the emulator " + how;
       return false;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  if (error) *error = "nomad-emulator made no ptys within 10 s";
+  if (error) *error = "the emulator made no ptys within 10 s";
   return false;
 }
 
@@ -97,20 +97,26 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
     }
   } cleanup{dir};
 
-  const std::string overlay = dir + "/world.ovl";
-  if (!write_world(plan, starts, o, overlay, error)) return false;
-  std::vector<std::string> args{"--overlay", overlay, "--link-dir", dir, "--seed", std::to_string(o.seed)};
+  const bool hummer = o.kind == "hummer";
+  std::vector<std::string> args{"--link-dir", dir};
+  if (!hummer) {
+    const std::string overlay = dir + "/world.ovl";
+    if (!write_world(plan, starts, o, overlay, error)) return false;
+    args.insert(args.end(), {"--overlay", overlay, "--seed", std::to_string(o.seed)});
+  }
   std::vector<std::string> links;
   for (const auto& robot : plan.robots) {
     const auto& pose = starts[static_cast<std::size_t>(robot.id)].pose;
     args.insert(args.end(), {"--start", exact_number(pose.position_m.x()) + "," + exact_number(pose.position_m.y()) +
                                             "," + exact_number(runtime::rad_to_deg(pose.heading_rad))});
-    links.push_back(dir + "/nomad" + std::to_string(robot.id));
+    links.push_back(dir + (hummer ? "/hummer" : "/nomad") + std::to_string(robot.id));
   }
   RobotProcesses emulator;
   if (!emulator.start({{-1, o.emulator, args}}, error)) return false;
   if (!wait_for_links(links, emulator, error)) return false;
-  if (!o.robots.quiet) out << "mlab: " << plan.robots.size() << " emulated Nomad 150s on ptys in " << dir << "\n";
+  if (!o.robots.quiet)
+    out << "mlab: " << plan.robots.size() << (hummer ? " emulated Hummers" : " emulated Nomad 150s") << " on ptys in "
+        << dir << "\n";
 
   // Each robot's executable, its driver on its base's pty, told where it stands, and
   // as patient with its base as the console is with the robots (one machine runs them
@@ -120,11 +126,12 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
     const auto& pose = starts[static_cast<std::size_t>(robot.id)].pose;
     auto a = robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.robots.lcm_url,
                              o.robots.operator_setup.personality_path);
-    a.insert(a.end(), {"--hw", "nomad150:" + links[static_cast<std::size_t>(robot.id)] +
-                                   ",x=" + exact_number(pose.position_m.x()) + ",y=" +
-                                   exact_number(pose.position_m.y()) +
-                                   ",heading=" + exact_number(runtime::rad_to_deg(pose.heading_rad)) +
-                                   ",fault_after=" + exact_number(std::max(3.0, o.robots.lost_after_s))});
+    const std::string where = ",x=" + exact_number(pose.position_m.x()) + ",y=" + exact_number(pose.position_m.y()) +
+                              ",heading=" + exact_number(runtime::rad_to_deg(pose.heading_rad));
+    const std::string& link = links[static_cast<std::size_t>(robot.id)];
+    const std::string patience = exact_number(std::max(3.0, o.robots.lost_after_s));
+    a.insert(a.end(), {"--hw", hummer ? "hummer:serial=" + link + ",timeout=" + patience + where
+                                      : "nomad150:" + link + where + ",fault_after=" + patience});
     launches.push_back({robot.id, o.kinds[robot.kind].executable, a});
   }
   RobotProcesses robots;

@@ -3,6 +3,7 @@
 /// nothing, or `:` then KEY=VALUE settings, comma-separated:
 ///   serial=DEVICE    the stack's register bus over a line (hummer-emulator's pty, or
 ///                    a serial link to a stack), instead of port I/O
+///   timeout=S        how long a read over that line may wait for its answer (1 s)
 ///   port=DEVICE      port I/O through this device (/dev/port)
 ///   x=M,y=M          where the vehicle stands when the robot starts (world frame), and
 ///   heading=DEG      which way it faces; without heading, the compass says
@@ -18,6 +19,7 @@ namespace cohort::hw::hummer {
 struct HummerSpec {
   std::string serial;               ///< "" for port I/O.
   std::string port = "/dev/port";
+  double reply_timeout_s = 1.0;     ///< serial=: a read's answer waited for this long.
   HummerBodyConfig body;
 };
 

@@ -25,7 +25,7 @@ class StreamBus final : public RegisterBus {
   explicit StreamBus(std::unique_ptr<ByteStream> stream, int reply_timeout_ms = 1000);
   /// Opens `device` (a pty, or a serial line at 38400 baud) raw, as a file descriptor.
   /// Null with `error` naming the device and why when it cannot.
-  static std::unique_ptr<StreamBus> open(const std::string& device, std::string* error);
+  static std::unique_ptr<StreamBus> open(const std::string& device, int reply_timeout_ms, std::string* error);
   bool read(std::uint16_t port, std::uint8_t* value) override;
   bool write(std::uint16_t port, std::uint8_t value) override;
   const std::string& name() const override { return stream_->name(); }
