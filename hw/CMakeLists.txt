@@ -82,3 +82,8 @@ cohort_set_warnings(hummer-emulator)
 add_executable(hummerctl tools/hummerctl_main.cpp)
 target_link_libraries(hummerctl PRIVATE cohort::hw_emulators cohort::command_line)
 cohort_set_warnings(hummerctl)
+
+# hummer-experiment: the report's section 3.2 experiments on an emulated Hummer, plotted.
+add_executable(hummer-experiment tools/hummer_experiment_main.cpp)
+target_link_libraries(hummer-experiment PRIVATE cohort::hw_emulators cohort::command_line PkgConfig::CAIRO)
+cohort_set_warnings(hummer-experiment)

@@ -28,5 +28,7 @@ cohort_add_test(hw_hummer_body_tests SOURCES hummer_body_test.cpp LIBS cohort::h
 cohort_add_test(hw_hummer_robot_tests SOURCES hummer_robot_test.cpp LIBS cohort::hw_emulators cohort::runtime_lcm LABELS hw)
 target_compile_definitions(hw_hummer_robot_tests PRIVATE HUMMERCTL_PATH="$<TARGET_FILE:hummerctl>"
                            HUMMER_EMULATOR_PATH="$<TARGET_FILE:hummer-emulator>"
-                           HUMMER_PLATOON_PATH="$<TARGET_FILE:hummer_platoon>")
-add_dependencies(hw_hummer_robot_tests hummerctl hummer-emulator hummer_platoon)
+                           HUMMER_PLATOON_PATH="$<TARGET_FILE:hummer_platoon>"
+                           HUMMER_EXPERIMENT_PATH="$<TARGET_FILE:hummer-experiment>"
+                           OPERATORS_DIR="${PROJECT_SOURCE_DIR}/missions/operators")
+add_dependencies(hw_hummer_robot_tests hummerctl hummer-emulator hummer_platoon hummer-experiment)

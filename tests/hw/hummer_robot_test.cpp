@@ -1,7 +1,8 @@
 // The Hummer across processes: hummerctl's commands and exit codes, and the report's
 // safety case: a robot executable (the hummer_platoon's, unchanged) driving an emulated
 // Hummer through hummer-emulator's pty, killed with SIGKILL while the throttle is being
-// applied, leaves the throttle at rest within the longest LPES pulse.
+// applied, leaves the throttle at rest within the longest LPES pulse; and the section
+// 3.2 experiments (hummer-experiment) holding the operator's headings and speeds.
 #include "child_process.hpp"
 #include "emulator_fixture.hpp"
 #include "own_lcm_url.hpp"
@@ -17,6 +18,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -159,4 +161,37 @@ TEST_CASE("a robot executable killed with SIGKILL while the throttle is applied 
   CHECK(rest.throttle < 1.0);  // not left applied to the stop
   emulator.signal(SIGTERM);
   CHECK(emulator.wait(std::chrono::seconds(10)) == 0);
+}
+
+TEST_CASE("the section 3.2 experiments: the emulated Hummer holds each compass heading and speed the operator gives") {
+  const std::string dir = temp_dir("experiment");
+  for (const char* script : {"hummer_turns.op", "hummer_hills.op"}) {
+    CAPTURE(script);
+    ChildProcess p({HUMMER_EXPERIMENT_PATH, std::string(OPERATORS_DIR) + "/" + script, "--csv", dir + "/run.csv",
+                    "--png", dir + "/run.png"},
+                   dir + "/experiment.txt");
+    REQUIRE(p.wait(std::chrono::seconds(60)) == 0);
+    CHECK(std::filesystem::file_size(dir + "/run.png") > 1000);
+    // Every sample 15 s or more after the operator's last change: within 3 degrees and 1 mph.
+    std::ifstream in(dir + "/run.csv");
+    std::string line;
+    std::getline(in, line);
+    double changed_s = 0, last_heading = -1, last_mph = -1;
+    int held = 0;
+    while (std::getline(in, line)) {
+      std::vector<double> v;
+      std::stringstream fields(line);
+      for (std::string f; std::getline(fields, f, ',');) v.push_back(std::atof(f.c_str()));
+      REQUIRE(v.size() == 6);
+      if (v[1] != last_heading || v[3] != last_mph) changed_s = v[0];
+      last_heading = v[1];
+      last_mph = v[3];
+      if (v[0] - changed_s < 15.0) continue;
+      ++held;
+      CAPTURE(v[0]);
+      CHECK(std::fabs(std::remainder(v[2] - v[1], 360.0)) < 3.0);
+      CHECK(std::fabs(v[4] - v[3]) < 1.0);
+    }
+    CHECK(held > 600);
+  }
 }
