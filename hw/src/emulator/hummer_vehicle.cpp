@@ -183,8 +183,7 @@ void HummerVehicle::sample() {
 
   // The sensors.
   if (!pulses_lost_) pulses_ += v * kDt * stack::kDistancePulsesPerM;
-  counted_ = static_cast<std::uint32_t>(pulses_);
-  counter_.set_pulses(counted_);
+  counter_.set_pulses(static_cast<std::uint32_t>(pulses_));
   const double compass_rad = std::numbers::pi / 2.0 - truth_.heading_rad;  // clockwise from north
   counter_.set_volts(stack::kAdCompassSine, stack::kCompassCentreV + stack::kCompassAmplitudeV * std::sin(compass_rad));
   counter_.set_volts(stack::kAdCompassCosine,

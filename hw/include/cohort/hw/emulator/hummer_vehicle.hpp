@@ -108,7 +108,6 @@ class HummerVehicle {
   double wheel_offset_counts_ = 0.0;  // motor less wheels, grown by the belt's slip
   double throttle_fraction_ = 0.0;  // the servo, closed 0 .. open 1
   double pulses_ = 0.0;
-  std::uint32_t counted_ = 0;
   bool belt_slipping_ = false;
   bool pulses_lost_ = false;
   double slope_ = 0.0, uphill_heading_rad_ = 0.0;
