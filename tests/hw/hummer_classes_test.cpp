@@ -208,3 +208,12 @@ TEST_CASE("the Counter reads the compass's heading and the A/D's volts") {
   REQUIRE(rig.counter.read_volts(hummer::stack::kAdThrottlePosition, &tpi));
   CHECK(tpi == Approx(0.5).margin(0.01));
 }
+
+TEST_CASE("a stop right after a cycle, with no pulse between them, is no lost pulse") {
+  Rig rig;
+  rig.speed.set_mph(10);
+  rig.run(20.0, [&] { REQUIRE(rig.speed.update(rig.time_s)); });
+  REQUIRE(rig.speed.update(rig.time_s));
+  CHECK(rig.speed.stop(rig.time_s + 1e-4));  // the body server's safe stop in the same spin
+  CHECK_FALSE(rig.speed.pulses_lost());
+}

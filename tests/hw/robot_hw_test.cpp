@@ -177,7 +177,7 @@ TEST_CASE("a robot executable refuses --hw it does not have, or a device it cann
   const std::string dir = temp_dir();
   ChildProcess unknown({SCOUTS_PATH, "--id", "0", "--hw", "denning:/dev/ttyS0"}, dir + "/unknown.txt");
   CHECK(unknown.wait(std::chrono::seconds(10)) == 2);
-  CHECK(unknown.output().find("--hw: no hardware 'denning' in this executable (it has nomad150)") != std::string::npos);
+  CHECK(unknown.output().find("--hw: no hardware 'denning' in this executable (it has nomad150, hummer)") != std::string::npos);
   ChildProcess missing({SCOUTS_PATH, "--id", "0", "--hw", "nomad150:" + dir + "/none"}, dir + "/missing.txt");
   CHECK(missing.wait(std::chrono::seconds(10)) == 2);
   CHECK(missing.output().find("--hw nomad150: " + dir + "/none: cannot open: No such file or directory") !=

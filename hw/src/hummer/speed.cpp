@@ -16,6 +16,8 @@ constexpr double kFirstCycleS = 0.1;
 // that cycle: stopping from it within a cycle needs more than any brake gives, for
 // cycles of 0.25 s or less), or none for this long with the throttle open.
 constexpr double kLostAboveMps = 2.5;
+// Cycles shorter than this (a stop right after a cycle) are not judged, nor measured by.
+constexpr double kShortestCycleS = 0.05;
 constexpr double kOpenWithoutPulsesS = 3.0;
 constexpr double kOpenThrottle = 0.15;
 }  // namespace
@@ -37,6 +39,7 @@ bool Speed::measure(double time_s) {
     const Reading& last = readings_[static_cast<std::size_t>((next_ + readings_.size() - 1) % readings_.size())];
     const std::uint32_t cycle = pulses - last.pulses;
     const double dt = time_s - last.time_s;
+    if (dt < kShortestCycleS) return true;  // too soon to tell anything: the last reading stands
     if (cycle == 0 && cycle_mps_ >= kLostAboveMps) {
       pulses_lost_ = true;
       char text[128];
