@@ -1,4 +1,4 @@
-// libFuzzer entry point for every LCM message type's way in: the first byte picks a
+// libFuzzer entry point for every LCM message type's way in (all 25): the first byte picks a
 // type, the rest is its payload, given with the type's fingerprint in front as it
 // arrives off the wire. Decoded, checked (runtime::lcm::refusal) and, where the type
 // has one, converted to the runtime's struct and back. Never a crash, a throw, a hang
@@ -18,6 +18,7 @@
 #include "cohort/lcmt_operator_action.hpp"
 #include "cohort/lcmt_operator_request.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_pose2.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
@@ -31,6 +32,7 @@
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmt_teammate.hpp"
 #include "cohort/lcmt_teleautonomy.hpp"
+#include "cohort/lcmt_trait.hpp"
 #include "cohort/lcmt_vec2.hpp"
 
 #include <cstddef>
@@ -103,7 +105,8 @@ constexpr Fuzz kTypes[] = {
     &fuzz<lcmt_sim_robot>,        &fuzz<lcmt_mission_progress>, &fuzz<lcmt_run_info>,
     &fuzz<lcmt_operator_action>,  &fuzz<lcmt_operator_request>, &fuzz<lcmt_loop_stats>,
     &fuzz<lcmt_object>,           &fuzz<lcmt_obstacle>,         &fuzz<lcmt_teammate>,
-    &fuzz<lcmt_pose2>,            &fuzz<lcmt_vec2>,
+    &fuzz<lcmt_pose2>,            &fuzz<lcmt_vec2>,             &fuzz<lcmt_trait>,
+    &fuzz<lcmt_parameter_refusal>,
 };
 
 }  // namespace

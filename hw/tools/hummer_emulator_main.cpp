@@ -18,6 +18,7 @@
 #include "cohort/runtime/geometry.hpp"
 #include "cohort/support/command_line.hpp"
 #include "cohort/support/parse_number.hpp"
+#include "cohort/support/stop_with_parent.hpp"
 
 #include <poll.h>
 #include <unistd.h>
@@ -194,6 +195,7 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  cohort::support::stop_with_parent(SIGTERM);  // started by mlab --emulate: stop with it
   bool stdin_open = true;
   std::string pending;
   std::vector<pollfd> fds;

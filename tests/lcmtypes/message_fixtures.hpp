@@ -12,6 +12,7 @@
 #include "cohort/lcmt_operator_request.hpp"
 #include "cohort/lcmt_obstacle.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_pose2.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
@@ -25,6 +26,7 @@
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmt_teammate.hpp"
 #include "cohort/lcmt_teleautonomy.hpp"
+#include "cohort/lcmt_trait.hpp"
 #include "cohort/lcmt_vec2.hpp"
 
 #include <catch2/catch.hpp>
@@ -527,6 +529,27 @@ inline lcmt_sim_state make<lcmt_sim_state>() {
   m.tick = 300;
   m.num_robots = 2;
   m.robots = {make<lcmt_sim_robot>(), make<lcmt_sim_robot>()};
+  return m;
+}
+
+template <>
+inline lcmt_trait make<lcmt_trait>() {
+  lcmt_trait m{};
+  m.name = "Boldness";
+  m.position = 0.75;
+  m.num_keys = 2;
+  m.keys = {"move_to_goal_gain", "avoid_obstacle_gain"};
+  return m;
+}
+
+template <>
+inline lcmt_parameter_refusal make<lcmt_parameter_refusal>() {
+  lcmt_parameter_refusal m{};
+  m.utime = 1'700'000'150'000'012LL;
+  m.robot_id = 2;
+  m.change_utime = 1'700'000'149'000'000LL;
+  m.change = "param nonsense_gain 1";
+  m.reason = "no parameter 'nonsense_gain'";
   return m;
 }
 

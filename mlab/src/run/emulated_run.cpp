@@ -26,12 +26,13 @@ using support::exact_number;
 // The world the simulator would make of the plan, as an overlay: the mission area,
 // every obstacle (the random field's included), wall and object.
 bool write_world(const Plan& plan, const std::vector<MissionExecutor::StartPose>& starts, const EmulatedRunOptions& o,
-                 const std::string& path, std::string* error) {
+                 const std::string& path, std::vector<odl::CircleObstacle>* obstacles, std::string* error) {
   const auto config = make_world_config(plan, starts, o.robots.executor.defaults, o.world, error);
   if (!config) return false;
   auto simulation = sim::Simulation::create(plan.overlay, *config, error);
   if (!simulation) return false;
   const sim::WorldState& world = simulation->state();
+  obstacles->assign(world.obstacles.begin(), world.obstacles.end());
   std::ofstream ovl(path);
   const runtime::Vec2 area = plan.overlay.mission_area.value_or(runtime::Vec2(1000, 1000));
   ovl << "-- The world of " << plan.script_path << " for nomad-emulator, written by mlab run --emulate.\n"
@@ -98,10 +99,11 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
   } cleanup{dir};
 
   const bool hummer = o.kind == "hummer";
+  std::vector<odl::CircleObstacle> obstacles;  // the world the emulator is given, for the picture
   std::vector<std::string> args{"--link-dir", dir};
   if (!hummer) {
     const std::string overlay = dir + "/world.ovl";
-    if (!write_world(plan, starts, o, overlay, error)) return false;
+    if (!write_world(plan, starts, o, overlay, &obstacles, error)) return false;
     args.insert(args.end(), {"--overlay", overlay, "--seed", std::to_string(o.seed)});
   }
   std::vector<std::string> links;
@@ -138,6 +140,7 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
   if (!robots.start(launches, error)) return false;
   RobotsRunOptions run = o.robots;
   run.placed_at_start = true;
+  run.known_obstacles = obstacles;
   const bool ran = run_with_robots(plan, run, stop, out, err, result, error);
 
   // The robots told to quit (the hardware is left safe), then the bases switched off.

@@ -9,8 +9,8 @@
 namespace cohort::mlab {
 namespace {
 
-constexpr long kFirstPort = 20000;
-constexpr long kPorts = 40000;
+constexpr long kFirstPort = 40000;
+constexpr long kPorts = 20000;
 
 // True when no socket here holds UDP `port`: a bind without SO_REUSEADDR succeeds
 // only then (LCM's sockets, which share theirs, hold it as well).

@@ -207,6 +207,12 @@ class RobotsLink final : public TeamLink {
       body.alive = !lost_[k];
       snapshot_.robots.push_back(body);
     }
+    // The picture starts once every robot still in the run has said where it is: one
+    // not heard from yet would be drawn at the origin, its trail a line from there.
+    bool all_placed = true;
+    for (const auto& pr : plan_.robots)
+      all_placed = all_placed && (robot(pr.id).has_status || lost_[static_cast<std::size_t>(pr.id)]);
+    if (!record_started_ && !all_placed) return true;
     if (!record_started_) record_.start(snapshot_);
     else record_.sample(snapshot_);
     record_started_ = true;
@@ -345,6 +351,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   odl::OverlayScene scene;
   if (!odl::build_overlay_scene(plan.overlay, drawn, &scene, &why)) scene = {};
   render::WorldState snapshot = render::world_of(std::move(scene));
+  if (!o.known_obstacles.empty()) snapshot.obstacles = o.known_obstacles;
   const lcmt_run_info info = make_run_info(plan, snapshot, false, utime_now());
   const render::WorldState snapshot_world = snapshot;
   bus.publish(std::string(lcmtypes::kRunInfoChannel), &info);

@@ -124,6 +124,8 @@ std::string refusal(const lcmt_robot_status& m) {
       .finite("perception_time_s", m.perception_time_s);
   for (std::size_t i = 0; i < m.active_gains.size(); ++i)
     c.finite("active_gains[" + std::to_string(i) + "]", m.active_gains[i]);
+  for (std::size_t i = 0; i < m.traits.size(); ++i)
+    c.finite("traits[" + std::to_string(i) + "].position", m.traits[i].position);
   return c.why();
 }
 

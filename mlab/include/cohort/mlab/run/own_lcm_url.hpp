@@ -9,7 +9,7 @@ namespace cohort::mlab {
 
 /// udpm://239.255.76.67:PORT?ttl=0 (LCM's group, kept on this machine) on a UDP port
 /// no socket of this machine holds, the first free one from a place the pid `pid`
-/// picks in 20000..59999. The port is what keeps runs apart: Linux hands a socket
+/// picks in 40000..59999. The port is what keeps runs apart: Linux hands a socket
 /// bound to a port the datagrams of every group joined on it, so a group of its own
 /// would not be enough.
 std::string own_lcm_url(long pid);

@@ -8,6 +8,7 @@
 /// through their status reports (position, perception time) and heartbeats; a robot
 /// silent for `lost_after_s` is reported lost with its last position.
 
+#include "cohort/odl/scene.hpp"
 #include "cohort/mlab/plan.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
 #include "cohort/mlab/run/run_observer.hpp"
@@ -25,6 +26,9 @@ struct RobotsRunOptions {
   double wait_births_s = 30.0;   ///< Wall time to wait for the robots to announce themselves.
   double lost_after_s = 3.0;     ///< Wall time without a heartbeat or status after which a robot is lost.
   double max_time_s = 7200.0;    ///< Mission time after which the run stops, failed.
+  /// The world's obstacles when mlab knows them (--emulate: the emulated world's,
+  /// the random field's included), drawn instead of the overlay's alone.
+  std::vector<odl::CircleObstacle> known_obstacles;
   double resend_period_s = 1.0;  ///< Mission steps are sent again this often (UDP may drop one).
   ExecutorConfig executor;
   std::string log_path;
