@@ -6,6 +6,8 @@
 // skipped. Under CI (CI=true) a missing corpus fails the test instead, so CI always
 // runs them.
 
+#include "ci.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -19,14 +21,6 @@ namespace cohort::test {
 
 // What a skipped test prints; ctest's SKIP_REGULAR_EXPRESSION (tests/CMakeLists.txt).
 inline constexpr std::string_view kCorpusSkipped = "skipped: the MissionLab corpus is not at ";
-
-// True when the environment says this is a CI run: CI=true (or 1), as CI services set it.
-inline bool running_in_ci() {
-  const char* ci = std::getenv("CI");
-  if (ci == nullptr) return false;
-  const std::string_view v(ci);
-  return v == "true" || v == "TRUE" || v == "True" || v == "1";
-}
 
 // The corpus folder when it is there. When it is not, the test case must return at
 // once: outside CI this prints why it was skipped (ctest then counts it skipped);

@@ -410,3 +410,32 @@ TEST_CASE("a step whose one unit lost its robots while the other went on is skip
            e.text == "skipped: a unit of the step has no robot left";
   }));
 }
+
+TEST_CASE("a lost robot heard from again rejoins its unit: its unit gets the step again with it") {
+  Plan p = team_plan();
+  p.steps.push_back({"1", {command(0, MissionCommand::moveto, {Vec2(500, 0)})}, {}});
+  MissionExecutor ex(p, {});
+  std::vector<RobotOrder> orders;
+  std::vector<ProgressEvent> events;
+  ex.update(all_at(0, Vec2(0, 0)), &orders, &events);
+  TeamView cut = all_at(5, Vec2(0, 0));
+  cut.robots[3].alive = false;
+  orders.clear();
+  ex.update(cut, &orders, &events);
+  REQUIRE(orders.size() == 3);
+  CHECK(orders[0].step.unit_members.size() == 3);
+  orders.clear();
+  ex.update(all_at(10, Vec2(0, 0)), &orders, &events);
+  // Back: the step again for all four, robot 3 among them.
+  REQUIRE(orders.size() == 4);
+  CHECK(orders[3].robot_id == 3);
+  CHECK(orders[0].step.unit_members.size() == 4);
+  CHECK(std::count_if(events.begin(), events.end(),
+                      [](const ProgressEvent& e) { return e.kind == ProgressKind::robot_lost; }) == 1);
+  const auto back = std::find_if(events.begin(), events.end(),
+                                 [](const ProgressEvent& e) { return e.kind == ProgressKind::robot_rejoined; });
+  REQUIRE(back != events.end());
+  CHECK(back->text == "r3 rejoined the run");
+  CHECK(back->time_s == 10.0);
+  CHECK_FALSE(ex.finished());
+}

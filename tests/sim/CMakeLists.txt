@@ -1,5 +1,6 @@
 # Tests of the simulator, one binary per area.
-cohort_add_test(sim_server_tests SOURCES roster_test.cpp lcm_server_test.cpp fault_plan_test.cpp LIBS cohort::sim)
+cohort_add_test(sim_server_tests SOURCES roster_test.cpp lcm_server_test.cpp fault_plan_test.cpp
+                latency_line_test.cpp LIBS cohort::sim)
 cohort_add_test(sim_world_tests CORPUS SOURCES world_vehicle_test.cpp world_field_test.cpp world_test.cpp
                 world_overlay_test.cpp LIBS cohort::sim)
 cohort_add_test(sim_sensors_tests SOURCES sensors_grid_test.cpp sensors_view_test.cpp sensors_reports_test.cpp

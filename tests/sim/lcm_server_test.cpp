@@ -52,9 +52,11 @@ struct StandIn {
   int answered = 0;
   double last_time_s = -1.0;  // of the latest perception, any robot
   std::vector<lcmt_mission_step> missions;  // by robot id: the step its latest perception carried
+  std::vector<lcmt_perception> latest;      // by robot id: its latest perception
   void on_perception(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_perception* p) {
     last_time_s = p->time_s;
     missions[static_cast<std::size_t>(p->robot_id)] = p->mission;
+    latest[static_cast<std::size_t>(p->robot_id)] = *p;
     const auto id = static_cast<std::size_t>(p->robot_id);
     if (silent[id]) return;
     if (deaf_once[id] && heard_s[id] != p->time_s) {
@@ -80,7 +82,7 @@ struct Fixture {
   std::unique_ptr<LcmServer> server;
   StandIn robots;
   explicit Fixture(int n = 3, double obstacle_coverage_percent = 0.0, double command_timeout_s = 0.05,
-                   double resend_after_s = 0.05) {
+                   double resend_after_s = 0.05, const FaultPlan& faults = {}) {
     ScenarioOptions o;
     o.robots = n;
     o.start = "PP-A";
@@ -97,6 +99,7 @@ struct Fixture {
     sc.resend_after_s = resend_after_s;
     sc.lost_after_misses = 2;
     sc.wait_births_s = 1.0;
+    sc.faults = faults;
     server = LcmServer::create(*sim, sc, &error);
     REQUIRE(server);
     robots.bus = &bus;
@@ -104,6 +107,7 @@ struct Fixture {
     robots.deaf_once.assign(static_cast<std::size_t>(n), false);
     robots.heard_s.assign(static_cast<std::size_t>(n), -1.0);
     robots.missions.resize(static_cast<std::size_t>(n));
+    robots.latest.resize(static_cast<std::size_t>(n));
     for (int id = 0; id < n; ++id)
       bus.subscribe(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::perception), &StandIn::on_perception, &robots);
     for (int id = 0; id < n; ++id) {
@@ -401,4 +405,43 @@ TEST_CASE("a mission step for a robot the world lacks, or one that does not deco
   REQUIRE(f.server->tick());
   CHECK(f.robots.missions[2].step_index == first_index);
   CHECK(f.server->stats().missed_commands == 0);
+}
+
+TEST_CASE("under a latency fault a robot perceives the world of a latency ago and its commands act a latency later") {
+  FaultPlan faults;
+  faults.latency_s = 0.3;  // 3 ticks at 10 Hz
+  Fixture f(2, 0.0, 0.05, 0.05, faults);
+  Fixture prompt(2);
+  std::vector<double> world_x, prompt_x;
+  for (int t = 0; t < 12; ++t) {
+    world_x.push_back(f.sim->state().robots[0].pose.position_m.x());
+    const double now_s = f.sim->state().time_s;
+    REQUIRE(f.server->tick());
+    REQUIRE(prompt.server->tick());
+    prompt_x.push_back(prompt.sim->state().robots[0].pose.position_m.x());
+    // Stamped now, for lockstep; what it says is of 3 ticks ago (the start, before).
+    CHECK(f.robots.latest[0].time_s == now_s);
+    CHECK(f.robots.latest[0].pose.position_m.x == world_x[static_cast<std::size_t>(std::max(0, t - 3))]);
+  }
+  CHECK(f.server->stats().missed_commands == 0);
+  // The first command reaches the vehicle at tick 3: it moves as the prompt team did,
+  // three ticks behind.
+  CHECK(f.sim->state().robots[0].pose.position_m.x() < prompt.sim->state().robots[0].pose.position_m.x());
+  CHECK(world_x[3] == world_x[0]);
+  CHECK(world_x[4] > world_x[0]);
+}
+
+TEST_CASE("a robot whose clock is skewed gets perceptions on its clock, and its answers on it are taken") {
+  FaultPlan faults;
+  faults.skews.push_back({1, 1000.25});
+  Fixture f(2, 0.0, 5.0, 0.0, faults);
+  for (int t = 0; t < 5; ++t) {
+    const double now_s = f.sim->state().time_s;
+    REQUIRE(f.server->tick());
+    CHECK(f.robots.latest[0].time_s == now_s);
+    CHECK(f.robots.latest[1].time_s == now_s + 1000.25);
+  }
+  CHECK(f.server->stats().commands == 10);
+  CHECK(f.server->stats().missed_commands == 0);
+  CHECK(f.server->stats().late_commands == 0);
 }

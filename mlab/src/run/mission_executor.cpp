@@ -242,24 +242,29 @@ void MissionExecutor::finish(bool completed, double time_s, std::vector<Progress
 void MissionExecutor::update(const TeamView& view, std::vector<RobotOrder>* orders,
                              std::vector<ProgressEvent>* events) {
   if (finished_) return;
-  // Robots that left the run since the last tick.
-  std::vector<std::int32_t> gone;
+  // Robots that left the run since the last tick, and robots that came back to it.
+  std::vector<std::int32_t> changed;
   for (const auto& r : plan_.robots) {
     const RobotView* v = find_robot(view, r.id);
-    if ((v == nullptr || !v->alive) && !lost_reported_[static_cast<std::size_t>(r.id)]) {
-      lost_reported_[static_cast<std::size_t>(r.id)] = true;
-      gone.push_back(r.id);
+    const bool alive = v != nullptr && v->alive;
+    const auto k = static_cast<std::size_t>(r.id);
+    if (alive == !lost_reported_[k]) continue;
+    lost_reported_[k] = !alive;
+    changed.push_back(r.id);
+    if (alive)
+      events->push_back({ProgressKind::robot_rejoined, view.time_s, current_, "", 0, 0, r.name + " rejoined the run"});
+    else
       events->push_back({ProgressKind::robot_lost, view.time_s, current_, "", 0, 0, r.name + " left the run"});
-    }
   }
-  // Their unit mates get the step again without them (stations are by live members).
-  if (!gone.empty() && current_ >= 0) {
+  // Their units get the step again, without them or with them (stations are by live
+  // members).
+  if (!changed.empty() && current_ >= 0) {
     const PlanStep& step = plan_.steps[static_cast<std::size_t>(current_)];
     for (std::size_t i = 0; i < step.commands.size(); ++i) {
       const auto& c = step.commands[i];
       if (!c.unit || commands_[i].done) continue;
       const auto& members = plan_.units[*c.unit].members;
-      const bool affected = std::any_of(gone.begin(), gone.end(), [&](std::int32_t id) {
+      const bool affected = std::any_of(changed.begin(), changed.end(), [&](std::int32_t id) {
         return std::find(members.begin(), members.end(), id) != members.end();
       });
       if (affected) send(c, commands_[i].waypoint, view, orders);

@@ -11,11 +11,12 @@ std::string progress_line(const ProgressEvent& e, double wall_s) {
     case ProgressKind::step_done: what = "done"; break;
     case ProgressKind::step_failed: what = "FAILED"; break;
     case ProgressKind::robot_lost: what = "robot lost"; break;
+    case ProgressKind::robot_rejoined: what = "robot rejoined"; break;
     case ProgressKind::mission_completed: what = "mission completed"; break;
     case ProgressKind::mission_failed: what = "mission FAILED"; break;
   }
   char head[160];
-  if (e.step_index >= 0 && e.kind != ProgressKind::robot_lost)
+  if (e.step_index >= 0 && e.kind != ProgressKind::robot_lost && e.kind != ProgressKind::robot_rejoined)
     std::snprintf(head, sizeof head, "mlab: step %-4s %-8s t=%.1f s  wall %.2f s", e.step_label.c_str(), what, e.time_s,
                   wall_s);
   else
@@ -39,6 +40,7 @@ lcmt_mission_progress progress_message(const ProgressEvent& e, const std::string
     case ProgressKind::step_done: m.event = lcmt_mission_progress::EVENT_STEP_DONE; break;
     case ProgressKind::step_failed: m.event = lcmt_mission_progress::EVENT_STEP_FAILED; break;
     case ProgressKind::robot_lost: m.event = lcmt_mission_progress::EVENT_ROBOT_LOST; break;
+    case ProgressKind::robot_rejoined: m.event = lcmt_mission_progress::EVENT_ROBOT_REJOINED; break;
     case ProgressKind::mission_completed: m.event = lcmt_mission_progress::EVENT_MISSION_COMPLETED; break;
     case ProgressKind::mission_failed: m.event = lcmt_mission_progress::EVENT_MISSION_FAILED; break;
   }

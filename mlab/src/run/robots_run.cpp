@@ -62,6 +62,7 @@ struct Listener final : body::PresenceListener {
     Robot& r = heard(m.robot_id);
     r.name = m.name;
     r.host = m.host;
+    r.dead = false;  // born again (a device that cleared, a process restarted)
   }
   void on_death(const lcmt_robot_death& m) override {
     auto it = robots.find(m.robot_id);
@@ -165,6 +166,7 @@ class RobotsLink final : public TeamLink {
         err_(err),
         joystick_(plan),
         lost_(plan.robots.size(), false),
+        lost_at_(plan.robots.size()),
         current_(plan.robots.size()),
         current_unit_(plan.robots.size()),
         has_step_(plan.robots.size(), false) {
@@ -196,9 +198,17 @@ class RobotsLink final : public TeamLink {
       const double silent_s = std::chrono::duration<double>(Clock::now() - r.last_heard).count();
       if (!lost_[k] && (r.dead || silent_s > o_.lost_after_s)) {
         lost_[k] = true;
+        lost_at_[k] = Clock::now();
         err_ << "mlab: " << pr.name << " (robot " << r.lcm_id << ") lost at t=" << mission_time_ << " s: "
              << (r.dead ? "died (" + r.death_reason + ")" : "no heartbeat for " + std::to_string(silent_s) + " s")
              << "; last at (" << r.pose.position_m.x() << ", " << r.pose.position_m.y() << ")\n";
+      } else if (lost_[k] && !r.dead && r.last_heard > lost_at_[k] && silent_s <= o_.lost_after_s) {
+        // Heard from again (its network back, its process born again): it takes its
+        // place in its unit, and gets its step.
+        lost_[k] = false;
+        ++rejoined_;
+        err_ << "mlab: " << pr.name << " (robot " << r.lcm_id << ") rejoined at t=" << mission_time_ << " s at ("
+             << r.pose.position_m.x() << ", " << r.pose.position_m.y() << ")\n";
       }
       out->robots.push_back({pr.id, r.pose.position_m, !lost_[k], r.pose.heading_rad});
       render::RobotBody body;
@@ -283,6 +293,7 @@ class RobotsLink final : public TeamLink {
   std::uint64_t ticks() const { return ticks_; }
   double mission_time_s() const { return mission_time_; }
   std::size_t robots_lost() const { return static_cast<std::size_t>(std::count(lost_.begin(), lost_.end(), true)); }
+  std::size_t robots_rejoined() const { return rejoined_; }
 
  private:
   const Robot& robot(std::int32_t plan_id) { return listener_.robots[lcm_of_[static_cast<std::size_t>(plan_id)]]; }
@@ -313,6 +324,8 @@ class RobotsLink final : public TeamLink {
   double time0_ = -1.0, mission_time_ = 0.0;
   std::uint64_t ticks_ = 0;
   std::vector<bool> lost_;
+  std::vector<Clock::time_point> lost_at_;
+  std::size_t rejoined_ = 0;
   std::vector<runtime::MissionStep> current_;
   std::vector<std::string> current_unit_;
   std::vector<bool> has_step_;
@@ -394,6 +407,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   r.robots = plan.robots.size();
   r.simulated = false;
   r.robots_lost = link.robots_lost();
+  r.robots_rejoined = link.robots_rejoined();
   r.log_events = log ? log->events() : 0;
   write_pictures(plan, link.record(), o.picture_png, o.picture_svg, err);
   return true;

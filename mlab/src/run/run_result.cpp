@@ -16,6 +16,9 @@ void print_summary(const Plan& plan, const RunResult& r, std::ostream& out) {
                   "mlab: %zu robots, %zu lost; collisions robot-obstacle %llu, robot-robot %llu; trajectory hash %016llx\n",
                   r.robots, r.robots_lost, static_cast<unsigned long long>(r.obstacle_collisions),
                   static_cast<unsigned long long>(r.robot_collisions), static_cast<unsigned long long>(r.trajectory_hash));
+  else if (r.robots_rejoined > 0)
+    std::snprintf(line, sizeof line, "mlab: %zu robots, %zu lost; %zu times a lost robot rejoined\n", r.robots,
+                  r.robots_lost, r.robots_rejoined);
   else
     std::snprintf(line, sizeof line, "mlab: %zu robots, %zu lost\n", r.robots, r.robots_lost);
   out << line;

@@ -6,6 +6,7 @@
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/rng.hpp"
+#include "cohort/sim/server/latency_line.hpp"
 
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_perception.hpp"
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <thread>
 
 namespace cohort::sim {
@@ -57,8 +59,11 @@ struct LcmServer::Impl final : body::PresenceListener {
   double tick_time_s = 0.0;
   double previous_tick_time_s = -1.0;  // lockstep: the tick before, and who answered it
   std::vector<bool> answered_previous;  // by robot position
+  std::vector<double> commanded_at_s;   // real time, by robot position: the last command's time; < 0: stopped
   Clock::time_point next_realtime_tick = Clock::now();
   runtime::Rng fault_rng{1};
+  std::vector<LatencyLine> latency;                  // by robot position; empty: no latency fault
+  std::vector<std::deque<runtime::Perception>> sensed;  // latency: by robot position, the last ticks'
 
   // Whether the fault plan drops a message to or from robot `id` now.
   bool fault_drops(std::int32_t id) {
@@ -76,10 +81,11 @@ struct LcmServer::Impl final : body::PresenceListener {
     const std::int32_t id = command_message.robot_id;
     if (fault_drops(id)) return;
     roster.on_presence(id);
-    if (config.lockstep && command_message.perception_time_s != tick_time_s) {
+    const double skew_s = config.faults.skew_of(id);  // its answers echo its own clock
+    if (config.lockstep && command_message.perception_time_s != tick_time_s + skew_s) {
       // The tick before, answered already: the answer to a perception sent again.
       const auto at = static_cast<std::size_t>(id);
-      const bool repeat = command_message.perception_time_s == previous_tick_time_s && id >= 0 &&
+      const bool repeat = command_message.perception_time_s == previous_tick_time_s + skew_s && id >= 0 &&
                           at < position_of_id.size() && position_of_id[at] >= 0 &&
                           answered_previous[static_cast<std::size_t>(position_of_id[at])];
       ++(repeat ? stats.duplicate_commands : stats.late_commands);
@@ -97,8 +103,14 @@ struct LcmServer::Impl final : body::PresenceListener {
       return;
     }
     runtime::lcm::from_message(command_message, command);
-    sim->set_command(id, command);
+    const auto at = static_cast<std::size_t>(id);
+    const std::int32_t position = id >= 0 && at < position_of_id.size() ? position_of_id[at] : -1;
+    if (!latency.empty() && position >= 0)
+      latency[static_cast<std::size_t>(position)].hold_command(tick_index, command);
+    else
+      sim->set_command(id, command);
     ++stats.commands;
+    if (position >= 0) commanded_at_s[static_cast<std::size_t>(position)] = tick_time_s;
     if (config.lockstep && id >= 0 && static_cast<std::size_t>(id) < position_of_id.size() &&
         position_of_id[static_cast<std::size_t>(id)] >= 0) {
       const auto sent = sent_at[static_cast<std::size_t>(position_of_id[static_cast<std::size_t>(id)])];
@@ -136,6 +148,38 @@ struct LcmServer::Impl final : body::PresenceListener {
     }
   }
 
+  // The latency fault: robot `position`'s perception becomes the one sensed a drawn
+  // number of ticks ago (the oldest kept, early in the run), stamped now.
+  void delay(std::size_t position, runtime::Perception& now) {
+    auto& kept = sensed[position];
+    auto& line = latency[position];
+    kept.push_back(now);
+    while (kept.size() > line.max_ticks() + 1) kept.pop_front();
+    const std::uint64_t back = std::min<std::uint64_t>(line.draw_ticks(), kept.size() - 1);
+    const double stamp_s = now.time_s;
+    now = kept[kept.size() - 1 - back];
+    now.time_s = stamp_s;
+  }
+
+  // The latency fault: the commands due at this tick reach their vehicles.
+  void deliver_held_commands() {
+    const auto& ids = sim->robot_ids();
+    for (std::size_t i = 0; i < ids.size() && i < latency.size(); ++i)
+      if (latency[i].due_command(tick_index, &command)) sim->set_command(ids[i], command);
+  }
+
+  // Real time: every robot whose commands stopped coming `command_hold_s` ago stops
+  // where it is, until its next command.
+  void stop_the_silent() {
+    const auto& ids = sim->robot_ids();
+    for (std::size_t i = 0; i < ids.size() && i < commanded_at_s.size(); ++i) {
+      if (commanded_at_s[i] < 0.0 || tick_time_s - commanded_at_s[i] < config.command_hold_s) continue;
+      sim->set_command(ids[i], runtime::Command{});
+      commanded_at_s[i] = -1.0;
+      ++stats.held_stops;
+    }
+  }
+
   void lose(std::int32_t id, const std::string& reason) {
     sim->remove_robot(id);
     lost.emplace_back(id, reason);
@@ -160,6 +204,8 @@ struct LcmServer::Impl final : body::PresenceListener {
       if (e == nullptr || e->liveness == RobotLiveness::lost) continue;
       if (!sim->sense(ids[i], perception)) continue;
       if (const runtime::Teleautonomy t = inbox->teleop(ids[i]); t.active) perception.teleop = t;
+      if (!latency.empty()) delay(i, perception);
+      perception.time_s += config.faults.skew_of(ids[i]);
       if (!body::encode_perception(perception, perception_message, encoded)) continue;
       sent_at[i] = Clock::now();
       if (fault_drops(ids[i])) continue;  // kept for the resend
@@ -226,6 +272,14 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
   p->sent_at.assign(p->perception_channels.size(), Clock::now());
   p->sent_perception.resize(p->perception_channels.size());
   p->answered_previous.assign(p->perception_channels.size(), false);
+  p->commanded_at_s.assign(p->perception_channels.size(), -1.0);
+  if (config.faults.latency_s > 0.0 || config.faults.jitter_s > 0.0) {
+    // Each robot its own stream of delays, from the run's seed and its id.
+    for (auto id : simulation.robot_ids())
+      p->latency.emplace_back(config.faults.latency_s, config.faults.jitter_s, simulation.control_period_s(),
+                              config.fault_seed * 1000003u + static_cast<std::uint64_t>(id) + 1u);
+    p->sensed.resize(p->latency.size());
+  }
   p->stats.latencies_us.reserve(1 << 20);
   p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
                     p);
@@ -296,6 +350,7 @@ bool LcmServer::tick() {
     s.next_realtime_tick += std::chrono::microseconds(
         static_cast<std::int64_t>(1e6 * s.sim->control_period_s() / s.config.speed_factor));
     while (Clock::now() < s.next_realtime_tick && !s.quit) s.drain(ms_until(s.next_realtime_tick));
+    s.stop_the_silent();
   }
   if (s.config.lockstep) {
     const auto& ids = s.sim->robot_ids();
@@ -305,6 +360,7 @@ bool LcmServer::tick() {
     }
     s.previous_tick_time_s = s.tick_time_s;
   }
+  if (!s.latency.empty()) s.deliver_held_commands();
   s.sim->advance();
   ++s.tick_index;
   return true;
@@ -327,6 +383,9 @@ void LcmServer::set_simulation(Simulation& simulation) {
   impl_->tick_index = 0;
   impl_->previous_tick_time_s = -1.0;
   impl_->answered_previous.assign(impl_->answered_previous.size(), false);
+  impl_->commanded_at_s.assign(impl_->commanded_at_s.size(), -1.0);
+  for (auto& kept : impl_->sensed) kept.clear();
+  for (auto& line : impl_->latency) line.clear();
 }
 const Roster& LcmServer::roster() const { return impl_->roster; }
 const LcmServerStats& LcmServer::stats() const {

@@ -10,7 +10,7 @@
 
 namespace cohort::console {
 
-/// "step_started", "step_done", "step_failed", "robot_lost", "mission_completed", "mission_failed".
+/// "step_started", "step_done", "step_failed", "robot_lost", "robot_rejoined", "mission_completed", "mission_failed".
 std::string_view progress_kind_name(mlab::ProgressKind kind);
 
 /// The kind of an lcmt_mission_progress EVENT_* value; none for another value.

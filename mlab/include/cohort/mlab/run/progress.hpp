@@ -11,6 +11,7 @@ enum class ProgressKind : std::uint8_t {
   step_done,          ///< Every command of the step is done.
   step_failed,        ///< The step ran out of time, or a unit of it has no robot left.
   robot_lost,         ///< A robot left the run (its process died, it stopped answering).
+  robot_rejoined,     ///< A robot that left the run is heard from again and takes its place.
   mission_completed,  ///< QUIT, or the last step done.
   mission_failed,     ///< A step failed; the mission stops there.
 };

@@ -19,7 +19,8 @@ struct RunResult {
   std::uint64_t robot_collisions = 0;
   std::uint64_t obstacle_collisions = 0;
   std::size_t robots = 0;
-  std::size_t robots_lost = 0;
+  std::size_t robots_lost = 0;      ///< Out of the run at its end.
+  std::size_t robots_rejoined = 0;  ///< Times a lost robot came back (--robots).
   std::uint64_t trajectory_hash = 0;
   bool simulated = true;              ///< False with --robots: no trajectory hash.
   std::uint64_t log_events = 0;

@@ -7,9 +7,14 @@
 ///   kill=ROBOT@T           ROBOT's process is killed (SIGKILL) at T;
 ///   freeze=ROBOT@T1..T2    ROBOT's process is stopped (SIGSTOP) at T1, continued at T2;
 ///   teammates-latency=T    the teammates' position reports arrive T seconds late (as
-///                          over the UGVs' radios: report, section 2.6), the rest on time.
-/// The server carries out loss and partitions; kill and freeze need the processes,
-/// which only mlab has.
+///                          over the UGVs' radios: report, section 2.6), the rest on time;
+///   latency=T[,jitter=J]   every perception reaches its robot, and every command its
+///                          vehicle, T seconds late, each by T+-J drawn afresh (seeded),
+///                          in mission time (lockstep stays exact);
+///   clock-skew=ROBOT:S     ROBOT's clock is S seconds off the others' (its perceptions
+///                          are stamped S later; its answers echo its own clock).
+/// The server carries out loss, latency, skew and partitions; kill and freeze need the
+/// processes, which only mlab has.
 
 #include <cstdint>
 #include <functional>
@@ -19,6 +24,12 @@
 #include <vector>
 
 namespace cohort::sim {
+
+/// A robot's clock, off by `offset_s`.
+struct ClockSkew {
+  std::int32_t robot_id = -1;
+  double offset_s = 0.0;
+};
 
 /// A robot's span of mission time.
 struct FaultSpan {
@@ -30,15 +41,23 @@ struct FaultSpan {
 struct FaultPlan {
   double loss = 0.0;
   double teammates_latency_s = 0.0;
+  double latency_s = 0.0;  ///< Every perception and command, each way.
+  double jitter_s = 0.0;   ///< Each message's latency is latency_s +- jitter_s (uniform, >= 0).
+  std::vector<ClockSkew> skews;
   std::vector<FaultSpan> partitions;
   std::vector<FaultSpan> kills;
   std::vector<FaultSpan> freezes;
 
   bool empty() const {
-    return loss == 0.0 && teammates_latency_s == 0.0 && partitions.empty() && kills.empty() && freezes.empty();
+    return teammates_latency_s == 0.0 && sensors_only();
   }
   /// Whether only the sensors' faults are asked for (which a run in process has too).
-  bool sensors_only() const { return loss == 0.0 && partitions.empty() && kills.empty() && freezes.empty(); }
+  bool sensors_only() const {
+    return loss == 0.0 && latency_s == 0.0 && jitter_s == 0.0 && skews.empty() && partitions.empty() &&
+           kills.empty() && freezes.empty();
+  }
+  /// How far `robot_id`'s clock is off (0 for a robot without a skew).
+  double skew_of(std::int32_t robot_id) const;
   /// Whether `robot_id` is cut off at mission time `t_s`.
   bool partitioned(std::int32_t robot_id, double t_s) const;
 };

@@ -42,6 +42,9 @@ struct LcmServerConfig {
   int lost_after_misses = 3;        ///< Missed ticks in a row before a robot is lost.
   double wait_births_s = 30.0;      ///< How long to wait for every robot to announce itself.
   double speed_factor = 1.0;        ///< Real time: simulated seconds per wall second.
+  /// Real time: a robot whose commands stop coming for this long (simulated seconds)
+  /// is stopped, as a vehicle's command timeout stops it (a robot cut off, frozen).
+  double command_hold_s = 1.0;
   ::lcm::LCM* shared_lcm = nullptr; ///< Tests: use this instance instead of opening lcm_url.
   /// Loss and partitions put in on purpose (fault_plan.hpp); kills and freezes are
   /// for whoever holds the processes.
@@ -58,6 +61,7 @@ struct LcmServerStats {
   std::uint64_t perceptions_resent = 0;  ///< Lockstep: sent again to a robot slow to answer.
   std::uint64_t duplicate_commands = 0;  ///< A second answer for a tick already answered (dropped).
   std::uint64_t controls = 0;
+  std::uint64_t held_stops = 0;          ///< Real time: robots stopped for want of commands.
   std::uint64_t missions = 0;          ///< Mission steps set on a robot of the world.
   std::uint64_t unknown_missions = 0;  ///< For a robot id the world does not have (dropped).
   std::uint64_t dropped_by_fault = 0;  ///< Perceptions and commands the fault plan dropped.
