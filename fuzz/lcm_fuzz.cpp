@@ -18,6 +18,7 @@
 #include "cohort/lcmt_operator_action.hpp"
 #include "cohort/lcmt_operator_request.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_fault_event.hpp"
 #include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_pose2.hpp"
@@ -106,7 +107,7 @@ constexpr Fuzz kTypes[] = {
     &fuzz<lcmt_operator_action>,  &fuzz<lcmt_operator_request>, &fuzz<lcmt_loop_stats>,
     &fuzz<lcmt_object>,           &fuzz<lcmt_obstacle>,         &fuzz<lcmt_teammate>,
     &fuzz<lcmt_pose2>,            &fuzz<lcmt_vec2>,             &fuzz<lcmt_trait>,
-    &fuzz<lcmt_parameter_refusal>,
+    &fuzz<lcmt_parameter_refusal>, &fuzz<lcmt_fault_event>,
 };
 
 }  // namespace

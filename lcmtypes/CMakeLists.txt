@@ -33,6 +33,7 @@ set(COHORT_LCM_FILES
   lcmt_run_info.lcm
   lcmt_operator_action.lcm
   lcmt_operator_request.lcm
+  lcmt_fault_event.lcm
 )
 
 cohort_lcm_generate(cohort_lcmtypes FILES ${COHORT_LCM_FILES})

@@ -26,6 +26,7 @@ set(COHORT_SIM_SERVER_SOURCES
   src/server/in_process_team.cpp
   src/server/lcm_server.cpp
   src/server/fault_plan.cpp
+  src/server/fault_events.cpp
   src/server/latency_line.cpp
   src/server/reset.cpp
   src/server/sim_state_message.cpp

@@ -10,6 +10,8 @@
 #include "cohort/odl/check_overlay.hpp"
 #include "cohort/odl/parser.hpp"
 #include "cohort/render/render.hpp"
+#include "cohort/lcmtypes/channels.hpp"
+#include "cohort/sim/server/fault_events.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
 #include "cohort/sim/server/reset.hpp"
@@ -18,6 +20,8 @@
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "formation_robot.hpp"
+
+#include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -38,6 +42,11 @@ namespace cli = cohort::support::cli;
 namespace {
 
 std::atomic<bool> g_stop{false};
+
+std::int64_t utime_now() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 extern "C" void on_signal(int) { g_stop.store(true); }
 
 // The command line.
@@ -49,6 +58,7 @@ struct Settings {
   bool inproc = false, quiet = false;
   double max_time_s = 600.0, linger_s = 0.0;
   std::string picture, svg;
+  std::vector<std::string> faults;  // --fault, read once the robots are known
 };
 
 // A word of the command line read by `parse`, which throws CLI11's usage error for a
@@ -121,6 +131,12 @@ void add_running_options(CLI::App& app, Settings* s) {
                   "Real time: simulated seconds per wall second (1)")->type_name("F")->group(group);
   cli::add_number(app, "--command-timeout", &s->server.command_timeout_s,
                   "Lockstep: wait for a tick's commands (2)")->type_name("S")->group(group);
+  cli::add_number(app, "--command-hold", &s->server.command_hold_s,
+                  "Real time: stop a robot whose commands stop for this long (1)")->type_name("S")->group(group);
+  cli::add_repeatable(app, "--fault", &s->faults,
+                      "Put a fault in: loss=P, latency=T[,jitter=J], teammates-latency=T, clock-skew=ROBOT:S, "
+                      "partition=ROBOT@T1..T2 (repeatable; robots by number; kill and freeze are mlab's)")
+      ->type_name("SPEC")->group(group);
   cli::add_number(app, "--resend-after", &s->server.resend_after_s,
                   "Lockstep: perception again to a robot slow to answer (0.05; 0 never)")->type_name("S")->group(group);
   cli::add_number(app, "--wait-births", &s->server.wait_births_s,
@@ -156,6 +172,38 @@ struct Run {
   std::unique_ptr<InProcessTeam> team;
   std::unique_ptr<LcmServer> lcm_server;
 };
+
+// The --fault specs into the server's plan (robots by number, 0 .. --robots - 1); the
+// status to exit with when one cannot be read or needs the robots' processes.
+std::optional<int> read_faults(Settings* s) {
+  const int robots = s->scenario.robots;
+  const RobotNamed robot_named = [robots](std::string_view name) -> std::optional<std::int32_t> {
+    double id = 0.0;
+    if (!support::parse_finite_number(name, &id) || id < 0 || id >= robots || id != static_cast<int>(id))
+      return std::nullopt;
+    return static_cast<std::int32_t>(id);
+  };
+  for (const auto& spec : s->faults) {
+    std::string why;
+    if (!add_fault(spec, robot_named, &s->server.faults, &why)) {
+      std::cerr << "simserver: " << why << "\n";
+      return cli::kExitUsage;
+    }
+  }
+  if (!s->server.faults.kills.empty() || !s->server.faults.freezes.empty()) {
+    std::cerr << "simserver: --fault kill and freeze signal the robots' processes, which mlab starts: use mlab run "
+                 "--fault\n";
+    return cli::kExitUsage;
+  }
+  if (s->inproc && !s->server.faults.sensors_only()) {
+    std::cerr << "simserver: --fault loss, latency, clock-skew and partition go into the robot processes' traffic: "
+                 "not with --inproc (teammates-latency does)\n";
+    return cli::kExitUsage;
+  }
+  s->scenario.teammate_delay_s = std::max(s->scenario.teammate_delay_s, s->server.faults.teammates_latency_s);
+  s->server.fault_seed = s->scenario.seed;
+  return std::nullopt;
+}
 
 // The overlay, the scenario on it and its simulation; the status to exit with when any fails.
 std::optional<int> build_world(const Settings& s, Run* run) {
@@ -200,6 +248,8 @@ std::optional<int> start_robots(const Settings& s, Run* run) {
     std::cerr << error << "\n";
     return cli::kExitUsage;
   }
+  for (const auto& planned : planned_fault_events(s.server.faults, s.server.fault_seed, utime_now()))
+    run->lcm_server->bus().publish(std::string(lcmtypes::kFaultChannel), &planned);
   if (!s.quiet) std::cout << "simserver: waiting for " << simulation.robot_ids().size() << " robots\n" << std::flush;
   if (!run->lcm_server->wait_for_births(g_stop))
     for (const auto& [id, why] : run->lcm_server->lost()) std::cerr << "simserver: robot " << id << " lost: " << why << "\n";
@@ -280,6 +330,12 @@ int report(const Settings& s, const Run& run, double wall_s) {
               m.max_formation_error_m);
   std::printf("simserver: trajectory hash %016llx\n", static_cast<unsigned long long>(m.trajectory_hash));
   if (run.lcm_server) print_lcm_stats(*run.lcm_server, m, wall_s);
+  if (run.lcm_server && !s.server.faults.empty()) {
+    const std::string tally = fault_tally(run.lcm_server->stats());
+    std::printf("simserver: faults: %s\n", tally.c_str());
+    const auto m_tally = fault_event(lcmt_fault_event::EVENT_TALLY, m.time_s, -1, s.server.fault_seed, tally, utime_now());
+    run.lcm_server->bus().publish(std::string(lcmtypes::kFaultChannel), &m_tally);
+  }
   render::RenderOptions render_options;
   render_options.title = run.overlay.scenario;
   std::string error;
@@ -305,6 +361,7 @@ int main(int argc, char** argv) {
   if (settings.scenario.start.empty() || settings.scenario.goal.empty())
     return cli::usage_error(app, "--start and --goal are required");
 
+  if (const auto status = read_faults(&settings)) return *status;
   Run run;
   if (const auto status = build_world(settings, &run)) return *status;
   std::signal(SIGINT, on_signal);

@@ -46,6 +46,15 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   pid_t pid() const { return pid_; }
+  // Whether it is still running; when it is not, it is reaped and wait() returns its status.
+  bool running() {
+    if (pid_ <= 0 || exited_) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) != pid_) return true;
+    exited_ = true;
+    status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return false;
+  }
   void signal(int sig) { if (pid_ > 0 && !exited_) kill(pid_, sig); }
 
   // Waits up to `timeout` for the exit; returns the exit status, or -1 (then kills it).

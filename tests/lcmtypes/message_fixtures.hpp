@@ -12,6 +12,7 @@
 #include "cohort/lcmt_operator_request.hpp"
 #include "cohort/lcmt_obstacle.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_fault_event.hpp"
 #include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_pose2.hpp"
@@ -550,6 +551,18 @@ inline lcmt_parameter_refusal make<lcmt_parameter_refusal>() {
   m.change_utime = 1'700'000'149'000'000LL;
   m.change = "param nonsense_gain 1";
   m.reason = "no parameter 'nonsense_gain'";
+  return m;
+}
+
+template <>
+inline lcmt_fault_event make<lcmt_fault_event>() {
+  lcmt_fault_event m{};
+  m.utime = 1'700'000'160'000'007LL;
+  m.mission_time_s = 100.5;
+  m.event = lcmt_fault_event::EVENT_CARRIED_OUT;
+  m.robot_id = 2;
+  m.seed = 42;
+  m.text = "robot 2 killed";
   return m;
 }
 

@@ -5,7 +5,7 @@ cohort_add_test(mlab_pacer_tests SOURCES run_pacer_test.cpp LIBS cohort::mlab)
 # End to end: the mlab executable on Cohort's missions (missions/) and the corpus
 # missions, in process, with robot processes, and with robots started on their own
 # (--robots).
-cohort_add_test(mlab_missions_tests CORPUS SOURCES missions_test.cpp LIBS)
+cohort_add_test(mlab_missions_tests CORPUS SOURCES missions_test.cpp LIBS cohort::lcmtypes PkgConfig::LCM)
 target_compile_definitions(mlab_missions_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
                            MLAB_PATH="$<TARGET_FILE:mlab>" SCOUTS_PATH="$<TARGET_FILE:scouts>"
                            SIMSERVER_PATH="$<TARGET_FILE:simserver>")

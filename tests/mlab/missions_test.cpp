@@ -5,6 +5,14 @@
 
 #include "child_process.hpp"
 #include "corpus.hpp"
+#include "run_log_reader.hpp"
+
+#include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_fault_event.hpp"
+#include "cohort/lcmt_mission_step.hpp"
+#include "cohort/lcmt_perception.hpp"
+
+#include <lcm/lcm-cpp.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -16,6 +24,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <thread>
@@ -395,9 +404,28 @@ TEST_CASE("dogleg under 20% loss of perceptions and commands completes with the 
 }
 
 TEST_CASE("a robot killed mid-mission, or cut off from the network, is lost and the others complete the mission") {
-  const Run killed = mlab({"run", "--quiet", "--fault", "kill=scouts-2-1@100", kDogleg}, "dogleg_kill");
+  const std::string log = temp_path("dogleg_kill.lcmlog");
+  const Run killed =
+      mlab({"run", "--quiet", "--fault", "kill=scouts-2-1@100", "--fault", "loss=0.05", "--resend-after", "0.005",
+            "--log", log, kDogleg},
+           "dogleg_kill");
   require_completed(killed, "6 of 6");
   CHECK(killed.output.find("mlab: fault: robot 2 killed at t=100") != std::string::npos);
+  // The run's log says what was done to it: the plan, the kill, the tally.
+  const auto faults = cohort::mlab::test::read_messages<cohort::lcmt_fault_event>(
+      log, [](const std::string& c) { return c == "COHORT/MLAB/FAULT"; });
+  REQUIRE(faults.size() == 4);
+  CHECK(faults[0].event == cohort::lcmt_fault_event::EVENT_PLANNED);
+  CHECK(faults[0].text == "loss=0.05");
+  CHECK(faults[0].seed == 1);
+  CHECK(faults[1].text == "kill=robot 2@100");
+  CHECK(faults[2].event == cohort::lcmt_fault_event::EVENT_CARRIED_OUT);
+  CHECK(faults[2].robot_id == 2);
+  CHECK(faults[2].text == "robot 2 killed");
+  CHECK(faults[2].mission_time_s >= 100.0);
+  CHECK(faults[3].event == cohort::lcmt_fault_event::EVENT_TALLY);
+  CHECK(faults[3].text.find("perceptions and commands dropped") != std::string::npos);
+  std::filesystem::remove(log);
   CHECK(killed.output.find("mlab: robot 2 lost at t=") != std::string::npos);
   CHECK(killed.output.find("4 robots, 1 lost") != std::string::npos);
   const Run cut = mlab({"run", "--quiet", "--fault", "partition=1@50..1000", kDogleg}, "dogleg_partition");
@@ -446,4 +474,92 @@ TEST_CASE("teammates' position reports 3 s late change the run, which still comp
   CHECK(late.output.find("mlab: formation error mean ") != std::string::npos);
   // Steering by stale positions, the unit takes longer (dogleg: 449.3 s, 525.8 s).
   CHECK(mission_seconds(late.output) > mission_seconds(prompt.output));
+}
+
+// Malformed traffic in a live run: while dogleg runs with robot processes, a stranger
+// on the run's LCM sends the robots and the server real messages of the run bent out
+// of shape (lengths made huge behind a valid fingerprint, bytes flipped, cut short,
+// NaN in their numbers) and old ones again. The mission completes, no robot is lost,
+// and every process ends well.
+TEST_CASE("a live run given corrupt, truncated, NaN and replayed messages completes, and nothing crashes") {
+  const std::string url = lcm_url(17719);
+  ChildProcess run({MLAB_PATH, "run", "--lcm-url", url, kDogleg}, temp_path("malformed.txt"));
+  ::lcm::LCM bus(url);
+  REQUIRE(bus.good());
+  // What the run says, kept as it went by: perceptions, commands, mission steps.
+  struct Heard {
+    std::vector<std::pair<std::string, std::vector<std::uint8_t>>> messages;
+    void on(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+      if (messages.size() >= 400) return;
+      const auto* bytes = static_cast<const std::uint8_t*>(rb->data);
+      messages.emplace_back(channel, std::vector<std::uint8_t>(bytes, bytes + rb->data_size));
+    }
+  } heard;
+  bus.subscribe("COHORT/ROBOT/.*/(PERCEPTION|COMMAND|MISSION)", &Heard::on, &heard);
+  for (int i = 0; i < 600 && heard.messages.size() < 200; ++i) bus.handleTimeout(20);
+  REQUIRE(heard.messages.size() >= 200);
+  std::uint64_t state = 12345;  // the bending's own seeded draws
+  auto draw = [&state](std::uint64_t n) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (state >> 33) % n;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t sent = 0;
+  for (int round = 0; run.running() && round < 4000; ++round) {
+    const auto& [channel, original] = heard.messages[draw(heard.messages.size())];
+    std::vector<std::uint8_t> bytes = original;
+    switch (round % 5) {
+      case 0:  // a length made huge: 0x7fffffff over 4 bytes past the fingerprint
+        if (bytes.size() > 12) {
+          const auto at = 8 + draw(bytes.size() - 12);
+          for (int k = 0; k < 4; ++k) bytes[at + static_cast<std::size_t>(k)] = k == 0 ? 0x7f : 0xff;
+        }
+        break;
+      case 1:  // bytes flipped
+        for (int k = 0; k < 4; ++k) bytes[8 + draw(bytes.size() - 8)] ^= static_cast<std::uint8_t>(1 + draw(255));
+        break;
+      case 2:  // cut short
+        bytes.resize(draw(bytes.size()));
+        break;
+      case 3: {  // NaN in the numbers, re-encoded whole
+        if (channel.find("PERCEPTION") != std::string::npos) {
+          cohort::lcmt_perception m;
+          if (m.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) break;
+          m.pose.position_m.x = nan;
+          m.speed_mps = -nan;
+          bytes.assign(static_cast<std::size_t>(m.getEncodedSize()), 0);
+          m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+        } else if (channel.find("COMMAND") != std::string::npos) {
+          cohort::lcmt_command m;
+          if (m.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) break;
+          m.velocity_mps.y = nan;
+          m.perception_time_s = nan;
+          bytes.assign(static_cast<std::size_t>(m.getEncodedSize()), 0);
+          m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+        } else {
+          cohort::lcmt_mission_step m;
+          if (m.decode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) break;
+          m.goal_m.x = nan;
+          bytes.assign(static_cast<std::size_t>(m.getEncodedSize()), 0);
+          m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+        }
+        break;
+      }
+      default:  // an old message again, as it was
+        break;
+    }
+    bus.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+    ++sent;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const int status = run.wait(std::chrono::seconds(600));
+  const std::string out = run.output();
+  INFO(out);
+  INFO(sent << " bent messages sent");
+  CHECK(sent > 500);
+  CHECK(status == 0);
+  CHECK(steps_of(out) == "6 of 6");
+  CHECK(out.find("4 robots, 0 lost") != std::string::npos);
+  CHECK(out.find("terminate called") == std::string::npos);
+  CHECK(out.find("exited with") == std::string::npos);
 }

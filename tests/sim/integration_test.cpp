@@ -221,3 +221,29 @@ TEST_CASE("real-time mode ticks on the wall clock and drives robot processes tha
   CHECK(value_after(out, "robot-obstacle") == "0");
   for (auto& r : robots) CHECK(r->wait(std::chrono::seconds(20)) == 0);
 }
+
+TEST_CASE("simserver --fault: robots arrive under latency with jitter, a skewed clock and loss; kill is mlab's") {
+  const std::string url = lcm_url(17679);
+  ChildProcess server(server_args({"--lcm-url", url, "--robots", "3", "--resend-after", "0.005", "--fault",
+                                   "latency=0.3,jitter=0.2", "--fault", "clock-skew=1:3600.5", "--fault", "loss=0.05"}),
+                      log_path("faults_server"));
+  auto robots = start_robots(url, 3, "faults");
+  const int status = server.wait(std::chrono::seconds(300));
+  const std::string out = server.output();
+  INFO(out);
+  CHECK(status == 0);
+  CHECK(out.find("3 of 3 robots alive, 3 arrived") != std::string::npos);
+  CHECK(out.find("simserver: faults: ") != std::string::npos);
+  CHECK(value_after(out, "simserver: faults:") != "0");  // perceptions and commands dropped
+  for (auto& r : robots) r->wait(std::chrono::seconds(20));
+
+  ChildProcess kill(server_args({"--fault", "kill=0@10"}), log_path("faults_kill"));
+  CHECK(kill.wait(std::chrono::seconds(30)) == 2);
+  CHECK(kill.output().find("simserver: --fault kill and freeze signal the robots' processes, which mlab starts") !=
+        std::string::npos);
+  ChildProcess unknown(server_args({"--fault", "partition=7@1..2"}), log_path("faults_unknown"));
+  CHECK(unknown.wait(std::chrono::seconds(30)) == 2);
+  CHECK(unknown.output().find("simserver: --fault 'partition=7@1..2': no robot '7' in the run") != std::string::npos);
+  ChildProcess inproc(server_args({"--inproc", "--fault", "loss=0.1"}), log_path("faults_inproc"));
+  CHECK(inproc.wait(std::chrono::seconds(30)) == 2);
+}

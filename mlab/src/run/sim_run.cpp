@@ -16,6 +16,7 @@
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/sim/server/fault_events.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
 #include "cohort/sim/server/sim_state_message.hpp"
@@ -104,7 +105,7 @@ class SimLink final : public TeamLink {
  public:
   SimLink(const Plan& plan, const RunOperator& op, sim::Simulation& simulation, sim::InProcessTeam* team,
           sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log, RobotProcesses& processes, const sim::FaultPlan& faults,
-          std::int64_t wall_utime0, std::ostream& err)
+          std::uint64_t fault_seed, std::int64_t wall_utime0, std::ostream& err)
       : plan_(plan),
         operator_(op),
         joystick_(plan),
@@ -115,6 +116,7 @@ class SimLink final : public TeamLink {
         log_(log),
         processes_(processes),
         faults_(faults),
+        fault_seed_(fault_seed),
         kills_done_(faults.kills.size(), false),
         freezes_done_(faults.freezes.size(), 0),
         wall_utime0_(wall_utime0),
@@ -247,19 +249,26 @@ class SimLink final : public TeamLink {
       const auto& f = faults_.kills[k];
       if (kills_done_[k] || t < f.from_s) continue;
       kills_done_[k] = true;
-      if (processes_.signal(f.robot_id, SIGKILL)) err_ << "mlab: fault: robot " << f.robot_id << " killed at t=" << t << " s\n";
+      if (processes_.signal(f.robot_id, SIGKILL)) carried_out(f.robot_id, "killed", t);
     }
     for (std::size_t k = 0; k < faults_.freezes.size(); ++k) {
       const auto& f = faults_.freezes[k];
       if (freezes_done_[k] == 0 && t >= f.from_s && processes_.signal(f.robot_id, SIGSTOP)) {
         freezes_done_[k] = 1;
-        err_ << "mlab: fault: robot " << f.robot_id << " frozen at t=" << t << " s\n";
+        carried_out(f.robot_id, "frozen", t);
       }
       if (freezes_done_[k] == 1 && t >= f.until_s) {
         freezes_done_[k] = 2;
-        if (processes_.signal(f.robot_id, SIGCONT)) err_ << "mlab: fault: robot " << f.robot_id << " thawed at t=" << t << " s\n";
+        if (processes_.signal(f.robot_id, SIGCONT)) carried_out(f.robot_id, "thawed", t);
       }
     }
+  }
+
+  // A fault done to robot `id` at mission time `t`: printed, and in the log.
+  void carried_out(std::int32_t id, const char* what, double t) {
+    err_ << "mlab: fault: robot " << id << " " << what << " at t=" << t << " s\n";
+    publish(lcmtypes::kFaultChannel, sim::fault_event(lcmt_fault_event::EVENT_CARRIED_OUT, t, id, fault_seed_,
+                                                      "robot " + std::to_string(id) + " " + what, stamp()));
   }
 
   void report_losses() {
@@ -285,6 +294,7 @@ class SimLink final : public TeamLink {
   RunLog* log_;
   RobotProcesses& processes_;
   const sim::FaultPlan& faults_;
+  std::uint64_t fault_seed_;
   std::vector<bool> kills_done_;
   std::vector<int> freezes_done_;  // 0 to come, 1 frozen, 2 thawed
   std::int64_t wall_utime0_;
@@ -356,11 +366,13 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   const auto wall_start = Clock::now();
   const auto wall_utime0 =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes, o.faults,
+  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes, o.faults, o.seed,
                wall_utime0, err);
   link.set_listen_bus(listen_bus.get());
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
+  for (const auto& planned : sim::planned_fault_events(o.faults, o.seed, link.stamp()))
+    link.publish(lcmtypes::kFaultChannel, planned);
   std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer
   runtime::Personality traits;                 // the file's traits, and those the default robot declares
   if (o.observer) {
@@ -383,9 +395,15 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
     server->publish_quit();
     processes.stop(2.0);
     if (!o.faults.empty()) {
-      const auto& s = server->stats();
-      out << "mlab: faults: " << s.dropped_by_fault << " perceptions and commands dropped, " << s.perceptions_resent
-          << " perceptions sent again, " << s.missed_commands << " commands missed\n";
+      const std::string tally = sim::fault_tally(server->stats());
+      out << "mlab: faults: " << tally << "\n";
+      // Into the log at once: the bus is not handled again (its robots' deaths would be
+      // taken for losses).
+      if (log)
+        log->write_message(lcmtypes::kFaultChannel,
+                           sim::fault_event(lcmt_fault_event::EVENT_TALLY, simulation->state().time_s, -1, o.seed,
+                                            tally, link.stamp()),
+                           link.stamp());
     }
   }
   simulation->finish();

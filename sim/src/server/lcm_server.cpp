@@ -237,8 +237,9 @@ struct LcmServer::Impl final : body::PresenceListener {
 
 std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmServerConfig& config,
                                              std::string* error) {
-  if (!(config.command_timeout_s > 0.0) || !(config.speed_factor > 0.0) || config.lost_after_misses < 1) {
-    if (error) *error = "simserver: command timeout and speed factor must be > 0, lost-after-misses >= 1";
+  if (!(config.command_timeout_s > 0.0) || !(config.speed_factor > 0.0) || !(config.command_hold_s > 0.0) ||
+      config.lost_after_misses < 1) {
+    if (error) *error = "simserver: command timeout, command hold and speed factor must be > 0, lost-after-misses >= 1";
     return nullptr;
   }
   if (!(config.resend_after_s == 0.0 || config.resend_after_s >= 0.001) || !std::isfinite(config.resend_after_s)) {
@@ -373,6 +374,8 @@ void LcmServer::publish_quit() {
   quit.op = lcmt_sim_control::OP_QUIT;
   impl_->bus->publish(std::string(lcmtypes::kSimControlChannel), &quit);
 }
+
+::lcm::LCM& LcmServer::bus() { return *impl_->bus; }
 
 bool LcmServer::quit_requested() const { return impl_->quit; }
 bool LcmServer::paused() const { return impl_->paused; }

@@ -52,6 +52,8 @@ inline constexpr std::string_view kMissionProgressChannel = "COHORT/MLAB/PROGRES
 inline constexpr std::string_view kOperatorChannel = "COHORT/MLAB/OPERATOR";
 /// lcmt_operator_request, mlab send -> the console (mlab run --listen).
 inline constexpr std::string_view kOperatorRequestChannel = "COHORT/MLAB/SEND";
+/// lcmt_fault_event, mlab and simserver -> log: the faults put into a run (--fault).
+inline constexpr std::string_view kFaultChannel = "COHORT/MLAB/FAULT";
 
 /// What every robot channel starts with.
 inline constexpr std::string_view kRobotChannelPrefix = "COHORT/ROBOT/";

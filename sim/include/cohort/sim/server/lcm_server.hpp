@@ -87,6 +87,8 @@ class LcmServer {
   void spin(int timeout_ms);
   /// Tells the robot processes to quit.
   void publish_quit();
+  /// The bus the server talks on (to publish beside it: the faults' events).
+  ::lcm::LCM& bus();
 
   bool quit_requested() const;
   /// A RESET arrived: the owner rebuilds the simulation and calls set_simulation.
