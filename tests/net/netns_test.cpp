@@ -141,7 +141,8 @@ TEST_CASE("a mission across five network namespaces completes; a robot cut off i
                         << " 2. UNIT team MOVETO PP-Saddle FORMATION Column\n"
                         << " 3. UNIT team STOP\n"
                         << " 4. Quit\n";
-  // The world (20x real time), then the robots: two on r1, one each on r2 and r3.
+  // The world (20x real time), then the robots: two on r1, one each on r2 and r3. Cut
+  // off, robot 3 hears no console either: it waits for it longer than the cut lasts.
   ChildProcess world(lan.on("world", {SIMSERVER_PATH, kMissions + "dogleg.ovl", "--robots", "4", "--start",
                                       "AA-Staging", "--goal", "AA-Staging", "--realtime", "--speed-factor", "20",
                                       "--max-time", "5000", "--linger", "5000", "--lcm-url", url, "--quiet"}),
@@ -151,7 +152,7 @@ TEST_CASE("a mission across five network namespaces completes; a robot cut off i
   for (int id = 0; id < 4; ++id)
     robots.push_back(std::make_unique<ChildProcess>(
         lan.on(host_of[id], {SCOUTS_PATH, "--id", std::to_string(id), "--lcm-url", url, "--realtime", "--seed",
-                             std::to_string(1 + id)}),
+                             std::to_string(1 + id), "--console-timeout", "120"}),
         dir + "/robot" + std::to_string(id) + ".txt"));
   ChildProcess console(lan.on("console", {MLAB_PATH, "run", "--robots", "--lcm-url", url, "--lost-after", "2",
                                           "--max-time", "4000", script}),

@@ -5,6 +5,7 @@
 #include "cohort/runtime/lcm/robot_host.hpp"
 
 #include "cohort/lcmt_command.hpp"
+#include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
@@ -467,36 +468,51 @@ struct FakeHardware final : rl::RobotHardware {
   }
 };
 
-}  // namespace
-
-TEST_CASE("a robot whose device faults announces its death and keeps silent, and is born again when it clears") {
-  ::lcm::LCM bus("memq://");
-  std::string error;
-  auto robot = FormationRobot::create({}, &error);
-  exec::ManualClock wall(1'000'000'000);
-  FakeHardware device;
-  rl::RobotHostConfig config;
-  config.id = 3;
-  config.shared_lcm = &bus;
-  config.lockstep = false;
-  config.heartbeat_period_s = 1.0;
-  config.status_period_s = 0.5;
-  config.wall_clock = &wall;
-  config.hardware = &device;
-  auto host = rl::RobotHost::create(*robot, config, &error);
-  REQUIRE(host);
+// A real-time host on a hand-stepped wall clock (heartbeat 1 s, status 0.5 s), its
+// births, deaths and statuses heard by `peer`.
+struct ClockedHost {
+  ::lcm::LCM bus{"memq://"};
+  exec::ManualClock wall{1'000'000'000};
+  std::unique_ptr<FormationRobot> robot;
+  std::unique_ptr<rl::RobotHost> host;
   Peer peer;
-  bus.subscribe(std::string(lcmtypes::kBirthChannel), &Peer::on_birth, &peer);
-  bus.subscribe(std::string(lcmtypes::kDeathChannel), &Peer::on_death, &peer);
-  bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::status), &Peer::on_status, &peer);
-  auto spin_for = [&](int steps) {
-    for (int i = 0; i < steps; ++i) {
+  ClockedHost(const rl::RobotHardware* hardware, double console_timeout_s) {
+    std::string error;
+    robot = FormationRobot::create({}, &error);
+    rl::RobotHostConfig config;
+    config.id = 3;
+    config.shared_lcm = &bus;
+    config.lockstep = false;
+    config.heartbeat_period_s = 1.0;
+    config.status_period_s = 0.5;
+    config.wall_clock = &wall;
+    config.hardware = hardware;
+    config.console_timeout_s = console_timeout_s;
+    host = rl::RobotHost::create(*robot, config, &error);
+    REQUIRE(host);
+    bus.subscribe(std::string(lcmtypes::kBirthChannel), &Peer::on_birth, &peer);
+    bus.subscribe(std::string(lcmtypes::kDeathChannel), &Peer::on_death, &peer);
+    bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::status), &Peer::on_status, &peer);
+  }
+  // `tenths` tenths of a second on the wall clock, the host spun at each.
+  void spin_for(int tenths) {
+    for (int i = 0; i < tenths; ++i) {
       wall.advance(100'000'000);
       host->spin_once(0);
       while (bus.handleTimeout(0) > 0) {
       }
     }
-  };
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a robot whose device faults announces its death and keeps silent, and is born again when it clears") {
+  FakeHardware device;
+  ClockedHost h(&device, 0.0);
+  auto& host = h.host;
+  auto& peer = h.peer;
+  auto spin_for = [&h](int tenths) { h.spin_for(tenths); };
   host->announce_birth();
   spin_for(10);
   const auto statuses = peer.statuses.size();
@@ -519,4 +535,59 @@ TEST_CASE("a robot whose device faults announces its death and keeps silent, and
   CHECK(peer.statuses.size() > statuses);
   CHECK(host->stats().heartbeats > heartbeats);
   CHECK(peer.deaths.size() == 1);
+}
+
+namespace {
+
+// A console's mission step on robot 3's own channel.
+void console_step(::lcm::LCM& bus) {
+  lcmt_mission_step step{};
+  step.step_index = 1;
+  step.unit_name = "pair";
+  bus.publish(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::mission), &step);
+}
+
+}  // namespace
+
+TEST_CASE("a simulated robot whose console goes silent announces it and quits; before any console it waits") {
+  ClockedHost h(nullptr, 5.0);
+  auto& host = h.host;
+  auto& peer = h.peer;
+  auto& bus = h.bus;
+  auto spin_for = [&h](int tenths) { h.spin_for(tenths); };
+  spin_for(100);  // 10 s, no console yet: nothing to miss
+  CHECK_FALSE(host->quit_requested());
+  console_step(bus);
+  spin_for(45);
+  console_step(bus);  // heard again before 5 s
+  spin_for(45);
+  CHECK_FALSE(host->quit_requested());
+  spin_for(10);
+  CHECK(host->quit_requested());
+  CHECK(host->console_silent());
+  CHECK(host->stats().console_silences == 1);
+  REQUIRE(peer.deaths.size() == 1);
+  CHECK(peer.deaths[0].reason == "console silent for 5 s");
+}
+
+TEST_CASE("a robot on hardware whose console goes silent stops stepping and waits, and goes on when it is back") {
+  FakeHardware device;
+  ClockedHost h(&device, 2.0);
+  auto& host = h.host;
+  auto& peer = h.peer;
+  auto& bus = h.bus;
+  auto spin_for = [&h](int tenths) { h.spin_for(tenths); };
+  console_step(bus);
+  spin_for(25);
+  CHECK(host->console_silent());
+  CHECK_FALSE(host->quit_requested());
+  REQUIRE(peer.deaths.size() == 1);
+  CHECK(peer.deaths[0].reason == "console silent for 2 s: stopped, waiting for it");
+  const auto heartbeats = host->stats().heartbeats;
+  spin_for(30);
+  CHECK(host->stats().heartbeats > heartbeats);  // still there, for a console to find
+  console_step(bus);
+  spin_for(1);
+  CHECK_FALSE(host->console_silent());
+  CHECK(peer.births.size() == 1);
 }

@@ -86,6 +86,9 @@ struct RobotHost::Impl {
   bool fresh_perception = false;
   bool quit = false;
   bool suspended = false;  // the device is faulted: silent, no steps
+  bool heard_console = false;   // a mission step has come from a console
+  bool console_silent = false;  // ... and none for console_timeout_s since: no steps
+  std::int64_t console_heard_ns = 0;  // on the wall clock
   RobotHostStats stats;
   std::int64_t heartbeat_sequence = 0;
   // The traits the console may move: the personality file's (config.personality),
@@ -152,9 +155,34 @@ struct RobotHost::Impl {
     if (control.op == lcmt_sim_control::OP_RESET) stepped_once = false;
   }
 
+  // A mission step on the robot's own channel: its console is there.
+  void on_console(const ::lcm::ReceiveBuffer*, const std::string&) {
+    heard_console = true;
+    console_heard_ns = wall.now_ns();
+    if (!console_silent) return;
+    console_silent = false;
+    if (config.hardware != nullptr) announce_birth();
+  }
+
+  // A console that went silent: a simulated robot ends; one on hardware stops and waits.
+  void check_console() {
+    if (!heard_console || console_silent || !(config.console_timeout_s > 0.0)) return;
+    if (static_cast<double>(wall.now_ns() - console_heard_ns) * 1e-9 < config.console_timeout_s) return;
+    console_silent = true;
+    ++stats.console_silences;
+    const std::string why = "console silent for " + support::shortest_number(config.console_timeout_s) + " s";
+    if (config.hardware == nullptr) {
+      announce_death(why);
+      quit = true;
+      return;
+    }
+    have_perception = false;  // what came before is stale once the console is back
+    announce_death(why + ": stopped, waiting for it");
+  }
+
   // The executive's one task: step the controller on the latest perception.
   void control_step() {
-    if (!have_perception || suspended) return;
+    if (!have_perception || suspended || console_silent) return;
     controller.step(perception, command);
     stepped_once = true;
     stepped.pose = perception.pose;
@@ -242,6 +270,8 @@ struct RobotHost::Impl {
     }
     check_hardware();
     if (suspended) return;
+    check_console();
+    if (quit) return;
     if (!config.lockstep) executive.poll(steady_clock.now_ns());
     housekeeping.poll(wall.now_ns());
   }
@@ -315,6 +345,10 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
     if (error) *error = "robot.status_period_s = " + std::to_string(config.status_period_s) + ": must be >= 0 (0: no status)";
     return nullptr;
   }
+  if (!(config.console_timeout_s >= 0.0) || !std::isfinite(config.console_timeout_s)) {
+    if (error) *error = "robot.console_timeout_s = " + std::to_string(config.console_timeout_s) + ": must be >= 0 (0: for ever)";
+    return nullptr;
+  }
   auto impl = std::make_unique<Impl>(controller, config);
   if (!impl->lcm.good()) {
     if (error) *error = "cannot open LCM at '" + config.lcm_url + "'";
@@ -382,6 +416,7 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
   p->lcm.subscribe(p->perception_channel, &Impl::on_perception, p);
   p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);
   p->lcm.subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);
+  p->lcm.subscribe(lcmtypes::robot_channel(config.id, lcmtypes::RobotChannel::mission), &Impl::on_console, p);
   return std::unique_ptr<RobotHost>(new RobotHost(std::move(impl)));
 }
 
@@ -401,12 +436,13 @@ int RobotHost::run(const std::atomic<bool>& stop) {
   else announce_birth();
   const int timeout_ms = std::max(1, static_cast<int>(500.0 / m.config.rate_hz));
   while (!stop.load() && !m.quit) m.spin(timeout_ms);
-  if (!m.suspended) announce_death(m.quit ? "quit" : "stopped");
+  if (!m.suspended && !m.console_silent) announce_death(m.quit ? "quit" : "stopped");
   return 0;
 }
 
 const RobotHostStats& RobotHost::stats() const { return impl_->stats; }
 bool RobotHost::quit_requested() const { return impl_->quit; }
 bool RobotHost::suspended() const { return impl_->suspended; }
+bool RobotHost::console_silent() const { return impl_->console_silent; }
 
 }  // namespace cohort::runtime::lcm

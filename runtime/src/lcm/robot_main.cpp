@@ -61,6 +61,10 @@ void add_options(CLI::App& app, Settings* s) {
     if (!(x > 0)) throw CLI::ValidationError("--rate needs a rate in Hz > 0");
     s->config.rate_hz = x;
   }, "Control rate (10)")->type_name("HZ");
+  cli::add_number(app, "--console-timeout", [s](double x) {
+    if (!(x >= 0)) throw CLI::ValidationError("--console-timeout needs a number of seconds >= 0");
+    s->config.console_timeout_s = x;
+  }, "Stop when the console that sent mission steps is silent this long (10; 0 never)")->type_name("S");
   app.add_flag_callback("--realtime", [s] { s->config.lockstep = false; },
                         "Step at the rate on the wall clock instead of once per perception");
   app.add_option_function<std::string>("--seed", [s](const std::string& v) {

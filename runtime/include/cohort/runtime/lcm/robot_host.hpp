@@ -51,6 +51,14 @@ struct RobotHostConfig {
   /// on the next perception. A robot whose device is faulted at the start keeps silent
   /// until it is not.
   const RobotHardware* hardware = nullptr;
+  /// Wall-clock seconds the robot goes on without hearing from its console (its
+  /// mission steps on COHORT/ROBOT/<id>/MISSION, which a console out there sends again
+  /// every second) once it has heard from one; 0: for ever. Then a simulated robot
+  /// announces its death ("console silent for S s") and its host quits; a robot on
+  /// hardware announces it ("...: stopped, waiting for it"), steps nothing (its device's
+  /// command timeout stops the vehicle), keeps its heartbeat, and is born again when the
+  /// console is heard from. Must be >= 0.
+  double console_timeout_s = 10.0;
 };
 
 /// Counters a test or the heartbeat can read.
@@ -67,6 +75,7 @@ struct RobotHostStats {
   std::uint64_t heartbeats = 0;
   std::uint64_t statuses = 0;      ///< Status messages published.
   std::uint64_t hardware_faults = 0;  ///< Times the robot's device became faulted (each announced as a death).
+  std::uint64_t console_silences = 0;  ///< Times the console went silent for console_timeout_s.
 };
 
 class RobotHost {
@@ -96,6 +105,8 @@ class RobotHost {
   bool quit_requested() const;
   /// Whether the robot is silent because its device is faulted.
   bool suspended() const;
+  /// Whether the robot stopped because its console went silent (hardware: it waits).
+  bool console_silent() const;
 
  private:
   struct Impl;
