@@ -259,12 +259,12 @@ std::string own_robots_lcm_url(const RunSettings& r) {
   return url;
 }
 
-// The mission with robots that run on their own; false when it could not run.
-bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                     const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
-                     std::string* error) {
+// What a run over robot processes out there (--robots, --emulate) takes from the
+// command line, on LCM `lcm_url`.
+mlab::RobotsRunOptions robots_options(const RunSettings& r, std::string lcm_url, const mlab::ExecutorConfig& executor,
+                                      const mlab::RunOperator& op, mlab::RunObserver* observer) {
   mlab::RobotsRunOptions real;
-  real.lcm_url = r.lcm_url;
+  real.lcm_url = std::move(lcm_url);
   real.wait_births_s = r.wait_births_s;
   real.lost_after_s = r.lost_after_s;
   real.max_time_s = r.max_time_s;
@@ -275,6 +275,14 @@ bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::E
   real.quiet = r.quiet;
   real.operator_setup = op;
   real.observer = observer;
+  return real;
+}
+
+// The mission with robots that run on their own; false when it could not run.
+bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
+                     const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
+                     std::string* error) {
+  const mlab::RobotsRunOptions real = robots_options(r, r.lcm_url, executor, op, observer);
   return mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, result, error);
 }
 
@@ -293,18 +301,7 @@ bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::Exec
   emulated.seed = static_cast<std::uint64_t>(r.seed);
   emulated.world = r.sim.world;
   emulated.world.seed = emulated.seed;
-  mlab::RobotsRunOptions& real = emulated.robots;
-  real.lcm_url = own_robots_lcm_url(r);
-  real.wait_births_s = r.wait_births_s;
-  real.lost_after_s = r.lost_after_s;
-  real.max_time_s = r.max_time_s;
-  real.executor = executor;
-  real.log_path = r.log;
-  real.picture_png = r.picture;
-  real.picture_svg = r.svg;
-  real.quiet = r.quiet;
-  real.operator_setup = op;
-  real.observer = observer;
+  emulated.robots = robots_options(r, own_robots_lcm_url(r), executor, op, observer);
   return mlab::run_emulated(plan, emulated, g_stop, std::cout, std::cerr, result, error);
 }
 
