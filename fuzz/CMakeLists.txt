@@ -140,10 +140,13 @@ cohort_set_warnings(cognachrome_fuzz)
 # Every LCM message type's decoder (lcm-gen's, hardened: cmake/CohortLcmHarden.cmake),
 # the runtime's checks of what arrives, and its conversions. Built from the sources of
 # cohort_runtime_lcm that do this; the generated headers come from cohort::lcmtypes.
+# The team key's Verifier and mac too (libsodium's HMAC, not instrumented).
 add_executable(lcm_fuzz lcm_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/lcm/convert.cpp
-  ${PROJECT_SOURCE_DIR}/runtime/src/lcm/message_check.cpp)
-target_include_directories(lcm_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
-target_link_libraries(lcm_fuzz PRIVATE cohort::lcmtypes cohort::mission cohort::support Eigen3::Eigen)
+  ${PROJECT_SOURCE_DIR}/runtime/src/lcm/message_check.cpp ${PROJECT_SOURCE_DIR}/runtime/src/lcm/verifier.cpp
+  ${PROJECT_SOURCE_DIR}/runtime/src/lcm/command_mac.cpp)
+target_include_directories(lcm_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src/lcm)
+target_link_libraries(lcm_fuzz PRIVATE cohort::lcmtypes cohort::mission cohort::support Eigen3::Eigen
+                      PkgConfig::SODIUM)
 target_compile_options(lcm_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
   target_compile_options(lcm_fuzz PRIVATE -O2 -g)

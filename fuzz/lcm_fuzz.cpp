@@ -1,14 +1,20 @@
-// libFuzzer entry point for every LCM message type's way in (all 25): the first byte picks a
+// libFuzzer entry point for every LCM message type's way in (all 27): the first byte picks a
 // type, the rest is its payload, given with the type's fingerprint in front as it
 // arrives off the wire. Decoded, checked (runtime::lcm::refusal) and, where the type
 // has one, converted to the runtime's struct and back. Never a crash, a throw, a hang
 // or a read outside the buffer; a decoder never claims more bytes than it was given;
 // what decodes encodes and decodes again to the same size; a message that passes its
-// check converts to values that pass it again.
+// check converts to values that pass it again. A signed envelope (lcmt_signed) also goes
+// through the team key's Verifier: refused as it came (its mac is the fuzzer's), taken
+// once its mac is made right (when its sender is one a Signer could have), and refused
+// as a replay the second time.
 
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/lcm/message_check.hpp"
+#include "cohort/runtime/lcm/verifier.hpp"
+#include "command_mac.hpp"
 
+#include "cohort/lcmt_auth_stats.hpp"
 #include "cohort/lcmt_command.hpp"
 #include "cohort/lcmt_loop_stats.hpp"
 #include "cohort/lcmt_mission_progress.hpp"
@@ -30,13 +36,17 @@
 #include "cohort/lcmt_sim_control.hpp"
 #include "cohort/lcmt_sim_robot.hpp"
 #include "cohort/lcmt_sim_state.hpp"
+#include "cohort/lcmt_signed.hpp"
 #include "cohort/lcmt_teammate.hpp"
 #include "cohort/lcmt_teleautonomy.hpp"
 #include "cohort/lcmt_trait.hpp"
 #include "cohort/lcmt_vec2.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace {
@@ -75,6 +85,36 @@ void take(const lcmt_command& m) {
 }
 void take(const lcmt_robot_status& m) { (void)rl::refusal(m); }
 void take(const lcmt_sim_state& m) { (void)rl::refusal(m); }
+std::vector<std::uint8_t> encoded(const lcmt_signed& m) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  require(m.encode(bytes.data(), 0, static_cast<int>(bytes.size())) == static_cast<int>(bytes.size()));
+  return bytes;
+}
+void take(const lcmt_signed& m) {
+  rl::TeamKey key;
+  for (std::size_t i = 0; i < key.bytes.size(); ++i) key.bytes[i] = static_cast<std::uint8_t>(i * 13 + 5);
+  rl::Verifier verifier(key, LLONG_MIN);
+  const std::string channel = "COHORT/PARAMS";
+  std::span<const std::uint8_t> payload;
+  const auto as_sent = encoded(m);
+  const rl::CommandMac right = rl::command_mac(key, channel, m.sender, m.counter, m.payload);
+  const bool mac_right = std::equal(right.begin(), right.end(), m.mac);
+  require(mac_right || verifier.open(channel, as_sent, &payload) == rl::Verdict::forged);
+  lcmt_signed fixed = m;
+  std::copy(right.begin(), right.end(), fixed.mac);
+  const auto signed_right = encoded(fixed);
+  const bool sender_ok = !m.sender.empty() && m.sender.size() <= 63;
+  rl::Verifier fresh(key, LLONG_MIN);
+  const rl::Verdict first = fresh.open(channel, signed_right, &payload);
+  if (!sender_ok || m.counter == LLONG_MIN) {
+    require(first != rl::Verdict::accepted);
+    return;
+  }
+  require(first == rl::Verdict::accepted);
+  require(payload.size() == m.payload.size() && std::equal(payload.begin(), payload.end(), m.payload.begin()));
+  require(fresh.open(channel, signed_right, &payload) == rl::Verdict::replayed);
+  require(fresh.open("COHORT/SIM/CONTROL", signed_right, &payload) == rl::Verdict::forged);
+}
 template <typename Message>
 void take(const Message&) {}
 
@@ -106,7 +146,7 @@ constexpr Fuzz kTypes[] = {
     &fuzz<lcmt_operator_action>,  &fuzz<lcmt_operator_request>, &fuzz<lcmt_loop_stats>,
     &fuzz<lcmt_object>,           &fuzz<lcmt_obstacle>,         &fuzz<lcmt_teammate>,
     &fuzz<lcmt_pose2>,            &fuzz<lcmt_vec2>,             &fuzz<lcmt_trait>,
-    &fuzz<lcmt_parameter_refusal>,
+    &fuzz<lcmt_parameter_refusal>, &fuzz<lcmt_auth_stats>,      &fuzz<lcmt_signed>,
 };
 
 }  // namespace

@@ -10,6 +10,7 @@ set(COHORT_LCM_FILES
   lcmt_object.lcm
   lcmt_loop_stats.lcm
   lcmt_trait.lcm
+  lcmt_auth_stats.lcm
   # Robot lifecycle.
   lcmt_robot_birth.lcm
   lcmt_robot_heartbeat.lcm
@@ -33,6 +34,8 @@ set(COHORT_LCM_FILES
   lcmt_run_info.lcm
   lcmt_operator_action.lcm
   lcmt_operator_request.lcm
+  # Authentication (--team-key).
+  lcmt_signed.lcm
 )
 
 cohort_lcm_generate(cohort_lcmtypes FILES ${COHORT_LCM_FILES})

@@ -79,15 +79,22 @@ cohort_set_warnings(cohort_runtime)
 # cohort::runtime_lcm: hosting a controller as a robot process on LCM (what robot
 # executables link besides the runtime; controllers themselves know nothing of LCM).
 add_library(cohort_runtime_lcm STATIC
+  src/lcm/command_gate.cpp
+  src/lcm/command_mac.cpp
+  src/lcm/command_sender.cpp
   src/lcm/convert.cpp
   src/lcm/message_check.cpp
   src/lcm/robot_hardware.cpp
   src/lcm/robot_host.cpp
   src/lcm/robot_main.cpp
+  src/lcm/signer.cpp
+  src/lcm/team_key.cpp
+  src/lcm/verifier.cpp
 )
 add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
+# libsodium: the team key's HMAC (crypto_auth, docs/security.md).
 target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes
-                                         PRIVATE $<BUILD_INTERFACE:cohort::command_line>)
+                                         PRIVATE $<BUILD_INTERFACE:cohort::command_line> PkgConfig::SODIUM)
 cohort_set_warnings(cohort_runtime_lcm)
 
 set_target_properties(cohort_runtime PROPERTIES EXPORT_NAME runtime)

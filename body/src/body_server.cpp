@@ -144,7 +144,7 @@ std::unique_ptr<BodyServer> BodyServer::create(const std::vector<BoundBody>& bod
   if (!p->executive.add_task({"perceive", config.rate_hz, budget_us, TaskFn::member<&Impl::perceive>(*p)}, error) ||
       !p->executive.add_task({"watch", config.rate_hz, budget_us, TaskFn::member<&Impl::watch>(*p)}, error))
     return nullptr;
-  p->inbox = std::make_unique<TeamInbox>(p->bus, ids);
+  p->inbox = std::make_unique<TeamInbox>(p->bus, ids, TeamInbox::MissionSink{}, config.team_key, config.auth_log);
   p->presence = std::make_unique<PresenceWatch>(p->bus, *p);
   if (config.teammates_from_status) p->teammates = std::make_unique<TeammateReports>(p->bus, clock);
   p->bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,

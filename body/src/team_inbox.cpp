@@ -10,8 +10,9 @@
 
 namespace cohort::body {
 
-TeamInbox::TeamInbox(::lcm::LCM& bus, const std::vector<std::int32_t>& robot_ids, MissionSink sink)
-    : sink_(std::move(sink)) {
+TeamInbox::TeamInbox(::lcm::LCM& bus, const std::vector<std::int32_t>& robot_ids, MissionSink sink,
+                     const runtime::lcm::TeamKey* team_key, runtime::lcm::CommandGate::Log auth_log)
+    : sink_(std::move(sink)), gate_(team_key, std::move(auth_log)) {
   for (const auto id : robot_ids) {
     if (id < 0) continue;
     const auto at = static_cast<std::size_t>(id);
@@ -34,10 +35,19 @@ TeamInbox::Slot* TeamInbox::slot(std::int32_t id) {
 
 const TeamInbox::Slot* TeamInbox::slot(std::int32_t id) const { return const_cast<TeamInbox*>(this)->slot(id); }
 
+bool TeamInbox::admit(const ::lcm::ReceiveBuffer* rb, const std::string& channel,
+                      std::span<const std::uint8_t>* message) {
+  const bool ok = gate_.admit(channel, {static_cast<const std::uint8_t*>(rb->data), rb->data_size}, message);
+  stats_.auth = gate_.counts();
+  return ok;
+}
+
 // A mission step for one robot: the robot's id is the channel's.
 void TeamInbox::on_mission(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+  std::span<const std::uint8_t> message;
+  if (!admit(rb, channel, &message)) return;
   const auto name = lcmtypes::parse_robot_channel(channel);
-  if (!name || mission_message_.decode(rb->data, 0, rb->data_size) < 0 ||
+  if (!name || mission_message_.decode(message.data(), 0, static_cast<int>(message.size())) < 0 ||
       !runtime::lcm::refusal(mission_message_).empty()) {
     ++stats_.malformed;
     return;
@@ -56,9 +66,11 @@ void TeamInbox::on_mission(const ::lcm::ReceiveBuffer* rb, const std::string& ch
 
 // The joystick of one unit: a unit direction and a magnitude of 0..1, both finite.
 void TeamInbox::on_teleop(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+  std::span<const std::uint8_t> message;
+  if (!admit(rb, channel, &message)) return;
   lcmt_teleautonomy m;
   const auto name = lcmtypes::parse_team_channel(channel);
-  if (!name || m.decode(rb->data, 0, rb->data_size) < 0 || m.unit_name != name->unit_name ||
+  if (!name || m.decode(message.data(), 0, static_cast<int>(message.size())) < 0 || m.unit_name != name->unit_name ||
       !std::isfinite(m.magnitude) || m.magnitude < 0.0 || m.magnitude > 1.0 || !std::isfinite(m.direction.x) ||
       !std::isfinite(m.direction.y)) {
     ++stats_.malformed;

@@ -2,6 +2,7 @@
 
 #include "cohort/console/console.hpp"
 #include "cohort/mlab/load_plan.hpp"
+#include "cohort/runtime/lcm/command_sender.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "watched_team.hpp"
 
@@ -25,7 +26,8 @@ using Clock = std::chrono::steady_clock;
 // origin "send <sender>"), or refused when no run answers in time.
 class ForwardedActions {
  public:
-  ForwardedActions(::lcm::LCM& bus, Console& console, double wait_s) : bus_(bus), console_(console), wait_s_(wait_s) {
+  ForwardedActions(::lcm::LCM& bus, const runtime::lcm::TeamKey* team_key, Console& console, double wait_s)
+      : sender_(bus, team_key, "watch"), console_(console), wait_s_(wait_s) {
     char host[256] = "host";
     gethostname(host, sizeof host - 1);
     prefix_ = "watch " + std::string(host) + ":" + std::to_string(getpid()) + ":";
@@ -39,7 +41,7 @@ class ForwardedActions {
     m.text = request.text;
     const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s_));
     pending_["send " + m.sender] = {from.client, request.id, request.text, deadline};
-    bus_.publish(std::string(lcmtypes::kOperatorRequestChannel), &m);
+    sender_.publish(std::string(lcmtypes::kOperatorRequestChannel), m);
   }
 
   // Answers the pages whose actions the run has recorded, and refuses those it has
@@ -70,7 +72,7 @@ class ForwardedActions {
     std::string text;
     Clock::time_point deadline;
   };
-  ::lcm::LCM& bus_;
+  runtime::lcm::CommandSender sender_;  // signed with the team key, when there is one
   Console& console_;
   double wait_s_;
   std::string prefix_;
@@ -107,7 +109,7 @@ bool watch_team(const WatchOptions& o, const std::atomic<bool>& stop, std::ostre
   team.take_scene_change(&fresh);
   console = Console::create(o.server, team.scene(), on_action, log, error);
   if (!console) return false;
-  forwarded = std::make_unique<ForwardedActions>(bus, *console, o.answer_wait_s);
+  forwarded = std::make_unique<ForwardedActions>(bus, o.team_key, *console, o.answer_wait_s);
   out << "mlab: console at " << console->url() << " (watching LCM" << (o.lcm_url.empty() ? "" : " " + o.lcm_url)
       << ")\n";
   if (const auto view = console->public_view_url()) out << "mlab: public view at " << *view << "\n";

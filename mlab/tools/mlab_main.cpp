@@ -4,6 +4,7 @@
 //   mlab run [options] MISSION
 //   mlab replay LOG --picture FILE.png [--svg FILE.svg]
 //   mlab send ACTION ...
+//   mlab keygen FILE [--force]
 //   mlab watch [ADDR:]PORT [options]
 //
 // Exit status: check: 0 the script is valid, 1 it has errors; run: 0 the mission
@@ -25,6 +26,7 @@
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
+#include "cohort/runtime/lcm/team_key.hpp"
 #include "cohort/support/command_line.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/parse_number.hpp"
@@ -34,6 +36,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -100,6 +103,7 @@ struct RunSettings {
   console::ServeRequest serve;              // --serve, --token, --public-view
   std::optional<double> realtime;           // --realtime [FACTOR]
   bool keep_serving = false;
+  std::string team_key_path;                // --team-key
 };
 
 // --robot NAME=EXECUTABLE and --param KEY=NUMBER.
@@ -189,6 +193,10 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   run.add_option("--personality", r->personality,
                  "The personality the operator's sliders move (personality_file beside the mission)")
       ->type_name("FILE");
+  run.add_option("--team-key", r->team_key_path,
+                 "Sign what mlab commands with this team key, take only mlab send's signed with it, and give it to "
+                 "the robots mlab starts (mlab keygen; docs/security.md)")
+      ->type_name("FILE");
   add_console_options(run, r);
   run.footer("Exit status: 0 the mission completed, 1 it did not (or the script has errors), 2 usage or I/O.");
 }
@@ -212,6 +220,16 @@ KnownRobots known_robots(const mlab::Plan& plan, const mlab::ExecutableOptions& 
   for (const auto& p : controller->parameters().parameters()) known.keys.push_back(p.key);
   for (const auto& slider : controller->personality().sliders) known.traits.push_back(slider.title);
   return known;
+}
+
+// Reads the team key file `path` into `*key`; the exit status to stop with when it is
+// no key (1) or cannot be read (2), the reason printed.
+std::optional<int> load_team_key(const std::string& path, runtime::lcm::TeamKey* key) {
+  std::string error;
+  const auto why = runtime::lcm::read_team_key(path, key, &error);
+  if (why == runtime::lcm::TeamKeyError::none) return std::nullopt;
+  std::cerr << "mlab: --team-key: " << error << "\n";
+  return why == runtime::lcm::TeamKeyError::io ? cli::kExitUsage : cli::kExitBadInput;
 }
 
 // The run's operator: its script (checked against the plan before anything starts),
@@ -261,8 +279,8 @@ std::string own_robots_lcm_url(const RunSettings& r) {
 
 // The mission with robots that run on their own; false when it could not run.
 bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                     const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
-                     std::string* error) {
+                     const mlab::RunOperator& op, const mlab::TeamKeySetup& team_key, mlab::RunObserver* observer,
+                     mlab::RunResult* result, std::string* error) {
   mlab::RobotsRunOptions real;
   real.lcm_url = r.lcm_url;
   real.wait_births_s = r.wait_births_s;
@@ -275,14 +293,15 @@ bool run_with_robots(const mlab::Plan& plan, const RunSettings& r, const mlab::E
   real.quiet = r.quiet;
   real.operator_setup = op;
   real.observer = observer;
+  real.team_key = team_key;
   return mlab::run_with_robots(plan, real, g_stop, std::cout, std::cerr, result, error);
 }
 
 // The mission on emulated bases, each robot's executable driving its own; false when
 // it could not run.
 bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::ExecutorConfig& executor,
-                  const mlab::RunOperator& op, mlab::RunObserver* observer, mlab::RunResult* result,
-                  std::string* error) {
+                  const mlab::RunOperator& op, const mlab::TeamKeySetup& team_key, mlab::RunObserver* observer,
+                  mlab::RunResult* result, std::string* error) {
   mlab::EmulatedRunOptions emulated;
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &emulated.kinds, &notes, error)) return false;
@@ -305,13 +324,15 @@ bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::Exec
   real.quiet = r.quiet;
   real.operator_setup = op;
   real.observer = observer;
+  real.team_key = team_key;
   return mlab::run_emulated(plan, emulated, g_stop, std::cout, std::cerr, result, error);
 }
 
 // The mission in the embedded simulator; false when it could not run.
 bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const sim::FaultPlan& faults,
-                      const mlab::ExecutorConfig& executor, const mlab::RunOperator& op, mlab::RunObserver* observer,
-                      mlab::RunPacer* pacer, mlab::RunResult* result, std::string* error) {
+                      const mlab::ExecutorConfig& executor, const mlab::RunOperator& op,
+                      const mlab::TeamKeySetup& team_key, mlab::RunObserver* observer, mlab::RunPacer* pacer,
+                      mlab::RunResult* result, std::string* error) {
   mlab::SimRunOptions sim = r.sim;
   sim.faults = faults;
   // Late teammate reports are the sensors' (in process too); the rest, the traffic's.
@@ -334,6 +355,7 @@ bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const sim::F
   sim.operator_setup = op;
   sim.observer = observer;
   sim.pacer = pacer;
+  sim.team_key = team_key;
   return mlab::run_in_simulator(plan, sim, g_stop, std::cout, std::cerr, result, error);
 }
 
@@ -362,6 +384,15 @@ std::optional<int> serve_console(const RunSettings& r, mlab::RunPacer* pacer, st
 }
 
 int run_mission(const RunSettings& r) {
+  runtime::lcm::TeamKey team_key_bytes;
+  mlab::TeamKeySetup team_key;
+  if (!r.team_key_path.empty()) {
+    if (const auto status = load_team_key(r.team_key_path, &team_key_bytes)) return *status;
+    // The robots mlab starts read the same file, wherever they run from.
+    team_key.path = std::filesystem::absolute(r.team_key_path).string();
+    team_key.key = &team_key_bytes;
+    team_key.log = [](const std::string& line) { std::cerr << "mlab: team key: " << line << "\n" << std::flush; };
+  }
   support::Diagnostics diagnostics;
   mlab::Plan plan;
   bool unreadable = false;
@@ -419,10 +450,10 @@ int run_mission(const RunSettings& r) {
   executor.operator_attached = mlab::attached(op);
   std::string error;
   mlab::RunResult result;
-  const bool ran = !r.emulate.empty() ? run_emulated(plan, r, executor, op, web.get(), &result, &error)
-                   : r.robots ? run_with_robots(plan, r, executor, op, web.get(), &result, &error)
-                              : run_in_simulator(plan, r, with_faults.faults, executor, op, web.get(), pacer.get(),
-                                                 &result, &error);
+  const bool ran = !r.emulate.empty() ? run_emulated(plan, r, executor, op, team_key, web.get(), &result, &error)
+                   : r.robots ? run_with_robots(plan, r, executor, op, team_key, web.get(), &result, &error)
+                              : run_in_simulator(plan, r, with_faults.faults, executor, op, team_key, web.get(),
+                                                 pacer.get(), &result, &error);
   if (!ran) {
     std::cerr << "mlab: " << error << "\n";
     return cli::kExitUsage;
@@ -474,6 +505,7 @@ int replay_run(const ReplaySettings& r) {
 struct WatchSettings {
   console::ServeRequest serve;
   console::WatchOptions options;
+  std::string team_key_path;  // --team-key
 };
 
 void add_watch_options(CLI::App& watch, WatchSettings* w) {
@@ -488,10 +520,18 @@ void add_watch_options(CLI::App& watch, WatchSettings* w) {
       ->type_name("MISSION");
   cli::add_number(watch, "--lost-after", &w->options.lost_after_s, "Silence after which a robot is shown lost (3)")
       ->type_name("S");
-  watch.footer("Serves until Ctrl-C. Exit status: 0 stopped, 2 usage or I/O.");
+  watch.add_option("--team-key", w->team_key_path,
+                   "Sign the pages' actions with this team key, for a run started with it (docs/security.md)")
+      ->type_name("FILE");
+  watch.footer("Serves until Ctrl-C. Exit status: 0 stopped, 1 the team key is no key, 2 usage or I/O.");
 }
 
 int watch_team(WatchSettings& w) {
+  runtime::lcm::TeamKey key;
+  if (!w.team_key_path.empty()) {
+    if (const auto status = load_team_key(w.team_key_path, &key)) return *status;
+    w.options.team_key = &key;
+  }
   bool made_token = false;
   std::string error;
   if (!console::make_server_config(w.serve, &w.options.server, &made_token, &error)) {
@@ -505,6 +545,21 @@ int watch_team(WatchSettings& w) {
     std::cerr << "mlab: " << error << "\n";
     return cli::kExitUsage;
   }
+  return cli::kExitOk;
+}
+
+// `mlab keygen FILE`: a new random team key, written where nothing is yet (or over it
+// with --force), readable by its owner only.
+int write_new_team_key(const std::string& path, bool force) {
+  runtime::lcm::TeamKey key;
+  std::string error;
+  if (!runtime::lcm::generate_team_key(&key, &error) ||
+      runtime::lcm::write_team_key(path, key, force, &error) != runtime::lcm::TeamKeyError::none) {
+    std::cerr << "mlab: keygen: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  std::cout << "mlab: a new team key in " << path << " (mode 0600): give it to every process of the team with "
+            << "--team-key\n";
   return cli::kExitOk;
 }
 
@@ -533,6 +588,7 @@ int main(int argc, char** argv) {
   add_replay_options(*replay, &replay_settings);
   std::vector<std::string> send_words;
   mlab::SendOptions send_options;
+  std::string send_options_key_path;
   auto* send = app.add_subcommand("send", "Send one operator action to a running mission (mlab run --listen)");
   send->add_option("ACTION", send_words, "The action's words: joystick 0 1, personality Aggressiveness 0.9, continue, ...")
       ->required();
@@ -544,6 +600,15 @@ int main(int argc, char** argv) {
   // Words after ACTION that look like options ("joystick 0 -1") are the action's.
   send->prefix_command();
   send->footer("Exit status: 0 the run carried it out, 1 it refused it or no run answered, 2 usage or LCM.");
+  send->add_option("--team-key", send_options_key_path, "Sign the action with this team key (docs/security.md)")
+      ->type_name("FILE");
+  std::string keygen_path;
+  bool keygen_force = false;
+  auto* keygen = app.add_subcommand("keygen", "Write a new random team key to FILE, readable by its owner only");
+  keygen->add_option("FILE", keygen_path, "Where the key goes: 64 hexadecimal digits and a newline, mode 0600")
+      ->required();
+  keygen->add_flag("--force", keygen_force, "Replace FILE if it exists");
+  keygen->footer("Exit status: 0 written, 2 usage, or FILE exists (without --force) or cannot be written.");
   WatchSettings watch_settings;
   auto* watch = app.add_subcommand("watch", "Serve a web console for a team already running anywhere LCM reaches");
   add_watch_options(*watch, &watch_settings);
@@ -565,8 +630,14 @@ int main(int argc, char** argv) {
     std::string words;
     for (const auto& w : send_words) words += (words.empty() ? "" : " ") + w;
     for (const auto& w : send->remaining()) words += (words.empty() ? "" : " ") + w;
+    runtime::lcm::TeamKey key;
+    if (!send_options_key_path.empty()) {
+      if (const auto status = load_team_key(send_options_key_path, &key)) return *status;
+      send_options.team_key = &key;
+    }
     return mlab::send_action(words, send_options, std::cout, std::cerr);
   }
+  if (keygen->parsed()) return write_new_team_key(keygen_path, keygen_force);
   if (run->parsed()) {
     if (run_settings.robots && run_settings.sim.inproc)
       return cli::usage_error(app, "--robots and --inproc exclude each other");

@@ -49,6 +49,8 @@ struct Settings {
   bool inproc = false, quiet = false;
   double max_time_s = 600.0, linger_s = 0.0;
   std::string picture, svg;
+  std::string team_key_path;             // --team-key
+  runtime::lcm::TeamKey team_key;        // read from it
 };
 
 // A word of the command line read by `parse`, which throws CLI11's usage error for a
@@ -125,6 +127,9 @@ void add_running_options(CLI::App& app, Settings* s) {
                   "Lockstep: perception again to a robot slow to answer (0.05; 0 never)")->type_name("S")->group(group);
   cli::add_number(app, "--wait-births", &s->server.wait_births_s,
                   "Wait for robot processes to announce themselves (30)")->type_name("S")->group(group);
+  app.add_option("--team-key", s->team_key_path,
+                 "Take mission steps, joysticks and controls only signed with this team key (docs/security.md)")
+      ->type_name("FILE")->group(group);
   cli::add_number(app, "--rate", &s->scenario.control_rate_hz, "Control rate (10)")->type_name("HZ")->group(group);
   cli::add_number(app, "--physics-rate", &s->scenario.physics_rate_hz, "Physics rate (20)")
       ->type_name("HZ")->group(group);
@@ -246,7 +251,7 @@ void run_loop(const Settings& s, Run* run) {
   }
 }
 
-void print_lcm_stats(const LcmServer& server, const SimulationMetrics& m, double wall_s) {
+void print_lcm_stats(const LcmServer& server, const SimulationMetrics& m, double wall_s, bool keyed) {
   const auto& s = server.stats();
   std::printf("simserver: lcm: %llu perceptions, %llu commands, %llu late, %llu malformed, %llu missed, "
               "%llu mission steps (%llu for unknown robots), %llu resent, %llu duplicate\n",
@@ -256,6 +261,11 @@ void print_lcm_stats(const LcmServer& server, const SimulationMetrics& m, double
               static_cast<unsigned long long>(s.unknown_missions),
               static_cast<unsigned long long>(s.perceptions_resent),
               static_cast<unsigned long long>(s.duplicate_commands));
+  if (keyed)
+    std::printf("simserver: team key: %llu commands taken, refused %llu unsigned, %llu forged, %llu replayed\n",
+                static_cast<unsigned long long>(s.auth.accepted),
+                static_cast<unsigned long long>(s.auth.unsigned_refused),
+                static_cast<unsigned long long>(s.auth.forged), static_cast<unsigned long long>(s.auth.replayed));
   if (s.latencies_us.empty()) return;
   std::vector<float> l = s.latencies_us;
   auto at = [&](double q) {
@@ -279,7 +289,7 @@ int report(const Settings& s, const Run& run, double wall_s) {
               static_cast<unsigned long long>(m.robot_collisions), m.mean_formation_error_m,
               m.max_formation_error_m);
   std::printf("simserver: trajectory hash %016llx\n", static_cast<unsigned long long>(m.trajectory_hash));
-  if (run.lcm_server) print_lcm_stats(*run.lcm_server, m, wall_s);
+  if (run.lcm_server) print_lcm_stats(*run.lcm_server, m, wall_s, s.server.team_key != nullptr);
   render::RenderOptions render_options;
   render_options.title = run.overlay.scenario;
   std::string error;
@@ -305,6 +315,16 @@ int main(int argc, char** argv) {
   if (settings.scenario.start.empty() || settings.scenario.goal.empty())
     return cli::usage_error(app, "--start and --goal are required");
 
+  if (!settings.team_key_path.empty()) {
+    std::string error;
+    const auto why = runtime::lcm::read_team_key(settings.team_key_path, &settings.team_key, &error);
+    if (why != runtime::lcm::TeamKeyError::none) {
+      std::cerr << "simserver: --team-key: " << error << "\n";
+      return why == runtime::lcm::TeamKeyError::io ? cli::kExitUsage : cli::kExitBadInput;
+    }
+    settings.server.team_key = &settings.team_key;
+    settings.server.auth_log = [](const std::string& line) { std::cerr << "simserver: team key: " << line << "\n"; };
+  }
   Run run;
   if (const auto status = build_world(settings, &run)) return *status;
   std::signal(SIGINT, on_signal);

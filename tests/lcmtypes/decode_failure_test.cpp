@@ -25,7 +25,8 @@ int decode_as(const std::vector<std::uint8_t>& bytes, std::size_t length) {
 #define COHORT_ALL_LCM_TYPES                                                                           \
   lcmt_vec2, lcmt_pose2, lcmt_obstacle, lcmt_teammate, lcmt_object, lcmt_loop_stats, lcmt_robot_birth,  \
       lcmt_robot_heartbeat, lcmt_robot_death, lcmt_mission_step, lcmt_perception, lcmt_command,         \
-      lcmt_robot_status, lcmt_teleautonomy, lcmt_parameter_change, lcmt_sim_control, lcmt_sim_clock
+      lcmt_robot_status, lcmt_teleautonomy, lcmt_parameter_change, lcmt_sim_control, lcmt_sim_clock,    \
+      lcmt_auth_stats, lcmt_signed
 
 /// Those and the console's and the simulator's state messages: every type there is.
 #define COHORT_EVERY_LCM_TYPE                                                                      \
@@ -124,7 +125,7 @@ std::vector<Codec> codecs() {
 
 TEST_CASE("the bytes of one message type fail to decode as any other type") {
   const std::vector<Codec> all = codecs<COHORT_ALL_LCM_TYPES>();
-  REQUIRE(all.size() == 17);
+  REQUIRE(all.size() == 19);
   for (const Codec& sent : all) {
     for (const Codec& reader : all) {
       if (sent.name == reader.name) continue;
@@ -141,7 +142,8 @@ TEST_CASE("every message type has its own fingerprint") {
       lcmt_robot_birth::getHash(),   lcmt_robot_heartbeat::getHash(), lcmt_robot_death::getHash(),
       lcmt_mission_step::getHash(),  lcmt_perception::getHash(),      lcmt_command::getHash(),
       lcmt_robot_status::getHash(),  lcmt_teleautonomy::getHash(),    lcmt_parameter_change::getHash(),
-      lcmt_sim_control::getHash(),   lcmt_sim_clock::getHash()};
+      lcmt_sim_control::getHash(),   lcmt_sim_clock::getHash(),       lcmt_auth_stats::getHash(),
+      lcmt_signed::getHash()};
   for (std::size_t i = 0; i < hashes.size(); ++i)
     for (std::size_t j = i + 1; j < hashes.size(); ++j) {
       INFO("types " << i << " and " << j);

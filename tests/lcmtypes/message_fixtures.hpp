@@ -12,6 +12,7 @@
 #include "cohort/lcmt_operator_request.hpp"
 #include "cohort/lcmt_obstacle.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
+#include "cohort/lcmt_auth_stats.hpp"
 #include "cohort/lcmt_parameter_refusal.hpp"
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_pose2.hpp"
@@ -26,6 +27,7 @@
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmt_teammate.hpp"
 #include "cohort/lcmt_teleautonomy.hpp"
+#include "cohort/lcmt_signed.hpp"
 #include "cohort/lcmt_trait.hpp"
 #include "cohort/lcmt_vec2.hpp"
 
@@ -130,6 +132,16 @@ inline lcmt_robot_birth make<lcmt_robot_birth>() {
 }
 
 template <>
+inline lcmt_auth_stats make<lcmt_auth_stats>() {
+  lcmt_auth_stats m{};
+  m.accepted = 41;
+  m.unsigned_refused = 3;
+  m.forged = 2;
+  m.replayed = 1;
+  return m;
+}
+
+template <>
 inline lcmt_robot_heartbeat make<lcmt_robot_heartbeat>() {
   lcmt_robot_heartbeat m{};
   m.utime = 1'700'000'000'987'654LL;
@@ -228,6 +240,7 @@ inline lcmt_robot_status make<lcmt_robot_status>() {
   m.parameter_values = {1.6, 0.1};
   m.num_parameters = static_cast<std::int32_t>(m.parameter_keys.size());
   m.loop = make<lcmt_loop_stats>();
+  m.auth = make<lcmt_auth_stats>();
   return m;
 }
 
@@ -550,6 +563,17 @@ inline lcmt_parameter_refusal make<lcmt_parameter_refusal>() {
   m.change_utime = 1'700'000'149'000'000LL;
   m.change = "param nonsense_gain 1";
   m.reason = "no parameter 'nonsense_gain'";
+  return m;
+}
+
+template <>
+inline lcmt_signed make<lcmt_signed>() {
+  lcmt_signed m{};
+  m.sender = "mlab:host:4242:1";
+  m.counter = 1'700'000'160'000'013LL;
+  for (int i = 0; i < 32; ++i) m.mac[i] = static_cast<std::uint8_t>(7 * i + 1);
+  m.payload = {0x10, 0x20, 0x30, 0x40, 0x50, 0x60, 0x70, 0x80, 0x01, 0x02};
+  m.payload_size = static_cast<std::int32_t>(m.payload.size());
   return m;
 }
 

@@ -124,3 +124,35 @@ TEST_CASE("a listening run refuses a request whose words are no action, with the
   CHECK(input.requests() == 1);
   CHECK(input.malformed() == 1);
 }
+
+TEST_CASE("a run that listens with a team key takes mlab send's action signed with it, and not one without") {
+  cohort::runtime::lcm::TeamKey key;
+  std::string error;
+  REQUIRE(cohort::runtime::lcm::generate_team_key(&key, &error));
+  ::lcm::LCM bus(url(7755));
+  std::vector<std::string> log;
+  LcmOperatorInput input(bus, true, &key, [&log](const std::string& line) { log.push_back(line); });
+  // Without the key: refused, counted, told, and never answered.
+  const Sent unsigned_send = send_async(7755, "joystick 0 1", 0.5).get();
+  std::vector<OperatorAction> actions;
+  input.poll(0.0, &actions);
+  CHECK(actions.empty());
+  CHECK(unsigned_send.status == kSendRefused);
+  CHECK(unsigned_send.err.find("A run with --team-key answers only requests signed with it") != std::string::npos);
+  CHECK(input.auth().unsigned_refused == 1);
+  REQUIRE(log.size() == 1);
+  CHECK(log[0] == "refused an unsigned message on COHORT/MLAB/SEND");
+  // With it: the action.
+  auto sent = std::async(std::launch::async, [&key] {
+    std::ostringstream out, err;
+    SendOptions o{url(7755), 0.0};
+    o.team_key = &key;
+    return send_action("joystick 0 1", o, out, err);
+  });
+  CHECK(sent.get() == kSendAccepted);
+  const auto taken = wait_for_action(input);
+  REQUIRE(taken.size() == 1);
+  CHECK(taken[0].verb == OperatorVerb::joystick);
+  CHECK(input.auth().accepted == 1);
+  CHECK(input.requests() == 1);
+}

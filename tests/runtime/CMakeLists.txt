@@ -7,4 +7,5 @@ cohort_add_test(runtime_ugv_tests SOURCES ugv_arbiter_test.cpp ugv_formation_tes
                 ugv_drive_test.cpp ugv_config_test.cpp ugv_teleautonomy_test.cpp LIBS cohort::runtime)
 cohort_add_test(runtime_schemas_tests SOURCES schemas_test.cpp avoid_past_test.cpp aura_test.cpp LIBS cohort::runtime)
 cohort_add_test(runtime_controller_tests SOURCES formation_robot_test.cpp LIBS cohort::runtime)
-cohort_add_test(runtime_lcm_tests SOURCES robot_host_test.cpp message_check_test.cpp LIBS cohort::runtime_lcm)
+cohort_add_test(runtime_lcm_tests SOURCES robot_host_test.cpp message_check_test.cpp command_auth_test.cpp
+                LIBS cohort::runtime_lcm)

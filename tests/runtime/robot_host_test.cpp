@@ -2,6 +2,7 @@
 #include "cohort/runtime/controllers/formation_robot.hpp"
 #include "cohort/runtime/exec/manual_clock.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/command_sender.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
 
 #include "cohort/lcmt_command.hpp"
@@ -519,4 +520,84 @@ TEST_CASE("a robot whose device faults announces its death and keeps silent, and
   CHECK(peer.statuses.size() > statuses);
   CHECK(host->stats().heartbeats > heartbeats);
   CHECK(peer.deaths.size() == 1);
+}
+
+TEST_CASE("with a team key the robot host takes only signed parameter changes and controls, and reports the rest") {
+  ::lcm::LCM bus("memq://");
+  Peer peer;
+  std::string error;
+  auto robot = FormationRobot::create({}, &error);
+  rl::TeamKey key, other;
+  for (std::size_t i = 0; i < key.bytes.size(); ++i) {
+    key.bytes[i] = static_cast<std::uint8_t>(i);
+    other.bytes[i] = static_cast<std::uint8_t>(i + 1);
+  }
+  rl::RobotHostConfig config;
+  config.id = 3;
+  config.shared_lcm = &bus;
+  config.status_period_s = 0.0;
+  config.team_key = &key;
+  std::vector<std::string> log;
+  config.auth_log = [&log](const std::string& line) { log.push_back(line); };
+  auto host = rl::RobotHost::create(*robot, config, &error);
+  REQUIRE(host);
+  bus.subscribe(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::status), &Peer::on_status, &peer);
+  lcmt_parameter_change change{};
+  change.target_robot_id = lcmt_parameter_change::ALL_ROBOTS;
+  change.kind = lcmt_parameter_change::KIND_KEY_VALUE;
+  change.key = "navigation_noise_gain";
+  const std::string params(lcmtypes::kParamsChannel);
+  const auto before = robot->parameters().get("navigation_noise_gain");
+  // Unsigned, as a console without the key sends it: refused.
+  change.value = 0.7;
+  bus.publish(params, &change);
+  host->spin_once(0);
+  CHECK(robot->parameters().get("navigation_noise_gain") == before);
+  // Signed with another key: forged.
+  rl::CommandSender stranger(bus, &other, "stranger");
+  REQUIRE(stranger.publish(params, change));
+  host->spin_once(0);
+  CHECK(robot->parameters().get("navigation_noise_gain") == before);
+  // Signed with the team's: applied.
+  rl::CommandSender console(bus, &key, "console");
+  change.value = 0.3;
+  REQUIRE(console.publish(params, change));
+  host->spin_once(0);
+  CHECK(robot->parameters().get("navigation_noise_gain") == 0.3);
+  // An unsigned QUIT is no QUIT; a signed one is.
+  lcmt_sim_control quit{};
+  quit.op = lcmt_sim_control::OP_QUIT;
+  const std::string control(lcmtypes::kSimControlChannel);
+  bus.publish(control, &quit);
+  host->spin_once(0);
+  CHECK_FALSE(host->quit_requested());
+  REQUIRE(console.publish(control, quit));
+  host->spin_once(0);
+  CHECK(host->quit_requested());
+  CHECK(host->stats().auth == rl::AuthCounts{2, 2, 1, 0});
+  CHECK(host->stats().parameter_changes == 1);
+  host->publish_status();
+  while (bus.handleTimeout(0) > 0) {
+  }
+  REQUIRE(!peer.statuses.empty());
+  const lcmt_auth_stats& reported = peer.statuses.back().auth;
+  CHECK(reported.accepted == 2);
+  CHECK(reported.unsigned_refused == 2);
+  CHECK(reported.forged == 1);
+  CHECK(reported.replayed == 0);
+  REQUIRE(log.size() == 3);
+  CHECK(log[0] == "refused an unsigned message on COHORT/PARAMS");
+  CHECK(log[1] == "refused a forged message on COHORT/PARAMS");
+  CHECK(log[2] == "refused an unsigned message on COHORT/SIM/CONTROL");
+}
+
+TEST_CASE("without a team key the robot host's status reports no authentication counts") {
+  Fixture f;
+  f.host->publish_status();
+  f.deliver();
+  REQUIRE(!f.peer.statuses.empty());
+  const lcmt_auth_stats& reported = f.peer.statuses.back().auth;
+  CHECK(reported.accepted == 0);
+  CHECK(reported.unsigned_refused == 0);
+  CHECK(f.host->stats().auth == rl::AuthCounts{});
 }

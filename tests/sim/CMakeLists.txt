@@ -11,3 +11,9 @@ target_compile_definitions(sim_integration_tests PRIVATE COHORT_MISSIONS_DIR="${
                            SIMSERVER_PATH="$<TARGET_FILE:simserver>"
                            FORMATION_ROBOT_PATH="$<TARGET_FILE:formation_robot>")
 add_dependencies(sim_integration_tests simserver formation_robot)
+# Signed commands (docs/security.md): a team key against an attacker on the same LCM,
+# with the simulation server in this process and formation_robot processes.
+cohort_add_test(sim_security_tests SOURCES security_test.cpp LIBS cohort::sim)
+target_compile_definitions(sim_security_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
+                           FORMATION_ROBOT_PATH="$<TARGET_FILE:formation_robot>")
+add_dependencies(sim_security_tests formation_robot)

@@ -23,6 +23,8 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_nomad150(const runtime::lcm::H
   body::BodyServerConfig server;
   server.lcm_url = request.lcm_url;
   server.rate_hz = request.rate_hz;
+  server.team_key = request.team_key;
+  server.auth_log = request.auth_log;
   server.teammates_from_status = spec.teammates_from_status;
   return body::HostedBody::start(std::move(base), request.robot_id, server, error);
 }
@@ -45,6 +47,8 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_hummer(const runtime::lcm::Har
   body::BodyServerConfig server;
   server.lcm_url = request.lcm_url;
   server.rate_hz = request.rate_hz;
+  server.team_key = request.team_key;
+  server.auth_log = request.auth_log;
   // The report's safety case: no command for 250 ms and the vehicle brakes to a stop.
   server.command_timeout_s = hw::hummer::kCommandTimeoutS;
   return body::HostedBody::start(std::move(vehicle), request.robot_id, server, error);

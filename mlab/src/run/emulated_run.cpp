@@ -3,6 +3,7 @@
 #include "cohort/lcmt_sim_control.hpp"
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/run/mission_executor.hpp"
+#include "cohort/runtime/lcm/command_sender.hpp"
 #include "cohort/mlab/run/robot_arguments.hpp"
 #include "cohort/mlab/run/robot_processes.hpp"
 #include "cohort/runtime/geometry.hpp"
@@ -127,7 +128,7 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
   for (const auto& robot : plan.robots) {
     const auto& pose = starts[static_cast<std::size_t>(robot.id)].pose;
     auto a = robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.robots.lcm_url,
-                             o.robots.operator_setup.personality_path);
+                             o.robots.operator_setup.personality_path, o.robots.team_key.path);
     const std::string where = ",x=" + exact_number(pose.position_m.x()) + ",y=" + exact_number(pose.position_m.y()) +
                               ",heading=" + exact_number(runtime::rad_to_deg(pose.heading_rad));
     const std::string& link = links[static_cast<std::size_t>(robot.id)];
@@ -148,7 +149,7 @@ bool run_emulated(const Plan& plan, const EmulatedRunOptions& o, const std::atom
   if (bus.good()) {
     lcmt_sim_control quit{};
     quit.op = lcmt_sim_control::OP_QUIT;
-    bus.publish(std::string(lcmtypes::kSimControlChannel), &quit);
+    runtime::lcm::CommandSender(bus, o.robots.team_key.key, "mlab").publish(std::string(lcmtypes::kSimControlChannel), quit);
   }
   robots.stop(3.0);
   emulator.stop(0.0);

@@ -5,9 +5,13 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <span>
+
 namespace cohort::mlab {
 
-LcmOperatorInput::LcmOperatorInput(::lcm::LCM& bus, bool drive_bus) : bus_(bus), drive_bus_(drive_bus) {
+LcmOperatorInput::LcmOperatorInput(::lcm::LCM& bus, bool drive_bus, const runtime::lcm::TeamKey* team_key,
+                                   runtime::lcm::CommandGate::Log auth_log)
+    : bus_(bus), drive_bus_(drive_bus), gate_(team_key, std::move(auth_log)) {
   subscription_ = bus_.subscribe(std::string(lcmtypes::kOperatorRequestChannel), &LcmOperatorInput::on_request, this);
 }
 
@@ -15,9 +19,11 @@ LcmOperatorInput::~LcmOperatorInput() {
   if (subscription_ != nullptr) bus_.unsubscribe(subscription_);
 }
 
-void LcmOperatorInput::on_request(const ::lcm::ReceiveBuffer* rb, const std::string&) {
+void LcmOperatorInput::on_request(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+  std::span<const std::uint8_t> message;
+  if (!gate_.admit(channel, {static_cast<const std::uint8_t*>(rb->data), rb->data_size}, &message)) return;
   lcmt_operator_request m;
-  if (m.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) {
+  if (m.decode(message.data(), 0, static_cast<int>(message.size())) < 0) {
     ++malformed_;
     return;
   }

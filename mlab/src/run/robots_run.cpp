@@ -11,6 +11,7 @@
 #include "cohort/mlab/run/run_loop.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
+#include "cohort/runtime/lcm/command_sender.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/lcm/message_check.hpp"
 #include "cohort/render/run_record.hpp"
@@ -159,6 +160,7 @@ class RobotsLink final : public TeamLink {
       : plan_(plan),
         o_(o),
         bus_(bus),
+        commands_(bus, o.team_key.key, "mlab"),
         listener_(listener),
         lcm_of_(std::move(lcm_of)),
         snapshot_(std::move(snapshot)),
@@ -239,7 +241,7 @@ class RobotsLink final : public TeamLink {
     const std::int32_t target =
         action.robot_id >= 0 ? lcm_of_[static_cast<std::size_t>(action.robot_id)] : lcmt_parameter_change::ALL_ROBOTS;
     const lcmt_parameter_change m = parameter_message(action, target, utime_now());
-    bus_.publish(std::string(lcmtypes::kParamsChannel), &m);
+    commands_.publish(std::string(lcmtypes::kParamsChannel), m);
     return true;
   }
 
@@ -289,7 +291,7 @@ class RobotsLink final : public TeamLink {
 
   void publish_joystick(const std::vector<std::int32_t>& ids) {
     for (const auto& m : joystick_.messages(ids, utime_now()))
-      bus_.publish(lcmtypes::team_channel(m.unit_name, lcmtypes::TeamChannel::teleop), &m);
+      commands_.publish(lcmtypes::team_channel(m.unit_name, lcmtypes::TeamChannel::teleop), m);
   }
 
   void publish_step(std::size_t k) {
@@ -297,12 +299,13 @@ class RobotsLink final : public TeamLink {
     runtime::lcm::to_message(current_[k], message_);
     message_.unit_name = current_unit_[k];
     message_.utime = utime_now();
-    bus_.publish(lcmtypes::robot_channel(lcm_of_[k], lcmtypes::RobotChannel::mission), &message_);
+    commands_.publish(lcmtypes::robot_channel(lcm_of_[k], lcmtypes::RobotChannel::mission), message_);
   }
 
   const Plan& plan_;
   const RobotsRunOptions& o_;
   ::lcm::LCM& bus_;
+  runtime::lcm::CommandSender commands_;  // steps, joysticks, changes: signed with a team key
   Listener& listener_;
   std::vector<std::int32_t> lcm_of_;
   render::WorldState snapshot_;
@@ -364,7 +367,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
     op.inputs.push_back(refusals.get());
   }
   if (op.listen) {
-    send_input = std::make_unique<LcmOperatorInput>(bus, false);
+    send_input = std::make_unique<LcmOperatorInput>(bus, false, o.team_key.key, o.team_key.log);
     op.inputs.push_back(send_input.get());
   }
   MissionExecutor executor(plan, o.executor);
@@ -395,6 +398,12 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   r.simulated = false;
   r.robots_lost = link.robots_lost();
   r.log_events = log ? log->events() : 0;
+  if (o.team_key.key) {
+    r.team_key = true;
+    if (send_input) r.mlab_auth = send_input->auth();
+    for (const auto& [id, robot] : listener.robots)
+      if (robot.has_report) r.robots_auth += runtime::lcm::from_message(robot.status.auth);
+  }
   write_pictures(plan, link.record(), o.picture_png, o.picture_svg, err);
   return true;
 }

@@ -25,6 +25,18 @@ void print_summary(const Plan& plan, const RunResult& r, std::ostream& out) {
                   r.mean_formation_error_m, r.max_formation_error_m, 100.0 * r.out_of_formation_share);
     out << line;
   }
+  if (r.team_key) {
+    const auto& m = r.mlab_auth;
+    const auto& t = r.robots_auth;
+    std::snprintf(line, sizeof line,
+                  "mlab: team key: mlab refused %llu unsigned, %llu forged, %llu replayed (took %llu); the robots "
+                  "refused %llu unsigned, %llu forged, %llu replayed (took %llu)\n",
+                  static_cast<unsigned long long>(m.unsigned_refused), static_cast<unsigned long long>(m.forged),
+                  static_cast<unsigned long long>(m.replayed), static_cast<unsigned long long>(m.accepted),
+                  static_cast<unsigned long long>(t.unsigned_refused), static_cast<unsigned long long>(t.forged),
+                  static_cast<unsigned long long>(t.replayed), static_cast<unsigned long long>(t.accepted));
+    out << line;
+  }
 }
 
 }  // namespace cohort::mlab

@@ -5,6 +5,7 @@
 #include "cohort/lcmtypes/channels.hpp"
 #include "cohort/mlab/operator/operator_action.hpp"
 #include "cohort/mlab/run/operator_event.hpp"
+#include "cohort/runtime/lcm/command_sender.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
@@ -63,12 +64,15 @@ int send_action(const std::string& words, const SendOptions& o, std::ostream& ou
   Answer answer;
   answer.origin = "send " + request.sender;
   bus.subscribe(std::string(lcmtypes::kOperatorChannel), &Answer::on_record, &answer);
-  bus.publish(std::string(lcmtypes::kOperatorRequestChannel), &request);
+  runtime::lcm::CommandSender sender(bus, o.team_key, "send");
+  sender.publish(std::string(lcmtypes::kOperatorRequestChannel), request);
   if (!(o.wait_s > 0.0)) return kSendAccepted;
   const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.wait_s));
   while (!answer.record && Clock::now() < until) bus.handleTimeout(50);
   if (!answer.record) {
-    err << "mlab: send: no run answered within " << o.wait_s << " s (is one running with --listen on this LCM?)\n";
+    err << "mlab: send: no run answered within " << o.wait_s << " s (is one running with --listen on this LCM?"
+        << (o.team_key ? " With the same --team-key?" : " A run with --team-key answers only requests signed with it.")
+        << ")\n";
     return kSendRefused;
   }
   const OperatorEvent event = operator_event_of(*answer.record);

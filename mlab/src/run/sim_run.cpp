@@ -15,6 +15,7 @@
 #include "team_joystick.hpp"
 #include "cohort/mlab/run/run_info.hpp"
 #include "cohort/mlab/run/run_log.hpp"
+#include "cohort/runtime/lcm/command_sender.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/sim/server/in_process_team.hpp"
 #include "cohort/sim/server/lcm_server.hpp"
@@ -74,13 +75,16 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   sc.shared_lcm = &bus;
   sc.faults = o.faults;
   sc.fault_seed = o.seed;
+  sc.team_key = o.team_key.key;
+  sc.auth_log = o.team_key.log;
   auto server = sim::LcmServer::create(simulation, sc, why);
   if (!server) return nullptr;
   std::vector<RobotLaunch> launches;
   for (const auto& robot : plan.robots)
     launches.push_back(
         {robot.id, o.kinds[robot.kind].executable, robot_arguments(plan, robot, o.seed, o.world.control_rate_hz, o.lcm_url,
-                                                                   o.operator_setup.personality_path)});
+                                                                   o.operator_setup.personality_path,
+                                                                   o.team_key.path)});
   if (!processes.start(launches, why)) {
     processes.stop(0.5);
     return nullptr;
@@ -103,8 +107,8 @@ bool default_robots_only(const SimRunOptions& o) {
 class SimLink final : public TeamLink {
  public:
   SimLink(const Plan& plan, const RunOperator& op, sim::Simulation& simulation, sim::InProcessTeam* team,
-          sim::LcmServer* server, ::lcm::LCM* bus, RunLog* log, RobotProcesses& processes, const sim::FaultPlan& faults,
-          std::int64_t wall_utime0, std::ostream& err)
+          sim::LcmServer* server, ::lcm::LCM* bus, const runtime::lcm::TeamKey* team_key, RunLog* log,
+          RobotProcesses& processes, const sim::FaultPlan& faults, std::int64_t wall_utime0, std::ostream& err)
       : plan_(plan),
         operator_(op),
         joystick_(plan),
@@ -112,6 +116,7 @@ class SimLink final : public TeamLink {
         team_(team),
         server_(server),
         bus_(bus),
+        commands_(bus ? std::make_unique<runtime::lcm::CommandSender>(*bus, team_key, "mlab") : nullptr),
         log_(log),
         processes_(processes),
         faults_(faults),
@@ -129,6 +134,12 @@ class SimLink final : public TeamLink {
   template <class Message>
   void publish(std::string_view channel, const Message& message) {
     if (bus_) bus_->publish(std::string(channel), &message);
+    else if (log_) log_->write_message(channel, message, stamp());
+  }
+  // A command to the robots: signed with the team key, if the run has one.
+  template <class Message>
+  void publish_command(std::string_view channel, const Message& message) {
+    if (commands_) commands_->publish(std::string(channel), message);
     else if (log_) log_->write_message(channel, message, stamp());
   }
 
@@ -208,7 +219,7 @@ class SimLink final : public TeamLink {
       const auto ids = joystick_.apply(action);
       for (const auto id : ids) simulation_.set_teleautonomy(id, joystick_.of(id));
       for (const auto& m : joystick_.messages(ids, stamp()))
-        publish(lcmtypes::team_channel(m.unit_name, lcmtypes::TeamChannel::teleop), m);
+        publish_command(lcmtypes::team_channel(m.unit_name, lcmtypes::TeamChannel::teleop), m);
       return true;
     }
     const runtime::Personality* personality = operator_.personality ? &*operator_.personality : nullptr;
@@ -219,7 +230,7 @@ class SimLink final : public TeamLink {
     }
     // Robot processes apply it themselves (those mlab starts get the personality file),
     // and say which they refuse (RobotRefusals).
-    publish(lcmtypes::kParamsChannel,
+    publish_command(lcmtypes::kParamsChannel,
             parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS,
                               stamp()));
     return true;
@@ -280,6 +291,7 @@ class SimLink final : public TeamLink {
   sim::InProcessTeam* team_;
   sim::LcmServer* server_;
   ::lcm::LCM* bus_;
+  std::unique_ptr<runtime::lcm::CommandSender> commands_;  // on bus_, when there is one
   ::lcm::LCM* listen_bus_ = nullptr;
   std::vector<render::RunMark> marks_;
   RunLog* log_;
@@ -349,15 +361,18 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
       listen_bus = std::make_unique<::lcm::LCM>(o.lcm_url);
       if (!listen_bus->good()) return fail("cannot open LCM at '" + o.lcm_url + "' to listen for mlab send");
     }
-    listener = std::make_unique<LcmOperatorInput>(bus ? *bus : *listen_bus, !bus);
+    listener = std::make_unique<LcmOperatorInput>(bus ? *bus : *listen_bus, !bus, o.team_key.key, o.team_key.log);
     op.inputs.push_back(listener.get());
   }
 
   const auto wall_start = Clock::now();
   const auto wall_utime0 =
       std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), log.get(), processes, o.faults,
-               wall_utime0, err);
+  // With a team key, what the robot processes refused, from their status.
+  std::unique_ptr<StatusReports> robot_statuses;
+  if (bus && o.team_key.key) robot_statuses = std::make_unique<StatusReports>(*bus);
+  SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), o.team_key.key, log.get(), processes,
+               o.faults, wall_utime0, err);
   link.set_listen_bus(listen_bus.get());
   link.publish(lcmtypes::kRunInfoChannel,
                make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
@@ -412,6 +427,13 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
       m.formation_samples > 0 ? static_cast<double>(m.out_of_formation_samples) / static_cast<double>(m.formation_samples)
                               : 0.0;
   r.log_events = log ? log->events() : 0;
+  if (o.team_key.key) {
+    r.team_key = true;
+    if (server) r.mlab_auth = server->stats().auth;
+    if (listener) r.mlab_auth += listener->auth();
+    if (robot_statuses)
+      for (const auto id : simulation->robot_ids()) r.robots_auth += robot_statuses->of(id).auth;
+  }
 
   if (!o.picture_png.empty() || !o.picture_svg.empty()) {
     render::RunRecord record = simulation->record();

@@ -17,6 +17,7 @@ RobotReport report_of(const lcmt_robot_status& m, std::int32_t id) {
   for (std::size_t i = 0; i < m.parameter_keys.size() && i < m.parameter_values.size(); ++i)
     r.parameters.emplace_back(m.parameter_keys[i], m.parameter_values[i]);
   for (const auto& t : m.traits) r.traits.push_back({t.name, t.position, t.keys});
+  r.auth = runtime::lcm::from_message(m.auth);
   return r;
 }
 

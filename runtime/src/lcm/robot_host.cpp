@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <string_view>
 
 namespace cohort::runtime::lcm {
@@ -51,7 +52,8 @@ struct RobotHost::Impl {
         executive({cfg.rate_hz}, cfg.lockstep ? static_cast<exec::Clock&>(tick_clock) : steady_clock, steady_clock),
         wall(cfg.wall_clock ? *cfg.wall_clock : steady_clock),
         housekeeping({cfg.status_period_s > 0.0 ? 1.0 / cfg.status_period_s : 1.0 / cfg.heartbeat_period_s}, wall,
-                     steady_clock) {}
+                     steady_clock),
+        gate(cfg.team_key, cfg.auth_log) {}
 
   Controller& controller;
   RobotHostConfig config;
@@ -62,6 +64,7 @@ struct RobotHost::Impl {
   exec::Executive executive;     // the control step, on the tick clock (lockstep) or steady
   exec::Clock& wall;
   exec::Executive housekeeping;  // heartbeat and status, on the wall clock
+  CommandGate gate;              // parameter changes and controls: signed, with a team key
   std::string perception_channel, command_channel, heartbeat_channel, status_channel;
   lcmt_perception perception_message;  // decoded into, storage reused
   lcmt_command command_message;
@@ -104,9 +107,19 @@ struct RobotHost::Impl {
     fresh_perception = true;
   }
 
-  void on_parameter(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
+  // What arrived on a command-like channel, as the gate lets it in.
+  bool admit(const ::lcm::ReceiveBuffer* buffer, const std::string& channel, std::span<const std::uint8_t>* message) {
+    const bool ok =
+        gate.admit(channel, {static_cast<const std::uint8_t*>(buffer->data), buffer->data_size}, message);
+    stats.auth = gate.counts();
+    return ok;
+  }
+
+  void on_parameter(const ::lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    std::span<const std::uint8_t> message;
+    if (!admit(buffer, channel, &message)) return;
     lcmt_parameter_change change;
-    if (change.decode(buffer->data, 0, buffer->data_size) < 0) {
+    if (change.decode(message.data(), 0, static_cast<int>(message.size())) < 0) {
       ++stats.malformed;
       return;
     }
@@ -141,9 +154,11 @@ struct RobotHost::Impl {
     lcm.publish(std::string(lcmtypes::kParamsRefusedChannel), &refusal);
   }
 
-  void on_control(const ::lcm::ReceiveBuffer* buffer, const std::string&) {
+  void on_control(const ::lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    std::span<const std::uint8_t> message;
+    if (!admit(buffer, channel, &message)) return;
     lcmt_sim_control control;
-    if (control.decode(buffer->data, 0, buffer->data_size) < 0) {
+    if (control.decode(message.data(), 0, static_cast<int>(message.size())) < 0) {
       ++stats.malformed;
       return;
     }
@@ -214,6 +229,7 @@ struct RobotHost::Impl {
       m.parameter_values[i] = *parameters[i].value;
     for (std::size_t i = 0; i < trait_positions.size(); ++i) m.traits[i].position = trait_positions[i];
     fill_loop_stats(m.loop);
+    to_message(stats.auth, m.auth);
     // Cycles with no perception yet are no steps: the pose is not known (see the message).
     if (!stepped_once) m.loop.cycles = 0;
     const int size = m.getEncodedSize();

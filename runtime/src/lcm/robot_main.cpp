@@ -3,6 +3,7 @@
 
 #include "cohort/runtime/lcm/robot_hardware.hpp"
 #include "cohort/runtime/lcm/robot_host.hpp"
+#include "cohort/runtime/lcm/team_key.hpp"
 #include "cohort/support/command_line.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "cohort/support/stop_with_parent.hpp"
@@ -35,6 +36,7 @@ struct Settings {
   std::vector<std::pair<std::string, double>> params;
   const HardwareKind* hardware = nullptr;  // --hw KIND:...
   std::string hardware_spec;               // what follows "KIND:"
+  std::string team_key_path;               // --team-key
 };
 
 // What --help says of --hw: the kinds this executable was linked with.
@@ -89,8 +91,12 @@ void add_options(CLI::App& app, Settings* s) {
     }
     s->hardware_spec = colon == std::string::npos ? "" : v.substr(colon + 1);
   }, hardware_help())->type_name("KIND:DEVICE[,KEY=VALUE...]");
-  app.footer("Exit status: 0 stopped by the simulator's QUIT or a signal, 1 the host failed, 2 usage, a refused "
-             "parameter or hardware that cannot be opened.");
+  app.add_option("--team-key", s->team_key_path,
+                 "Take parameter changes, controls, mission steps and the joystick only signed with this team key "
+                 "(mlab keygen; docs/security.md)")
+      ->type_name("FILE");
+  app.footer("Exit status: 0 stopped by the simulator's QUIT or a signal, 1 the host failed or the team key is no "
+             "key, 2 usage, a refused parameter, hardware that cannot be opened or a team key that cannot be read.");
 }
 
 // The personality file into `*personality`; false (message printed) when it cannot be.
@@ -121,6 +127,18 @@ int robot_main(int argc, char** argv, ControllerFactory make) {
   if (const auto status = cli::parse(app, argc, argv)) return *status;
 
   std::string error;
+  TeamKey team_key;
+  if (!s.team_key_path.empty()) {
+    const TeamKeyError why = read_team_key(s.team_key_path, &team_key, &error);
+    if (why != TeamKeyError::none) {
+      std::fprintf(stderr, "%s: --team-key: %s\n", argv[0], error.c_str());
+      return why == TeamKeyError::io ? cli::kExitUsage : cli::kExitBadInput;
+    }
+    s.config.team_key = &team_key;
+    s.config.auth_log = [program](const std::string& line) {
+      std::fprintf(stderr, "%s: team key: %s\n", program.c_str(), line.c_str());
+    };
+  }
   auto controller = make(s.seed, &error);
   if (!controller) {
     std::fprintf(stderr, "%s: %s\n", argv[0], error.c_str());
@@ -143,7 +161,8 @@ int robot_main(int argc, char** argv, ControllerFactory make) {
   if (s.hardware != nullptr) {
     s.config.lockstep = false;
     if (s.config.robot_type.empty()) s.config.robot_type = s.hardware->kind;
-    const HardwareRequest request{s.config.id, s.config.lcm_url, s.config.rate_hz, s.hardware_spec};
+    const HardwareRequest request{s.config.id, s.config.lcm_url, s.config.rate_hz, s.hardware_spec,
+                                  s.config.team_key, s.config.auth_log};
     hardware = s.hardware->open(request, &error);
     if (!hardware) {
       std::fprintf(stderr, "%s: --hw %s: %s\n", argv[0], s.hardware->kind.c_str(), error.c_str());

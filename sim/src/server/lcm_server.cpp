@@ -4,6 +4,7 @@
 #include "cohort/body/presence_watch.hpp"
 #include "cohort/body/team_inbox.hpp"
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/runtime/lcm/command_sender.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/rng.hpp"
 
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <thread>
 
 namespace cohort::sim {
@@ -47,6 +49,8 @@ struct LcmServer::Impl final : body::PresenceListener {
   lcmt_command command_message;
   std::unique_ptr<body::TeamInbox> inbox;  // the console's mission steps and joystick
   std::unique_ptr<body::PresenceWatch> presence;
+  std::unique_ptr<runtime::lcm::CommandGate> control_gate;  // simulator control, signed with a team key
+  std::unique_ptr<runtime::lcm::CommandSender> control_sender;  // the QUIT it sends
   std::vector<std::uint8_t> buffer;
   std::vector<std::vector<std::uint8_t>> sent_perception;  // by robot position: this tick's, encoded; empty: none
   runtime::Perception perception;
@@ -116,9 +120,11 @@ struct LcmServer::Impl final : body::PresenceListener {
     lose(m.robot_id, "died: " + m.reason);
   }
 
-  void on_control(const ::lcm::ReceiveBuffer* rb, const std::string&) {
+  void on_control(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+    std::span<const std::uint8_t> message;
+    if (!control_gate->admit(channel, {static_cast<const std::uint8_t*>(rb->data), rb->data_size}, &message)) return;
     lcmt_sim_control m;
-    if (m.decode(rb->data, 0, rb->data_size) < 0) {
+    if (m.decode(message.data(), 0, static_cast<int>(message.size())) < 0) {
       ++own_malformed;
       return;
     }
@@ -236,7 +242,10 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
                                                [p](std::int32_t id, const runtime::MissionStep& step) {
                                                  p->sim->set_mission(id, step);
                                                  ++p->stats.missions;
-                                               });
+                                               },
+                                               config.team_key, config.auth_log);
+  p->control_gate = std::make_unique<runtime::lcm::CommandGate>(config.team_key, config.auth_log);
+  p->control_sender = std::make_unique<runtime::lcm::CommandSender>(*p->bus, config.team_key, "simserver");
   p->bus->subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);
   return std::unique_ptr<LcmServer>(new LcmServer(std::move(impl)));
 }
@@ -315,7 +324,7 @@ void LcmServer::spin(int timeout_ms) { impl_->drain(timeout_ms); }
 void LcmServer::publish_quit() {
   lcmt_sim_control quit{};
   quit.op = lcmt_sim_control::OP_QUIT;
-  impl_->bus->publish(std::string(lcmtypes::kSimControlChannel), &quit);
+  impl_->control_sender->publish(std::string(lcmtypes::kSimControlChannel), quit);
 }
 
 bool LcmServer::quit_requested() const { return impl_->quit; }
@@ -333,6 +342,8 @@ const LcmServerStats& LcmServer::stats() const {
   LcmServerStats& s = impl_->stats;
   s.malformed = impl_->own_malformed + impl_->presence->malformed() + impl_->inbox->stats().malformed;
   s.unknown_missions = impl_->inbox->stats().unknown_missions;
+  s.auth = impl_->inbox->stats().auth;
+  s.auth += impl_->control_gate->counts();
   return s;
 }
 const std::vector<std::pair<std::int32_t, std::string>>& LcmServer::lost() const { return impl_->lost; }

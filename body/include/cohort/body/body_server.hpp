@@ -40,6 +40,10 @@ struct BodyServerConfig {
   bool teammates_from_status = true;
   /// A status report older than this gives no teammate, s; > 0.
   double teammate_max_age_s = 10.0;
+  /// The team key: mission steps and joysticks are taken only signed with it (null:
+  /// as they come; docs/security.md). Must outlive the server.
+  const runtime::lcm::TeamKey* team_key = nullptr;
+  runtime::lcm::CommandGate::Log auth_log;  ///< Where the first refusals are told.
 };
 
 /// A body and the robot id whose executable drives it.

@@ -4,6 +4,7 @@
 /// mission step (COHORT/ROBOT/<id>/MISSION) and each unit's teleautonomy vector
 /// (COHORT/TEAM/<unit>/TELEOP). A producer fills both into the perception it sends.
 
+#include "cohort/runtime/lcm/command_gate.hpp"
 #include "cohort/runtime/mission_step.hpp"
 #include "cohort/runtime/perception.hpp"
 
@@ -13,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,7 @@ struct TeamInboxStats {
   std::uint64_t unknown_missions = 0;  ///< For a robot id not served here (dropped).
   std::uint64_t teleops = 0;           ///< Teleautonomy messages taken.
   std::uint64_t malformed = 0;         ///< Failed to decode, or out of range (dropped).
+  runtime::lcm::AuthCounts auth;       ///< Taken and refused with the team key.
 };
 
 class TeamInbox {
@@ -36,7 +39,10 @@ class TeamInbox {
   using MissionSink = std::function<void(std::int32_t robot_id, const runtime::MissionStep& step)>;
 
   /// Serves the robots `robot_ids`; subscribes on `bus`, which must outlive the inbox.
-  TeamInbox(::lcm::LCM& bus, const std::vector<std::int32_t>& robot_ids, MissionSink sink = {});
+  /// With `team_key` (null: none; must outlive the inbox) it takes only steps and
+  /// joysticks signed with it, and tells the first refusals to `auth_log`.
+  TeamInbox(::lcm::LCM& bus, const std::vector<std::int32_t>& robot_ids, MissionSink sink = {},
+            const runtime::lcm::TeamKey* team_key = nullptr, runtime::lcm::CommandGate::Log auth_log = {});
   TeamInbox(const TeamInbox&) = delete;
   TeamInbox& operator=(const TeamInbox&) = delete;
 
@@ -60,7 +66,10 @@ class TeamInbox {
   Slot* slot(std::int32_t id);
   const Slot* slot(std::int32_t id) const;
 
+  bool admit(const ::lcm::ReceiveBuffer* rb, const std::string& channel, std::span<const std::uint8_t>* message);
+
   MissionSink sink_;
+  runtime::lcm::CommandGate gate_;
   std::vector<std::int32_t> slot_of_id_;  // robot id -> index in slots_, -1 if not served
   std::vector<Slot> slots_;
   std::map<std::string, runtime::Teleautonomy, std::less<>> teleop_by_unit_;

@@ -8,6 +8,7 @@
 /// that listens (`mlab run --listen`) carries them out or refuses them, and each page
 /// is answered from the run's record (COHORT/MLAB/OPERATOR).
 
+#include "cohort/runtime/lcm/team_key.hpp"
 #include "cohort/console/console_server.hpp"
 
 #include <atomic>
@@ -25,6 +26,10 @@ struct WatchOptions {
   double lost_after_s = 3.0;  ///< Wall time without a word after which a robot is shown lost.
   double frame_rate_hz = 15.0;
   double answer_wait_s = 3.0;  ///< Wall time a page's action waits for the run's answer before it is refused.
+  /// The team key (--team-key; docs/security.md): the pages' actions go to the run
+  /// signed with it, as `mlab send --team-key` sends them. Null: unsigned. It is not
+  /// the console's token, which the pages show to the console. Must outlive the watch.
+  const runtime::lcm::TeamKey* team_key = nullptr;
 };
 
 /// Serves until `stop` is set. Prints where the console is on `out`, and what the

@@ -14,6 +14,7 @@
 #include "cohort/mlab/run/run_observer.hpp"
 #include "cohort/mlab/run/run_operator.hpp"
 #include "cohort/mlab/run/run_result.hpp"
+#include "cohort/mlab/run/team_key_setup.hpp"
 
 #include <atomic>
 #include <ostream>
@@ -41,6 +42,7 @@ struct RobotsRunOptions {
   /// The robots were put at their START places (emulated ones, mlab run --emulate):
   /// no note that START cannot move them.
   bool placed_at_start = false;
+  TeamKeySetup team_key;  ///< The team key (--team-key): steps, joysticks and changes go out signed.
 };
 
 /// Runs `plan` with the robots out there. Mission time is the robots' own (the

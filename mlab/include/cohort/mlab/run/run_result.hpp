@@ -2,6 +2,7 @@
 /// How a run ended, whatever carried it out, and the summary lines every run ends with.
 
 #include "cohort/mlab/plan.hpp"
+#include "cohort/runtime/lcm/command_gate.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -29,6 +30,11 @@ struct RunResult {
   double mean_formation_error_m = 0.0;
   double max_formation_error_m = 0.0;
   double out_of_formation_share = 0.0;  ///< Of those robot-ticks, farther than the slop.
+  /// With a team key (--team-key): what mlab itself took and refused (mission steps,
+  /// joysticks and controls its simulator hears, mlab send's requests), and what the
+  /// robot processes report in their status. No line in the summary without a key.
+  bool team_key = false;
+  runtime::lcm::AuthCounts mlab_auth, robots_auth;
 };
 
 /// The summary lines every run ends with.

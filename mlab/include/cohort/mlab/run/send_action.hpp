@@ -2,6 +2,8 @@
 /// `mlab send ACTION ...`: one operator action, in its words (docs/operator.md), to a
 /// running mission that listens (`mlab run --listen`), over LCM; then the run's answer.
 
+#include "cohort/runtime/lcm/team_key.hpp"
+
 #include <iosfwd>
 #include <string>
 
@@ -15,6 +17,9 @@ inline constexpr int kSendUsage = 2;     ///< The words are no action, or LCM do
 struct SendOptions {
   std::string lcm_url;  ///< "" is LCM's default.
   double wait_s = 2.0;  ///< How long to wait for the run's answer (wall time); 0: do not wait.
+  /// Sign the request with this team key (--team-key; docs/security.md): a run with a
+  /// key takes no other. Null: unsigned. Must outlive the call.
+  const runtime::lcm::TeamKey* team_key = nullptr;
 };
 
 /// Parses `words` (refused before anything is sent when they are no action: the

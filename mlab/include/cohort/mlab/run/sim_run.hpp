@@ -12,6 +12,7 @@
 #include "cohort/mlab/run/run_pacer.hpp"
 #include "cohort/mlab/run/run_operator.hpp"
 #include "cohort/mlab/run/run_result.hpp"
+#include "cohort/mlab/run/team_key_setup.hpp"
 #include "cohort/mlab/run/world_setup.hpp"
 #include "cohort/runtime/controller.hpp"
 
@@ -46,6 +47,7 @@ struct SimRunOptions {
   RunPacer* pacer = nullptr;        ///< Paces it (--realtime, pause); null: as fast as it goes.
   RunOperator operator_setup;       ///< The operator, if any (docs/operator.md).
   sim::FaultPlan faults;            ///< Robot processes: faults put in on purpose (--fault).
+  TeamKeySetup team_key;            ///< Robot processes: the team key (--team-key); none in process.
 };
 
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.

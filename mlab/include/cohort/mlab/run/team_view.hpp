@@ -4,6 +4,7 @@
 /// own status reports when mlab commands real robots. And what the robots report of
 /// themselves, for whoever watches the run (the web console).
 
+#include "cohort/runtime/lcm/command_gate.hpp"
 #include "cohort/runtime/geometry.hpp"
 
 #include <cstdint>
@@ -53,6 +54,8 @@ struct RobotReport {
   std::vector<std::pair<std::string, double>> parameters;
   /// Its traits; empty when it has none (or does not report them: robots in process).
   std::vector<TraitReport> traits;
+  /// The command-like messages it took and refused with the team key (its status's).
+  runtime::lcm::AuthCounts auth;
   friend bool operator==(const RobotReport&, const RobotReport&) = default;
 };
 

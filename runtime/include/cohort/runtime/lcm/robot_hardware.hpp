@@ -10,6 +10,9 @@
 /// The runtime knows no driver and no serial library: the drivers are linked into the
 /// robot executables (cmake/CohortCnl.cmake links the registration of Cohort's own).
 
+#include "cohort/runtime/lcm/command_gate.hpp"
+#include "cohort/runtime/lcm/team_key.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -32,6 +35,10 @@ struct HardwareRequest {
   std::string lcm_url;      ///< The robot's LCM ("" LCM's default).
   double rate_hz = 10.0;    ///< The robot's control rate: perceptions go out at it.
   std::string spec;         ///< What follows "KIND:" in --hw.
+  /// The robot's team key (--team-key), or null: the driver takes mission steps and
+  /// the joystick only signed with it (docs/security.md). Outlives the hardware.
+  const TeamKey* team_key = nullptr;
+  CommandGate::Log auth_log;  ///< Where the first refusals are told.
 };
 
 using HardwareOpener = std::unique_ptr<RobotHardware> (*)(const HardwareRequest& request, std::string* error);

@@ -8,6 +8,7 @@
 
 #include "cohort/runtime/controller.hpp"
 #include "cohort/runtime/exec/clock.hpp"
+#include "cohort/runtime/lcm/command_gate.hpp"
 #include "cohort/runtime/lcm/robot_hardware.hpp"
 #include "cohort/runtime/params/personality.hpp"
 
@@ -51,6 +52,12 @@ struct RobotHostConfig {
   /// on the next perception. A robot whose device is faulted at the start keeps silent
   /// until it is not.
   const RobotHardware* hardware = nullptr;
+  /// The team key (docs/security.md): when set, parameter and personality changes and
+  /// the simulator's controls are taken only signed with it, and the others are counted
+  /// (RobotHostStats::auth, the status's `auth`) and the first few told to `auth_log`.
+  /// Null: taken as they come. Must outlive the host.
+  const TeamKey* team_key = nullptr;
+  CommandGate::Log auth_log;
 };
 
 /// Counters a test or the heartbeat can read.
@@ -67,6 +74,7 @@ struct RobotHostStats {
   std::uint64_t heartbeats = 0;
   std::uint64_t statuses = 0;      ///< Status messages published.
   std::uint64_t hardware_faults = 0;  ///< Times the robot's device became faulted (each announced as a death).
+  AuthCounts auth;                    ///< Command-like messages taken and refused with the team key.
 };
 
 class RobotHost {
@@ -105,13 +113,14 @@ class RobotHost {
 
 /// The whole main of a robot executable: parses `--id N --lcm-url URL --rate HZ
 /// [--realtime] [--seed N] [--personality FILE] [--param key=value ...] [--name S]
-/// [--robot-type S] [--hw KIND:DEVICE[,...]]` (also --help, and --version: the
+/// [--robot-type S] [--hw KIND:DEVICE[,...]] [--team-key FILE]` (also --help, and --version: the
 /// executable's name and Cohort's version), makes the controller with
 /// `make(seed, &error)`, applies the parameters, opens the hardware asked for (a kind
 /// registered with register_hardware_kind; it runs in real time, and the robot type
 /// defaults to the kind), and runs the host until SIGINT/SIGTERM or QUIT. Exit status:
-/// 0 ok, 1 runtime failure, 2 usage, a refused parameter or hardware that cannot be
-/// opened.
+/// 0 ok, 1 runtime failure or a team key file that is no key (or others may read it),
+/// 2 usage, a refused parameter, hardware that cannot be opened or a team key file that
+/// cannot be read.
 using ControllerFactory = std::unique_ptr<Controller> (*)(std::uint64_t seed, std::string* error);
 int robot_main(int argc, char** argv, ControllerFactory make);
 

@@ -13,6 +13,8 @@
 /// time: ticks follow the wall clock (times the speed factor) and act on the latest
 /// command of each robot.
 
+#include "cohort/runtime/lcm/command_gate.hpp"
+#include "cohort/runtime/lcm/team_key.hpp"
 #include "cohort/sim/server/fault_plan.hpp"
 #include "cohort/sim/server/roster.hpp"
 #include "cohort/sim/server/simulation.hpp"
@@ -47,6 +49,11 @@ struct LcmServerConfig {
   /// for whoever holds the processes.
   FaultPlan faults;
   std::uint64_t fault_seed = 1;     ///< The loss's draws.
+  /// The team key (docs/security.md): mission steps, joysticks and controls are taken
+  /// only signed with it, and the QUIT it sends is signed (null: as they come). The
+  /// perceptions and commands of lockstep stay unsigned. Must outlive the server.
+  const runtime::lcm::TeamKey* team_key = nullptr;
+  runtime::lcm::CommandGate::Log auth_log;  ///< Where the first refusals are told.
 };
 
 struct LcmServerStats {
@@ -61,6 +68,7 @@ struct LcmServerStats {
   std::uint64_t missions = 0;          ///< Mission steps set on a robot of the world.
   std::uint64_t unknown_missions = 0;  ///< For a robot id the world does not have (dropped).
   std::uint64_t dropped_by_fault = 0;  ///< Perceptions and commands the fault plan dropped.
+  runtime::lcm::AuthCounts auth;       ///< Steps, joysticks and controls taken and refused with the team key.
   /// Lockstep: for each command, microseconds from publishing the robot's perception
   /// to receiving its answer (wall clock: LCM, the robot's step and the way back;
   /// for a robot sent its perception again, from the first sending).
