@@ -372,3 +372,54 @@ TEST_CASE("robots with a CDL-declared personality move a declared trait, and say
     if (!record.accepted && record.origin.rfind("robot ", 0) == 0) ++refusals;
   CHECK(refusals == 8);
 }
+
+TEST_CASE("with a team key robot processes take the operator's signed changes at the same tick as without one") {
+  const std::string key = temp_path("team.key");
+  std::filesystem::remove(key);
+  ChildProcess keygen({MLAB_PATH, "keygen", key}, temp_path("keygen.txt"));
+  REQUIRE(keygen.wait(std::chrono::seconds(10)) == 0);
+  CHECK((std::filesystem::status(key).permissions() & std::filesystem::perms::all) ==
+        (std::filesystem::perms::owner_read | std::filesystem::perms::owner_write));
+  const std::string op = script("keyed", "at 5 param navigation_move_to_goal_gain 0.3\nat 9 personality Wanderlust 1\n");
+  const Run inproc = mlab({"--inproc", "--operator", op, kRun}, "keyed_inproc");
+  const Run keyed = mlab({"--lcm-url", lcm_url(7748), "--team-key", key, "--operator", op, kRun}, "keyed_processes");
+  INFO(keyed.output);
+  REQUIRE(inproc.status == 0);
+  REQUIRE(keyed.status == 0);
+  CHECK(value_after(keyed.output, "trajectory hash") == value_after(inproc.output, "trajectory hash"));
+  CHECK(keyed.output.find("mlab: team key: mlab refused 0 unsigned, 0 forged, 0 replayed") != std::string::npos);
+  CHECK(keyed.output.find("the robots refused 0 unsigned, 0 forged, 0 replayed") != std::string::npos);
+  CHECK(inproc.output.find("team key") == std::string::npos);
+  std::filesystem::remove(key);
+}
+
+TEST_CASE("mlab keygen will not overwrite a key, and a key file that is missing, open to others or no key is refused") {
+  const std::string key = temp_path("refused.key");
+  std::filesystem::remove(key);
+  const auto status_of = [](std::vector<std::string> argv, const std::string& tag, std::string* output) {
+    ChildProcess p(std::move(argv), temp_path(tag + ".txt"));
+    const int status = p.wait(std::chrono::seconds(30));
+    *output = p.output();
+    return status;
+  };
+  std::string out;
+  REQUIRE(status_of({MLAB_PATH, "keygen", key}, "keygen1", &out) == 0);
+  CHECK(status_of({MLAB_PATH, "keygen", key}, "keygen2", &out) == 2);
+  CHECK(out.find("mlab: keygen: '" + key + "' exists (--force replaces it)") != std::string::npos);
+  CHECK(status_of({MLAB_PATH, "keygen", "--force", key}, "keygen3", &out) == 0);
+  std::filesystem::permissions(key, std::filesystem::perms::group_read, std::filesystem::perm_options::add);
+  CHECK(status_of({MLAB_PATH, "run", "--inproc", "--team-key", key, kRun}, "open_key", &out) == 1);
+  CHECK(out.find("is readable or writable by its group or others (chmod 600 it)") != std::string::npos);
+  CHECK(status_of({TEMPERAMENT_PATH, "--id", "0", "--team-key", key}, "open_key_robot", &out) == 1);
+  CHECK(out.find("--team-key: team key '" + key + "' is readable or writable") != std::string::npos);
+  std::filesystem::remove(key);
+  { std::ofstream(key) << "not a key\n"; }
+  std::filesystem::permissions(key, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write,
+                               std::filesystem::perm_options::replace);
+  CHECK(status_of({MLAB_PATH, "send", "--team-key", key, "continue"}, "bad_key", &out) == 1);
+  CHECK(out.find("is not a key: it must hold 64 hexadecimal digits") != std::string::npos);
+  std::filesystem::remove(key);
+  CHECK(status_of({MLAB_PATH, "run", "--inproc", "--team-key", key, kRun}, "missing_key", &out) == 2);
+  CHECK(out.find("mlab: --team-key: cannot read team key '" + key + "'") != std::string::npos);
+  CHECK(status_of({TEMPERAMENT_PATH, "--id", "0", "--team-key", key}, "missing_key_robot", &out) == 2);
+}
