@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "hummer-emulator: cannot write %s\n", trace_path.c_str());
       return cli::kExitUsage;
     }
-    std::fprintf(trace, "time_s,hummer,x_m,y_m,heading_deg,speed_mps,wheel_deg,brake,throttle\n");
+    std::fprintf(trace, "time_s,hummer,x_m,y_m,heading_deg,speed_mps,wheel_deg,brake,throttle,belt_slip_deg\n");
   }
   std::fflush(stdout);
 
@@ -222,9 +222,9 @@ int main(int argc, char** argv) {
       next_trace_s += 0.1;
       for (std::size_t i = 0; i < hummers.size(); ++i) {
         const auto& t = hummers[i].vehicle->truth();
-        std::fprintf(trace, "%.2f,%zu,%.3f,%.3f,%.2f,%.4f,%.3f,%.4f,%.4f\n", t.time_s, i, t.x_m, t.y_m,
+        std::fprintf(trace, "%.2f,%zu,%.3f,%.3f,%.2f,%.4f,%.3f,%.4f,%.4f,%.3f\n", t.time_s, i, t.x_m, t.y_m,
                      runtime::rad_to_deg(t.heading_rad), t.speed_mps, t.wheel_angle_deg, t.brake_fraction,
-                     t.throttle_fraction);
+                     t.throttle_fraction, t.belt_slip_deg);
       }
       std::fflush(trace);
     }

@@ -194,3 +194,21 @@ TEST_CASE("lost counter pulses are detected, reported and end in a safe stop") {
   CHECK(rig.truth().speed_mps == 0.0);
   CHECK(rig.truth().throttle_fraction == 0.0);
 }
+
+TEST_CASE("a turn of the wheels still running when the vehicle stops is stopped where they are: the belt does not slip") {
+  Rig rig;
+  rig.body->act(rig.time_s, steer_speed(0.0, 3 * kMph));
+  rig.run(15.0);
+  REQUIRE(rig.truth().speed_mps > 1.5 * kMph);
+  // A full turn takes the wheels over 1.5 s; the stop comes 0.3 s into it.
+  rig.body->act(rig.time_s, steer_speed(30.0, 3 * kMph));
+  rig.run(0.3);
+  rig.body->act(rig.time_s, steer_speed(30.0, 0.0));
+  rig.run(10.0);
+  CHECK(rig.truth().speed_mps == 0.0);
+  CHECK(rig.truth().wheel_angle_deg > 2.0);
+  CHECK(rig.truth().wheel_angle_deg < 20.0);
+  CHECK(std::fabs(rig.truth().belt_slip_deg) < 0.5);
+  CHECK(std::fabs(rig.last.steer_rad - runtime::deg_to_rad(rig.truth().wheel_angle_deg)) < runtime::deg_to_rad(0.5));
+  CHECK_FALSE(rig.body->faulted(nullptr));
+}

@@ -68,7 +68,7 @@ TraceRow last_row(const std::string& path) {
   std::stringstream fields(last);
   std::string f;
   while (std::getline(fields, f, ',')) v.push_back(std::atof(f.c_str()));
-  if (v.size() == 9) row = {v[0], v[8], v[5]};
+  if (v.size() == 10) row = {v[0], v[8], v[5]};
   return row;
 }
 

@@ -153,6 +153,7 @@ void HummerVehicle::sample() {
   const double wheel = std::clamp(wheel_before + follow * moved, -stop_counts, stop_counts);
   wheel_offset_counts_ = steer_.position_counts - wheel;
   truth_.wheel_angle_deg = wheel / stack::kSteerCountsPerDeg;
+  truth_.belt_slip_deg = wheel_offset_counts_ / stack::kSteerCountsPerDeg;
 
   // The throttle servo: moves while driven, stays put unpowered.
   if (!throttle_.stuck && throttle_.clutch) {

@@ -111,14 +111,21 @@ bool HummerBody::sense(double time_s, runtime::Perception& out) {
     return false;
   }
 
-  // The wheels.
-  if (!safe_) {
+  // The wheels: turned while the vehicle goes and is not stopping; else a move still
+  // running is stopped where they are (at a crawl the belt slips).
+  if (stopping || !s.steer.can_turn()) {
+    if (!s.steer.hold()) {
+      fault(s.steer.error());
+      s.speed.stop(time_s);
+      return false;
+    }
+  } else {
     double wheel_deg = wanted_wheel_deg_;
     if (heading_mode_) {
       wheel_deg = runtime::rad_to_deg(config_.heading_gain * runtime::wrap_angle(wanted_heading_rad_ - pose_.heading_rad));
     }
     wheel_deg = std::clamp(wheel_deg, -stack::kSteerMaxDeg, stack::kSteerMaxDeg);
-    if (std::fabs(wheel_deg - s.steer.commanded_deg()) > kSteerDeadbandDeg && s.steer.can_turn()) {
+    if (std::fabs(wheel_deg - s.steer.commanded_deg()) > kSteerDeadbandDeg) {
       if (!s.steer.set_angle(wheel_deg)) {
         fault(s.steer.error());
         s.speed.stop(time_s);

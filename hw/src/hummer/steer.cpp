@@ -22,12 +22,26 @@ bool Steer::initialize() {
          read_real_position(&zero_counts_);
 }
 
-bool Steer::can_turn() const { return speed_.mph() >= kMinSpeedMph; }
+bool Steer::can_turn() const {
+  const double min_mps = kMinSpeedMph * stack::kMpsPerMph;
+  return speed_.mps() >= min_mps && speed_.last_cycle_mps() >= min_mps;
+}
+
+bool Steer::hold() {
+  ChipStatus status;
+  if (!read_status(&status)) return false;
+  if (status.trajectory_complete()) return true;
+  std::int32_t desired = 0;
+  if (!stop_abruptly() || !read_desired_position(&desired)) return false;
+  commanded_deg_ = (desired - zero_counts_) / stack::kSteerCountsPerDeg;
+  return true;
+}
 
 bool Steer::set_angle(double angle_deg, double velocity_deg_s, double acceleration_deg_s2) {
   if (!can_turn()) {
     char text[96];
-    std::snprintf(text, sizeof text, "not turned below %.0f mph (at %.1f mph)", kMinSpeedMph, speed_.mph());
+    std::snprintf(text, sizeof text, "not turned below %.0f mph (at %.1f mph)", kMinSpeedMph,
+                  std::min(speed_.mps(), speed_.last_cycle_mps()) / stack::kMpsPerMph);
     return fail(text);
   }
   const double a = std::clamp(angle_deg, -stack::kSteerMaxDeg, stack::kSteerMaxDeg);

@@ -45,6 +45,7 @@ struct HummerTruth {
   double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
   double speed_mps = 0.0;
   double wheel_angle_deg = 0.0;   ///< The front wheels, + left.
+  double belt_slip_deg = 0.0;     ///< The steering motor's encoder less the wheels (the belt's slip so far).
   double brake_fraction = 0.0;    ///< The pedal, 0 released .. 1 down.
   double throttle_fraction = 0.0; ///< The servo, 0 closed .. 1 open.
   double engine_force_n = 0.0;

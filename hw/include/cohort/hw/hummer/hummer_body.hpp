@@ -5,7 +5,9 @@
 ///   one is given); the speed is the Speed class's; the wheels' angle the steering's
 ///   encoder. The body's loop runs here, at the server's rate (10 Hz, more than the
 ///   report's 4 Hz): Speed toward the set speed (or its stop), and the wheels to
-///   their angle once the vehicle goes 1 mph.
+///   their angle while the vehicle goes 1 mph and is not stopping; below that, or
+///   stopping, a move of the wheels still running is stopped where they are (Steer's
+///   hold: at a crawl the belt would slip).
 /// - Act: a steer-and-speed command (UGV) is the wheels' angle and the set speed; a
 ///   velocity command (AuRA; the operator's compass heading and mph) is a heading loop
 ///   on the compass (the wheels turned `heading_gain` times the heading error) and the

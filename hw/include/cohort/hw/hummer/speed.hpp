@@ -41,8 +41,11 @@ class Speed {
   bool update(double time_s);
   /// One stopping cycle: as update() with a set speed of 0 (call it each cycle).
   bool stop(double time_s);
-  /// The measured speed.
+  /// The measured speed (over the last half second).
   double mps() const { return measured_mps_; }
+  /// The speed over the last cycle alone: it lags less than mps() when the vehicle
+  /// brakes (for Steer, whose belt slips when the wheels turn at a crawl).
+  double last_cycle_mps() const { return cycle_mps_; }
   double mph() const { return measured_mps_ / 0.44704; }
   /// The counter's pulses lost (a latched fault); error() says how it was seen.
   bool pulses_lost() const { return pulses_lost_; }

@@ -17,8 +17,13 @@ class Steer final : public Controller {
   /// Resets the chip and loads its gains and stall flag; the wheels' angle now is
   /// straight ahead (they are straight when the stack starts).
   bool initialize();
-  /// Whether the vehicle goes fast enough to turn the wheel (1 mph).
+  /// Whether the vehicle goes fast enough to turn the wheel: 1 mph, over the Speed's
+  /// half second and over its last cycle (a braking vehicle's half second lags).
   bool can_turn() const;
+  /// Below 1 mph: a move of the wheels still running is stopped where they are (the
+  /// belt would slip: the encoder would no longer say where the wheels point).
+  /// Nothing to do when the last move is complete.
+  bool hold();
   /// Moves the wheels to `angle_deg` (clamped to +-32) at `velocity_deg_s` (> 0) and
   /// `acceleration_deg_s2` (> 0). Refused (false, error()) below 1 mph.
   bool set_angle(double angle_deg, double velocity_deg_s = 20.0, double acceleration_deg_s2 = 80.0);
