@@ -217,3 +217,29 @@ TEST_CASE("a stop right after a cycle, with no pulse between them, is no lost pu
   CHECK(rig.speed.stop(rig.time_s + 1e-4));  // the body server's safe stop in the same spin
   CHECK_FALSE(rig.speed.pulses_lost());
 }
+
+TEST_CASE("a stall of the stack or the host is a missed cycle, not lost pulses") {
+  Rig rig;
+  rig.speed.set_mph(10);
+  rig.run(20.0, [&] { REQUIRE(rig.speed.update(rig.time_s)); });
+  // The stack stalls 14 s, then counts them all in one cycle of the host.
+  REQUIRE(rig.brake.set_fraction(0.05));
+  rig.vehicle.advance(14.0);
+  rig.run(0.1, [&] { REQUIRE(rig.speed.update(rig.time_s)); });
+  REQUIRE(rig.brake.set_fraction(1.0));
+  rig.vehicle.advance(14.0);
+  REQUIRE(rig.vehicle.truth().speed_mps == 0.0);
+  int missed = 1;
+  SECTION("the host's next cycle is on time") {}
+  SECTION("the host stalls as long, the vehicle stopped meanwhile (the note's 14.22 s at 956.7 mph)") {
+    rig.time_s += 14.22;
+    missed = 2;
+  }
+  bool ok = true;
+  rig.run(1.0, [&] { ok = rig.speed.update(rig.time_s) && ok; });
+  INFO(rig.speed.error());
+  CHECK(ok);
+  CHECK_FALSE(rig.speed.pulses_lost());
+  CHECK(rig.speed.missed_cycles() == static_cast<std::uint64_t>(missed));
+  CHECK(rig.speed.mps() < 0.1);  // measured afresh: the vehicle stands
+}

@@ -20,6 +20,10 @@ constexpr double kLostAboveMps = 2.5;
 constexpr double kShortestCycleS = 0.05;
 constexpr double kOpenWithoutPulsesS = 3.0;
 constexpr double kOpenThrottle = 0.15;
+// A cycle longer than this is a missed one, not judged (the loop runs at 4 Hz or more),
+// and so is one whose pulses say more than the vehicle's top speed (they were held up).
+constexpr double kLongestCycleS = 1.0;
+constexpr double kFastestMps = 45.0;
 }  // namespace
 
 Speed::Speed(Brake& brake, Throttle& throttle, Counter& counter, const SpeedConfig& config)
@@ -32,6 +36,28 @@ bool Speed::fail(const std::string& what) {
   return false;
 }
 
+bool Speed::judge_cycle(std::uint32_t cycle, double dt, double time_s) {
+  if (cycle == 0 && cycle_mps_ >= kLostAboveMps) {
+    pulses_lost_ = true;
+    char text[128];
+    std::snprintf(text, sizeof text, "counter: no distance pulse in %.2f s at %.1f mph (the pulses are lost)", dt,
+                  cycle_mps_ / stack::kMpsPerMph);
+    return fail(text);
+  }
+  cycle_mps_ = cycle / stack::kDistancePulsesPerM / dt;
+  const bool open = throttle_.estimate(time_s) >= kOpenThrottle && brake_.commanded_fraction() == 0.0;
+  if (cycle == 0 && open) {
+    if (open_since_s_ < 0) open_since_s_ = time_s;
+    if (time_s - open_since_s_ >= kOpenWithoutPulsesS) {
+      pulses_lost_ = true;
+      return fail("counter: no distance pulse for 3 s with the throttle open (the pulses are lost)");
+    }
+  } else {
+    open_since_s_ = -1.0;
+  }
+  return true;
+}
+
 bool Speed::measure(double time_s) {
   std::uint32_t pulses = 0;
   if (!counter_.read_pulses(&pulses)) return fail(counter_.error());
@@ -40,23 +66,15 @@ bool Speed::measure(double time_s) {
     const std::uint32_t cycle = pulses - last.pulses;
     const double dt = time_s - last.time_s;
     if (dt < kShortestCycleS) return true;  // too soon to tell anything: the last reading stands
-    if (cycle == 0 && cycle_mps_ >= kLostAboveMps) {
-      pulses_lost_ = true;
-      char text[128];
-      std::snprintf(text, sizeof text, "counter: no distance pulse in %.2f s at %.1f mph (the pulses are lost)", dt,
-                    cycle_mps_ / stack::kMpsPerMph);
-      return fail(text);
-    }
-    cycle_mps_ = dt > 0 ? cycle / stack::kDistancePulsesPerM / dt : 0.0;
-    const bool open = throttle_.estimate(time_s) >= kOpenThrottle && brake_.commanded_fraction() == 0.0;
-    if (cycle == 0 && open) {
-      if (open_since_s_ < 0) open_since_s_ = time_s;
-      if (time_s - open_since_s_ >= kOpenWithoutPulsesS) {
-        pulses_lost_ = true;
-        return fail("counter: no distance pulse for 3 s with the throttle open (the pulses are lost)");
-      }
-    } else {
+    if (dt > kLongestCycleS || cycle / stack::kDistancePulsesPerM / dt > kFastestMps) {
+      // A missed cycle (the host stalled), or the pulses of one (the stack stalled and
+      // caught up): nothing to judge by, nor to measure. The readings start afresh.
+      count_ = next_ = 0;
+      cycle_mps_ = 0.0;
       open_since_s_ = -1.0;
+      ++missed_cycles_;
+    } else if (!judge_cycle(cycle, dt, time_s)) {
+      return false;
     }
   }
   readings_[static_cast<std::size_t>(next_)] = {time_s, pulses};

@@ -7,7 +7,9 @@
 /// brake). On stop(), or a set speed of 0, it closes the throttle and brakes to a steady
 /// stop, and holds it for as long as it is called. Lost distance pulses are a fault: a
 /// deceleration no brake can give, or no pulse for 3 s with the throttle open; then it
-/// stops as above without a speed.
+/// stops as above without a speed. A cycle longer than a second, or one whose pulses
+/// say more than the vehicle's top speed (a stall of the host or of the stack), is a
+/// missed cycle: not judged, and the speed is measured afresh from it.
 
 #include "cohort/hw/hummer/brake.hpp"
 #include "cohort/hw/hummer/counter.hpp"
@@ -50,9 +52,14 @@ class Speed {
   /// The counter's pulses lost (a latched fault); error() says how it was seen.
   bool pulses_lost() const { return pulses_lost_; }
   const std::string& error() const { return error_; }
+  /// Cycles found missed and not judged: longer than a second (the host stalled), or
+  /// with more pulses than the vehicle's top speed gives (the stack stalled, then
+  /// counted them all at once). The speed is measured afresh after one.
+  std::uint64_t missed_cycles() const { return missed_cycles_; }
 
  private:
   bool measure(double time_s);
+  bool judge_cycle(std::uint32_t cycle, double dt, double time_s);
   bool stopping_cycle(double time_s);
   bool fail(const std::string& what);
 
@@ -68,6 +75,7 @@ class Speed {
   double brake_target_ = 0.0;
   double open_since_s_ = -1.0;  // since when the throttle is open with no pulse
   bool pulses_lost_ = false;
+  std::uint64_t missed_cycles_ = 0;
   struct Reading {
     double time_s = 0.0;
     std::uint32_t pulses = 0;
