@@ -6,8 +6,10 @@
 //             release | throttle SECONDS s | speed MPH mph | status
 //
 // --emulate runs the classes against the emulated stack and vehicle in this process, in
-// simulated time. Exit status: 0 done, 1 a device error or a command refused (Steer
-// below 1 mph), 2 usage or a bus that cannot be opened.
+// simulated time. Exit status: 0 done; 1 the command not carried out: a device error
+// ("hummerctl: device error: ..."), or a request the vehicle's state makes unsafe,
+// refused by the classes' own rule ("hummerctl: refused: ...": Steer at a standstill);
+// 2 usage or a bus that cannot be opened.
 
 #include "cohort/hw/emulator/hummer_vehicle.hpp"
 #include "cohort/hw/hummer/hummer_stack.hpp"
@@ -75,17 +77,17 @@ bool print_status(hummer::RegisterBus& bus, const Time& time, const hummer::Thro
       !brake.read_real_position(&brake_counts) || !steer.read_real_position(&steer_counts)) {
     const std::string& e = !brake.error().empty() ? brake.error() : !steer.error().empty() ? steer.error()
                                                                                            : throttle_chip.error();
-    std::fprintf(stderr, "hummerctl: %s\n", e.c_str());
+    std::fprintf(stderr, "hummerctl: device error: %s\n", e.c_str());
     return false;
   }
   if (!counter.read_pulses(&pulses0) || !counter.read_compass_deg(&compass) ||
       !counter.read_volts(stack::kAdThrottlePosition, &tpi)) {
-    std::fprintf(stderr, "hummerctl: %s\n", counter.error().c_str());
+    std::fprintf(stderr, "hummerctl: device error: %s\n", counter.error().c_str());
     return false;
   }
   time.wait(0.5);
   if (!counter.read_pulses(&pulses1)) {
-    std::fprintf(stderr, "hummerctl: %s\n", counter.error().c_str());
+    std::fprintf(stderr, "hummerctl: device error: %s\n", counter.error().c_str());
     return false;
   }
   const double mps = (pulses1 - pulses0) / stack::kDistancePulsesPerM / std::max(time.now_s() - t0, 1e-3);
@@ -122,8 +124,8 @@ int main(int argc, char** argv) {
   app.add_option("command", command, "steer, brake, release, throttle, speed or status")->required();
   app.add_option("value", words, "steer DEG (-32..32, + left), brake PERCENT%, throttle SECONDS s (< 0 closes), "
                                  "speed MPH mph");
-  app.footer("Exit status: 0 done, 1 a device error or a command refused (Steer below 1 mph), 2 usage or a bus "
-             "that cannot be opened.");
+  app.footer("Exit status: 0 done; 1 not carried out: a device error, or refused by the classes' safety rule "
+             "(steer standing: Steer turns the wheels at 1 mph or more); 2 usage or a bus that cannot be opened.");
   if (const auto status = cli::parse(app, argc, argv)) return *status;
   if (emulate && !serial.empty()) return cli::usage_error(app, "--emulate or --serial, not both");
   if (!(seconds > 0)) return cli::usage_error(app, "--seconds needs a time > 0");
@@ -165,30 +167,40 @@ int main(int argc, char** argv) {
 
   auto s = hummer::HummerStack::open(*bus, &error);
   if (!s) {
-    std::fprintf(stderr, "hummerctl: %s\n", error.c_str());
+    std::fprintf(stderr, "hummerctl: device error: %s\n", error.c_str());
     return cli::kExitBadInput;
   }
   time.wait(2.5);  // the set-up's closing pulse
-  auto refused = [&](const std::string& why) {
-    std::fprintf(stderr, "hummerctl: %s\n", why.c_str());
+  auto failed = [&](const std::string& why) {
+    std::fprintf(stderr, "hummerctl: device error: %s\n", why.c_str());
     print_status(*bus, time, &s->throttle);
     return cli::kExitBadInput;
   };
   if (command == "steer") {
-    if (!s->steer.set_angle(value)) return refused(s->steer.error());
+    // The Steer class's rule, not a fault: the wheels are not turned standing.
+    if (!s->steer.can_turn()) {
+      std::fprintf(stderr,
+                   "hummerctl: refused: steer %g deg: the wheels are not turned below %.0f mph (the Steer class's "
+                   "safety rule: standing, the belt would slip); the vehicle goes %.1f mph. The stack is sound: "
+                   "drive first (speed), or steer from a robot executable, which turns them once it goes.\n",
+                   value, hummer::Steer::kMinSpeedMph, s->speed.mph());
+      print_status(*bus, time, &s->throttle);
+      return cli::kExitBadInput;
+    }
+    if (!s->steer.set_angle(value)) return failed(s->steer.error());
     time.wait(3.0);
   } else if (command == "brake" || command == "release") {
-    if (!s->brake.set_fraction(command == "brake" ? value / 100.0 : 0.0)) return refused(s->brake.error());
+    if (!s->brake.set_fraction(command == "brake" ? value / 100.0 : 0.0)) return failed(s->brake.error());
     time.wait(1.0);
   } else if (command == "throttle") {
-    if (!s->throttle.pulse(time.now_s(), std::fabs(value), value > 0)) return refused(s->throttle.error());
+    if (!s->throttle.pulse(time.now_s(), std::fabs(value), value > 0)) return failed(s->throttle.error());
     time.wait(std::fabs(value) + 0.3);
   } else if (command == "speed") {
     s->speed.set_mph(value);
     const double until = time.now_s() + seconds;
     double next_print = time.now_s();
     while (time.now_s() < until) {
-      if (!s->speed.update(time.now_s())) return refused(s->speed.error());
+      if (!s->speed.update(time.now_s())) return failed(s->speed.error());
       if (time.now_s() >= next_print) {
         std::printf("hummerctl: t=%.1f s  speed %.2f mph  throttle %.1f%%  brake %.1f%%\n", time.now_s(),
                     s->speed.mph(), 100.0 * s->throttle.estimate(time.now_s()),
@@ -200,7 +212,7 @@ int main(int argc, char** argv) {
     // Then a stop, held until the vehicle stands.
     const double give_up = time.now_s() + 30.0;
     do {
-      if (!s->speed.stop(time.now_s())) return refused(s->speed.error());
+      if (!s->speed.stop(time.now_s())) return failed(s->speed.error());
       time.wait(0.1);
     } while (s->speed.mps() > 0.0 && time.now_s() < give_up);
     std::printf("hummerctl: stopped at t=%.1f s\n", time.now_s());

@@ -87,9 +87,13 @@ TEST_CASE("hummerctl moves each actuator of the emulated stack, refuses to steer
   r = hummerctl({"--emulate", "throttle", "0.3", "s"}, dir);
   CHECK(r.status == 0);
   CHECK(r.output.find("hummerctl: throttle 15.0% (from the pulses; TPI 1.10 V)") != std::string::npos);
+  // Standing, the steer is refused by the Steer class's rule: exit 1, said to be no device error.
   r = hummerctl({"--emulate", "steer", "20"}, dir);
   CHECK(r.status == 1);
-  CHECK(r.output.find("hummerctl: steer: not turned below 1 mph (at 0.0 mph)") != std::string::npos);
+  CHECK(r.output.find("hummerctl: refused: steer 20 deg: the wheels are not turned below 1 mph") != std::string::npos);
+  CHECK(r.output.find("the vehicle goes 0.0 mph. The stack is sound") != std::string::npos);
+  CHECK(r.output.find("device error") == std::string::npos);
+  CHECK(r.output.find("hummerctl: steer 0.00 deg") != std::string::npos);
   r = hummerctl({"--emulate", "--seconds", "20", "speed", "5mph"}, dir);
   CHECK(r.status == 0);
   CHECK(r.output.find("hummerctl: stopped at") != std::string::npos);
@@ -104,6 +108,19 @@ TEST_CASE("hummerctl moves each actuator of the emulated stack, refuses to steer
   r = hummerctl({"--serial", dir + "/none", "status"}, dir);
   CHECK(r.status == 2);
   CHECK(r.output.find(dir + "/none") != std::string::npos);
+}
+
+TEST_CASE("hummerctl exits 1 on a device error, said to be one: a chip's command error") {
+  const std::string dir = temp_dir("ctl-error");
+  std::ofstream(dir + "/controls.txt") << "command-error 0 brake\n";
+  ChildProcess emulator({HUMMER_EMULATOR_PATH, "--start", "0,0,0", "--link-dir", dir}, dir + "/emulator.txt",
+                        dir + "/controls.txt");
+  REQUIRE(eventually([&] { return std::filesystem::exists(dir + "/hummer0"); }));
+  REQUIRE(eventually([&] { return emulator.output().find("chip: the next command an error") != std::string::npos; }));
+  const Run r = hummerctl({"--serial", dir + "/hummer0", "brake", "50%"}, dir);
+  CHECK(r.status == 1);
+  CHECK(r.output.find("hummerctl: device error: brake: command error") != std::string::npos);
+  CHECK(r.output.find("refused") == std::string::npos);
 }
 
 TEST_CASE("a robot executable killed with SIGKILL while the throttle is applied leaves it at rest within the LPES time") {
