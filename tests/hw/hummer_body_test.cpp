@@ -212,3 +212,63 @@ TEST_CASE("a turn of the wheels still running when the vehicle stops is stopped 
   CHECK(std::fabs(rig.last.steer_rad - runtime::deg_to_rad(rig.truth().wheel_angle_deg)) < runtime::deg_to_rad(0.5));
   CHECK_FALSE(rig.body->faulted(nullptr));
 }
+
+TEST_CASE("a stuck throttle is detected by its TPI, reported and ends in a safe stop, the brake holding the engine") {
+  Rig rig;
+  get_going(rig);
+  rig.body->act(rig.time_s, steer_speed(0.0, 20 * kMph));  // the Speed opens it to gather speed
+  rig.run(1.0);
+  const double stuck_at = rig.truth().throttle_fraction;
+  REQUIRE(stuck_at > 0.2);
+  rig.vehicle.set_stuck(Actuator::throttle, true);
+  rig.body->act(rig.time_s, steer_speed(0.0, 3 * kMph));  // the Speed closes it: the servo stays
+  rig.run(5.0);
+  CHECK_FALSE(rig.sensed);
+  CHECK(fault_of(*rig.body).rfind("hummer: throttle: the servo stands at", 0) == 0);
+  CHECK(fault_of(*rig.body).find("(stuck, or the clutch is out)") != std::string::npos);
+  rig.run(15.0);
+  CHECK(rig.truth().throttle_fraction == Approx(stuck_at).margin(1e-9));
+  CHECK(rig.truth().speed_mps == 0.0);
+  CHECK(rig.truth().brake_fraction > 0.4);
+}
+
+TEST_CASE("the throttle's clutch out is detected by its TPI, reported and ends in a safe stop") {
+  Rig rig;
+  get_going(rig);
+  rig.vehicle.set_clutch_engaged(Actuator::throttle, false);
+  rig.body->act(rig.time_s, steer_speed(0.0, 18 * kMph));  // the pulses open it: the servo stays
+  rig.run(5.0);
+  CHECK_FALSE(rig.sensed);
+  CHECK(fault_of(*rig.body).rfind("hummer: throttle: the servo stands at", 0) == 0);
+  rig.run(15.0);
+  CHECK(rig.truth().speed_mps == 0.0);
+  CHECK(rig.truth().brake_fraction > 0.4);
+}
+
+TEST_CASE("the brake's clutch out is detected by its potentiometer, reported, and the vehicle rolls to a safe stop") {
+  Rig rig;
+  get_going(rig);
+  rig.vehicle.set_clutch_engaged(Actuator::brake, false);
+  rig.body->act(rig.time_s, steer_speed(0.0, 0.0));  // a stop: the brake is pressed, the pedal does not move
+  rig.run(5.0);
+  CHECK_FALSE(rig.sensed);
+  CHECK(fault_of(*rig.body).rfind("hummer: brake: the pedal stands at 0% (potentiometer)", 0) == 0);
+  CHECK(fault_of(*rig.body).find("(the clutch is out)") != std::string::npos);
+  rig.run(60.0);  // no brake: the throttle closed, it rolls to a stop
+  CHECK(rig.truth().throttle_fraction == 0.0);
+  CHECK(rig.truth().speed_mps == 0.0);
+}
+
+TEST_CASE("the steering's clutch out is detected from the compass, reported and ends in a safe stop") {
+  Rig rig;
+  get_going(rig);
+  rig.vehicle.set_clutch_engaged(Actuator::steer, false);
+  rig.body->act(rig.time_s, steer_speed(15.0, 10 * kMph));
+  rig.run(5.0);
+  CHECK_FALSE(rig.sensed);
+  CHECK(rig.truth().wheel_angle_deg == Approx(0.0).margin(0.1));
+  CHECK(fault_of(*rig.body).rfind("hummer: steer: the belt slips or the clutch is out", 0) == 0);
+  rig.run(10.0);
+  CHECK(rig.truth().speed_mps == 0.0);
+  CHECK(rig.truth().throttle_fraction == 0.0);
+}

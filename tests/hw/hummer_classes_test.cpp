@@ -114,6 +114,19 @@ TEST_CASE("a Throttle pulse cut short by the next leaves the estimate where the 
   CHECK(rig.vehicle.truth().throttle_fraction == Approx(0.15).margin(0.003));
 }
 
+TEST_CASE("a Throttle close cut short by the next pulse leaves the estimate where the servo is, not closed") {
+  Rig rig;
+  REQUIRE(rig.throttle.pulse(0.0, 1.2, true));
+  rig.run(1.5);
+  REQUIRE(rig.vehicle.truth().throttle_fraction == Approx(0.6).margin(0.003));
+  REQUIRE(rig.throttle.close(rig.time_s));  // 1.2 s and a margin to close it
+  rig.run(0.4);
+  REQUIRE(rig.throttle.pulse(rig.time_s, 0.1, true));  // cut short: 0.2 closed
+  rig.run(0.5);
+  CHECK(rig.throttle.estimate(rig.time_s) == Approx(0.45).margin(1e-9));
+  CHECK(rig.vehicle.truth().throttle_fraction == Approx(0.45).margin(0.005));
+}
+
 TEST_CASE("Steer refuses to turn the wheel below 1 mph") {
   Rig rig;
   CHECK_FALSE(rig.steer.can_turn());

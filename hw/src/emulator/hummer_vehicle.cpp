@@ -189,8 +189,10 @@ void HummerVehicle::sample() {
   counter_.set_volts(stack::kAdCompassSine, stack::kCompassCentreV + stack::kCompassAmplitudeV * std::sin(compass_rad));
   counter_.set_volts(stack::kAdCompassCosine,
                      stack::kCompassCentreV + stack::kCompassAmplitudeV * std::cos(compass_rad));
-  counter_.set_volts(stack::kAdThrottlePosition, 0.5 + 4.0 * truth_.throttle_fraction);
-  counter_.set_volts(stack::kAdBrakePotentiometer, 0.5 + 4.0 * truth_.brake_fraction);
+  counter_.set_volts(stack::kAdThrottlePosition,
+                     stack::kPositionSensorZeroV + stack::kPositionSensorSpanV * truth_.throttle_fraction);
+  counter_.set_volts(stack::kAdBrakePotentiometer,
+                     stack::kPositionSensorZeroV + stack::kPositionSensorSpanV * truth_.brake_fraction);
 }
 
 }  // namespace cohort::hw::emulator

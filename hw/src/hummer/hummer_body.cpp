@@ -18,6 +18,17 @@ constexpr double kBeltMinWheelDeg = 4.0;
 constexpr double kBeltMinTurnRad = 0.1;
 constexpr double kBeltRatio = 0.7;
 constexpr int kBeltWindows = 2;
+// The throttle: the TPI this far from where its pulses put the servo, with no pulse
+// running, for this many cycles in a row, is a fault (stuck, or the clutch out).
+constexpr double kThrottleOffFraction = 0.15;
+constexpr int kThrottleOffCycles = 5;
+// The brake: its potentiometer this far from its encoder for this many cycles in a row.
+constexpr double kBrakeOffFraction = 0.15;
+constexpr int kBrakeOffCycles = 5;
+
+double sensor_fraction(double volts) {
+  return (volts - stack::kPositionSensorZeroV) / stack::kPositionSensorSpanV;
+}
 }  // namespace
 
 HummerBody::HummerBody(std::unique_ptr<HummerStack> stack, const HummerBodyConfig& config)
@@ -71,7 +82,8 @@ void HummerBody::check_belt(double time_s, double heading_rad, double wheel_deg)
       if (slipping_windows_ >= kBeltWindows) {
         char text[128];
         std::snprintf(text, sizeof text,
-                      "steer: the belt slips (the vehicle turns %.0f%% of what the wheels' encoder says)",
+                      "steer: the belt slips or the clutch is out (the vehicle turns %.0f%% of what the wheels' "
+                      "encoder says)",
                       100.0 * ratio);
         fault(text);
       }
@@ -79,6 +91,42 @@ void HummerBody::check_belt(double time_s, double heading_rad, double wheel_deg)
     window_start_s_ = time_s;
     expected_turn_rad_ = measured_turn_rad_ = 0.0;
   }
+}
+
+bool HummerBody::check_actuators(double time_s) {
+  HummerStack& s = *stack_;
+  double tpi_v = 0.0, pot_v = 0.0, pedal = 0.0;
+  if (!s.counter.read_volts(stack::kAdThrottlePosition, &tpi_v) ||
+      !s.counter.read_volts(stack::kAdBrakePotentiometer, &pot_v)) {
+    fault(s.counter.error());
+    return false;
+  }
+  if (!s.brake.read_fraction(&pedal)) {
+    fault(s.brake.error());
+    return false;
+  }
+  const double servo = sensor_fraction(tpi_v), estimate = s.throttle.estimate(time_s);
+  const bool throttle_off = !s.throttle.pulsing(time_s) && std::fabs(servo - estimate) > kThrottleOffFraction;
+  throttle_off_cycles_ = throttle_off ? throttle_off_cycles_ + 1 : 0;
+  char text[160];
+  if (throttle_off_cycles_ >= kThrottleOffCycles) {
+    std::snprintf(text, sizeof text,
+                  "throttle: the servo stands at %.0f%% (TPI) where its pulses put it at %.0f%% (stuck, or the clutch "
+                  "is out)",
+                  100.0 * servo, 100.0 * estimate);
+    fault(text);
+    return false;
+  }
+  const double pot = sensor_fraction(pot_v);
+  brake_off_cycles_ = std::fabs(pot - pedal) > kBrakeOffFraction ? brake_off_cycles_ + 1 : 0;
+  if (brake_off_cycles_ >= kBrakeOffCycles) {
+    std::snprintf(text, sizeof text,
+                  "brake: the pedal stands at %.0f%% (potentiometer) where the encoder says %.0f%% (the clutch is out)",
+                  100.0 * pot, 100.0 * pedal);
+    fault(text);
+    return false;
+  }
+  return true;
 }
 
 bool HummerBody::sense(double time_s, runtime::Perception& out) {
@@ -140,6 +188,7 @@ bool HummerBody::sense(double time_s, runtime::Perception& out) {
   if (!s.brake.stalled(&brake_stalled)) fault(s.brake.error());
   if (brake_stalled) fault("brake: its chip's position error is beyond the limit (the brake is stuck)");
   check_belt(time_s, heading, wheel_deg);
+  check_actuators(time_s);
   last_heading_rad_ = heading;
   last_time_s_ = time_s;
   if (faulted(nullptr)) {

@@ -53,14 +53,11 @@ bool Throttle::pulse(double time_s, double duration_s, bool open) {
 }
 
 bool Throttle::close(double time_s) {
+  // Run to its end, the pulse leaves the servo against its stop and the estimate at 0
+  // (the margin is clamped off); cut short by the next pulse, the estimate is where the
+  // servo got to.
   const double needed = estimate(time_s) * stack::kThrottleFullTravelS + kCloseMarginS;
-  if (!pulse(time_s, std::min(needed, kMaxPulseS), false)) return false;
-  if (needed <= kMaxPulseS) {
-    // Against its stop: the servo is closed, whatever the estimate had drifted to.
-    estimate_at_start_ = 0.0;
-    direction_ = 0.0;
-  }
-  return true;
+  return pulse(time_s, std::min(needed, kMaxPulseS), false);
 }
 
 bool Throttle::move_toward(double time_s, double fraction, double max_duration_s) {

@@ -17,9 +17,13 @@
 ///   held until the next command.
 /// - Faults, latched: a chip's command error or a device that does not answer (the
 ///   class's error), a stuck brake (its chip's position error), a slipping steering belt
-///   (the compass turns much less than the wheels' encoder says it should), the counter's
-///   pulses lost (Speed). Then sense fails, the body stays in its safe state, and
-///   faulted() says why, for the robot's status.
+///   or the steering's clutch disengaged (the compass turns much less than the wheels'
+///   encoder says it should), the counter's pulses lost (Speed), a throttle stuck or its
+///   clutch disengaged (the TPI does not follow the throttle's pulses), the brake's
+///   clutch disengaged (the pedal's potentiometer does not follow its encoder). Then
+///   sense fails, the body stays in its safe state, and faulted() says why, for the
+///   robot's status. With the brake's clutch out the safe state cannot brake: the
+///   throttle closed, the vehicle rolls to a stop.
 
 #include "cohort/body/body.hpp"
 #include "cohort/hw/hummer/hummer_stack.hpp"
@@ -74,6 +78,7 @@ class HummerBody final : public body::Body {
   bool read_heading(double* heading_rad);
   void fault(const std::string& why);
   void check_belt(double time_s, double heading_rad, double wheel_deg);
+  bool check_actuators(double time_s);
 
   std::unique_ptr<HummerStack> stack_;
   HummerBodyConfig config_;
@@ -92,6 +97,11 @@ class HummerBody final : public body::Body {
   double last_heading_rad_ = 0.0;
   double last_time_s_ = -1.0;
   int slipping_windows_ = 0;
+  // The actuators' check: cycles in a row the TPI is off the throttle's estimate, and
+  // the brake's potentiometer off its encoder.
+  int throttle_off_cycles_ = 0;
+  // The brake's check: cycles in a row its potentiometer is off its encoder.
+  int brake_off_cycles_ = 0;
   mutable std::mutex fault_mutex_;
   std::string fault_;
   HummerBodyStats stats_;

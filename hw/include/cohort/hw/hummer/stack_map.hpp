@@ -27,14 +27,19 @@ inline constexpr std::uint8_t kAdDone = 0x80;
 inline constexpr double kAdFullScaleV = 10.0;
 inline constexpr int kAdFullScaleCounts = 4095;
 /// The A/D channels: the throttle position indicator (TPI, unused by the classes, as
-/// in the report), the brake potentiometer (likewise), and the compass's sine and
-/// cosine outputs (5 V + 4 V x sin / cos of the compass heading).
+/// in the report; the Hummer body checks the actuators by it), the brake potentiometer
+/// (likewise), and the compass's sine and cosine outputs (5 V + 4 V x sin / cos of the
+/// compass heading).
 inline constexpr int kAdThrottlePosition = 0;
 inline constexpr int kAdBrakePotentiometer = 1;
 inline constexpr int kAdCompassSine = 2;
 inline constexpr int kAdCompassCosine = 3;
 inline constexpr double kCompassCentreV = 5.0;
 inline constexpr double kCompassAmplitudeV = 4.0;
+/// The TPI and the brake potentiometer: this at 0 (closed, released), plus the span at 1
+/// (fully open, the pedal down).
+inline constexpr double kPositionSensorZeroV = 0.5;
+inline constexpr double kPositionSensorSpanV = 4.0;
 
 /// The distance pickup on the transmission's output shaft, after the cruise-control
 /// module's filter: pulses per metre travelled.
