@@ -6,7 +6,7 @@
 // ends when its LPES error is reached. Lines on stdin throw the fault switches:
 //
 //   stuck I ACTUATOR | clutch I ACTUATOR on|off | slip I | lose-pulses I |
-//   command-error I ACTUATOR | clear I | slope S UPHILL_DEG | status | quit
+//   command-error I ACTUATOR | estop I on|off | clear I | slope S UPHILL_DEG | status | quit
 //
 // (ACTUATOR: brake, steer or throttle.) With --trace, every vehicle's state goes to a
 // CSV file ten times a second. Exit status: 0 stopped (quit, SIGINT, SIGTERM), 2 usage,
@@ -122,6 +122,9 @@ void control(std::vector<Hummer>& hummers, const std::string& line) {
   } else if (verb == "command-error" && actuator) {
     v.chip(a).inject_command_error();
     std::printf("hummer-emulator: hummer %lld %s chip: the next command an error\n", i, word.c_str());
+  } else if (verb == "estop" && (word == "on" || word == "off")) {
+    v.set_emergency_stop(word == "on");
+    std::printf("hummer-emulator: hummer %lld emergency stop %s\n", i, word == "on" ? "pressed" : "released");
   } else if (verb == "clear") {
     for (auto each : {emulator::Actuator::brake, emulator::Actuator::steer, emulator::Actuator::throttle}) {
       v.set_stuck(each, false);
@@ -131,7 +134,7 @@ void control(std::vector<Hummer>& hummers, const std::string& line) {
     v.set_pulses_lost(false);
     std::printf("hummer-emulator: hummer %lld faults cleared\n", i);
   } else {
-    std::printf("hummer-emulator: '%s': not a control (stuck, clutch, slip, lose-pulses, command-error, clear, slope, "
+    std::printf("hummer-emulator: '%s': not a control (stuck, clutch, slip, lose-pulses, command-error, estop, clear, slope, "
                 "status, quit)\n",
                 line.c_str());
   }
@@ -154,7 +157,7 @@ int main(int argc, char** argv) {
   app.add_option("--trace", trace_path, "Write every vehicle's state to this CSV file, 10 times a second")
       ->type_name("FILE");
   app.footer("Controls on stdin, one a line: stuck I ACTUATOR, clutch I ACTUATOR on|off, slip I, lose-pulses I, "
-             "command-error I ACTUATOR, clear I, slope S UPHILL_DEG, status, quit.\nExit status: 0 stopped, 2 usage "
+             "command-error I ACTUATOR, estop I on|off, clear I, slope S UPHILL_DEG, status, quit.\nExit status: 0 stopped, 2 usage "
              "or a pty, link or trace file that cannot be made.");
   if (const auto status = cli::parse(app, argc, argv)) return *status;
   if (!(slope >= 0)) return cli::usage_error(app, "--slope needs a rise over run >= 0");

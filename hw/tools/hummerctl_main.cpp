@@ -3,7 +3,11 @@
 // position, the chips' status bytes, the speed and the compass.
 //
 //   hummerctl [--emulate | --serial DEVICE | --port DEVICE] steer DEG | brake PERCENT% |
-//             release | throttle SECONDS s | speed MPH mph | status
+//             release | throttle SECONDS s | speed MPH mph | estop | status
+//
+// estop stops the vehicle as the robot's body does on its emergency stop: the throttle
+// closed and the brake pressed to a steady stop, held until it stands. status also
+// says whether the e-stop's loop is closed (run) or open (stop).
 //
 // --emulate runs the classes against the emulated stack and vehicle in this process, in
 // simulated time. Exit status: 0 done; 1 the command not carried out: a device error
@@ -71,7 +75,7 @@ bool print_status(hummer::RegisterBus& bus, const Time& time, const hummer::Thro
   hummer::ChipStatus b, s, t;
   std::int32_t brake_counts = 0, steer_counts = 0;
   std::uint32_t pulses0 = 0, pulses1 = 0;
-  double compass = 0, tpi = 0;
+  double compass = 0, tpi = 0, estop_v = 0;
   const double t0 = time.now_s();
   if (!brake.read_status(&b) || !steer.read_status(&s) || !throttle_chip.read_status(&t) ||
       !brake.read_real_position(&brake_counts) || !steer.read_real_position(&steer_counts)) {
@@ -81,7 +85,7 @@ bool print_status(hummer::RegisterBus& bus, const Time& time, const hummer::Thro
     return false;
   }
   if (!counter.read_pulses(&pulses0) || !counter.read_compass_deg(&compass) ||
-      !counter.read_volts(stack::kAdThrottlePosition, &tpi)) {
+      !counter.read_volts(stack::kAdThrottlePosition, &tpi) || !counter.read_volts(stack::kAdEmergencyStop, &estop_v)) {
     std::fprintf(stderr, "hummerctl: device error: %s\n", counter.error().c_str());
     return false;
   }
@@ -103,6 +107,8 @@ bool print_status(hummer::RegisterBus& bus, const Time& time, const hummer::Thro
   }
   std::printf("hummerctl: speed %.2f mph (%.3f m/s), compass %.1f deg, %u distance pulses\n", mps / stack::kMpsPerMph,
               mps, compass, pulses1);
+  std::printf("hummerctl: e-stop loop %s (%.1f V)\n",
+              estop_v >= stack::kEmergencyStopThresholdV ? "closed: run" : "OPEN: stop", estop_v);
   return true;
 }
 
@@ -121,7 +127,7 @@ int main(int argc, char** argv) {
       ->type_name("DEVICE");
   app.add_option("--port", port, "Port I/O through this device (/dev/port)")->type_name("DEVICE");
   cli::add_number(app, "--seconds", &seconds, "speed: how long to hold it before stopping (10)");
-  app.add_option("command", command, "steer, brake, release, throttle, speed or status")->required();
+  app.add_option("command", command, "steer, brake, release, throttle, speed, estop or status")->required();
   app.add_option("value", words, "steer DEG (-32..32, + left), brake PERCENT%, throttle SECONDS s (< 0 closes), "
                                  "speed MPH mph");
   app.footer("Exit status: 0 done; 1 not carried out: a device error, or refused by the classes' safety rule "
@@ -132,7 +138,7 @@ int main(int argc, char** argv) {
 
   double value = 0;
   const bool needs_value = command == "steer" || command == "brake" || command == "throttle" || command == "speed";
-  if (command != "release" && command != "status" && !needs_value)
+  if (command != "release" && command != "status" && command != "estop" && !needs_value)
     return cli::usage_error(app, "no such command: '" + command + "'");
   if (!needs_value && !words.empty()) return cli::usage_error(app, command + " takes no value");
   if (command == "steer" && !number_with_unit(words, "deg", &value))
@@ -195,6 +201,13 @@ int main(int argc, char** argv) {
   } else if (command == "throttle") {
     if (!s->throttle.pulse(time.now_s(), std::fabs(value), value > 0)) return failed(s->throttle.error());
     time.wait(std::fabs(value) + 0.3);
+  } else if (command == "estop") {
+    const double give_up = time.now_s() + 30.0;
+    do {
+      if (!s->speed.stop(time.now_s())) return failed(s->speed.error());
+      time.wait(0.1);
+    } while ((s->speed.mps() > 0.0 || s->brake.commanded_fraction() < 0.5) && time.now_s() < give_up);
+    std::printf("hummerctl: emergency stop: throttle closed, brake on, stopped at t=%.1f s\n", time.now_s());
   } else if (command == "speed") {
     s->speed.set_mph(value);
     const double until = time.now_s() + seconds;

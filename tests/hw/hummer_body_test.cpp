@@ -272,3 +272,22 @@ TEST_CASE("the steering's clutch out is detected from the compass, reported and 
   CHECK(rig.truth().speed_mps == 0.0);
   CHECK(rig.truth().throttle_fraction == 0.0);
 }
+
+TEST_CASE("the emergency stop brakes the Hummer to a stop, throttle closed, reported, and no command moves it after") {
+  Rig rig;
+  get_going(rig);
+  rig.vehicle.set_emergency_stop(true);
+  rig.run(0.2);  // the loop's volts are read in the next cycle
+  CHECK_FALSE(rig.sensed);
+  CHECK(fault_of(*rig.body) == "hummer: emergency stop: the e-stop's loop is open (0.0 V)");
+  rig.run(10.0);
+  CHECK(rig.truth().speed_mps == 0.0);
+  CHECK(rig.truth().throttle_fraction == 0.0);
+  CHECK(rig.truth().brake_fraction > 0.4);
+  // Released, it stays stopped: the robot is restarted to drive again.
+  rig.vehicle.set_emergency_stop(false);
+  const double x = rig.truth().x_m;
+  rig.run(5.0, [&] { rig.body->act(rig.time_s, steer_speed(0.0, 10 * kMph)); });
+  CHECK_FALSE(rig.sensed);
+  CHECK(rig.truth().x_m == x);
+}

@@ -98,6 +98,12 @@ TEST_CASE("hummerctl moves each actuator of the emulated stack, refuses to steer
   CHECK(r.status == 0);
   CHECK(r.output.find("hummerctl: stopped at") != std::string::npos);
   CHECK(r.output.find("hummerctl: speed 0.00 mph") != std::string::npos);
+  r = hummerctl({"--emulate", "estop"}, dir);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("hummerctl: emergency stop: throttle closed, brake on") != std::string::npos);
+  CHECK(r.output.find("hummerctl: brake 50.") != std::string::npos);
+  CHECK(r.output.find("hummerctl: e-stop loop closed: run (5.0 V)") != std::string::npos);
+  CHECK(hummerctl({"--emulate", "estop", "now"}, dir).status == 2);
   r = hummerctl({"--emulate", "release"}, dir);
   CHECK(r.status == 0);
   r = hummerctl({"--emulate", "status"}, dir);

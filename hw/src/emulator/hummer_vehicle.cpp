@@ -189,6 +189,7 @@ void HummerVehicle::sample() {
   counter_.set_volts(stack::kAdCompassSine, stack::kCompassCentreV + stack::kCompassAmplitudeV * std::sin(compass_rad));
   counter_.set_volts(stack::kAdCompassCosine,
                      stack::kCompassCentreV + stack::kCompassAmplitudeV * std::cos(compass_rad));
+  counter_.set_volts(stack::kAdEmergencyStop, emergency_stop_ ? 0.0 : stack::kEmergencyStopRunV);
   counter_.set_volts(stack::kAdThrottlePosition,
                      stack::kPositionSensorZeroV + stack::kPositionSensorSpanV * truth_.throttle_fraction);
   counter_.set_volts(stack::kAdBrakePotentiometer,

@@ -143,6 +143,20 @@ bool HummerBody::sense(double time_s, runtime::Perception& out) {
     s.speed.stop(time_s);
     return false;
   }
+  // The emergency stop first: its loop open, the vehicle stops this cycle.
+  double estop_v = 0.0;
+  if (!s.counter.read_volts(stack::kAdEmergencyStop, &estop_v)) {
+    fault(s.counter.error());
+    s.speed.stop(time_s);
+    return false;
+  }
+  if (estop_v < stack::kEmergencyStopThresholdV) {
+    char text[112];
+    std::snprintf(text, sizeof text, "emergency stop: the e-stop's loop is open (%.1f V)", estop_v);
+    fault(text);
+    s.speed.stop(time_s);
+    return false;
+  }
   const double distance_m = static_cast<double>(pulses - last_pulses_) / stack::kDistancePulsesPerM;
   last_pulses_ = pulses;
   const double mean_heading = last_heading_rad_ + runtime::wrap_angle(heading - last_heading_rad_) / 2.0;

@@ -90,6 +90,8 @@ class HummerVehicle {
   void set_clutch_engaged(Actuator a, bool engaged);
   void set_belt_slipping(bool slipping) { belt_slipping_ = slipping; }
   void set_pulses_lost(bool lost) { pulses_lost_ = lost; }
+  /// The emergency stop's button pressed (its loop open) or released.
+  void set_emergency_stop(bool pressed) { emergency_stop_ = pressed; }
   void set_slope(double slope, double uphill_heading_rad);
 
  private:
@@ -111,6 +113,7 @@ class HummerVehicle {
   double pulses_ = 0.0;
   bool belt_slipping_ = false;
   bool pulses_lost_ = false;
+  bool emergency_stop_ = false;
   double slope_ = 0.0, uphill_heading_rad_ = 0.0;
   double carry_s_ = 0.0;
   HummerTruth truth_;

@@ -15,6 +15,10 @@
 /// - The safe state (the server's: the robot's commands stopped for its timeout, the
 ///   robot gone, a fault): the throttle closed and the brake pressed to a steady stop,
 ///   held until the next command.
+/// - The emergency stop (its loop on the A/D, opened by the button, its radio or a
+///   broken wire): read first each cycle; open, it is a fault as below, so the vehicle
+///   brakes to a stop that cycle and stays stopped, whatever the commands, until the
+///   robot is restarted. The command timeout and the robot gone are the server's.
 /// - Faults, latched: a chip's command error or a device that does not answer (the
 ///   class's error), a stuck brake (its chip's position error), a slipping steering belt
 ///   or the steering's clutch disengaged (the compass turns much less than the wheels'

@@ -34,6 +34,12 @@ inline constexpr int kAdThrottlePosition = 0;
 inline constexpr int kAdBrakePotentiometer = 1;
 inline constexpr int kAdCompassSine = 2;
 inline constexpr int kAdCompassCosine = 3;
+/// The emergency stop's loop on an A/D channel: the loop closed (run) reads 5 V; the
+/// e-stop button or its radio receiver opens it, and so does a broken wire (below the
+/// threshold: stop).
+inline constexpr int kAdEmergencyStop = 4;
+inline constexpr double kEmergencyStopRunV = 5.0;
+inline constexpr double kEmergencyStopThresholdV = 2.5;
 inline constexpr double kCompassCentreV = 5.0;
 inline constexpr double kCompassAmplitudeV = 4.0;
 /// The TPI and the brake potentiometer: this at 0 (closed, released), plus the span at 1
