@@ -224,7 +224,7 @@ TEST_CASE("a stuck throttle is detected by its TPI, reported and ends in a safe 
   rig.body->act(rig.time_s, steer_speed(0.0, 3 * kMph));  // the Speed closes it: the servo stays
   rig.run(5.0);
   CHECK_FALSE(rig.sensed);
-  CHECK(fault_of(*rig.body).rfind("hummer: throttle: the servo stands at", 0) == 0);
+  CHECK(fault_of(*rig.body).rfind("hummer: throttle: the servo does not follow its pulses", 0) == 0);
   CHECK(fault_of(*rig.body).find("(stuck, or the clutch is out)") != std::string::npos);
   rig.run(15.0);
   CHECK(rig.truth().throttle_fraction == Approx(stuck_at).margin(1e-9));
@@ -239,7 +239,7 @@ TEST_CASE("the throttle's clutch out is detected by its TPI, reported and ends i
   rig.body->act(rig.time_s, steer_speed(0.0, 18 * kMph));  // the pulses open it: the servo stays
   rig.run(5.0);
   CHECK_FALSE(rig.sensed);
-  CHECK(fault_of(*rig.body).rfind("hummer: throttle: the servo stands at", 0) == 0);
+  CHECK(fault_of(*rig.body).rfind("hummer: throttle: the servo does not follow its pulses", 0) == 0);
   rig.run(15.0);
   CHECK(rig.truth().speed_mps == 0.0);
   CHECK(rig.truth().brake_fraction > 0.4);
@@ -290,4 +290,15 @@ TEST_CASE("the emergency stop brakes the Hummer to a stop, throttle closed, repo
   rig.run(5.0, [&] { rig.body->act(rig.time_s, steer_speed(0.0, 10 * kMph)); });
   CHECK_FALSE(rig.sensed);
   CHECK(rig.truth().x_m == x);
+}
+
+TEST_CASE("a throttle estimate drifted off the servo (pulses' timing over a slow bus) is corrected to the TPI, no fault") {
+  Rig rig;
+  get_going(rig);
+  rig.body->stack().throttle.correct(rig.time_s, rig.truth().throttle_fraction + 0.5);
+  rig.run(3.0);
+  CHECK(rig.sensed);
+  CHECK_FALSE(rig.body->faulted(nullptr));
+  CHECK(rig.body->stack().throttle.estimate(rig.time_s) == Approx(rig.truth().throttle_fraction).margin(0.02));
+  CHECK(rig.truth().speed_mps == Approx(10 * kMph).margin(1 * kMph));
 }

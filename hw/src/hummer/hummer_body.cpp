@@ -18,10 +18,12 @@ constexpr double kBeltMinWheelDeg = 4.0;
 constexpr double kBeltMinTurnRad = 0.1;
 constexpr double kBeltRatio = 0.7;
 constexpr int kBeltWindows = 2;
-// The throttle: the TPI this far from where its pulses put the servo, with no pulse
-// running, for this many cycles in a row, is a fault (stuck, or the clutch out).
-constexpr double kThrottleOffFraction = 0.15;
-constexpr int kThrottleOffCycles = 5;
+// The throttle: at the first cycle with no pulse running after pulses, the TPI having
+// moved less than kThrottleRatio of the travel the pulses gave since the last such
+// cycle (at least kThrottleMinAsked) is a fault (stuck, or the clutch out). Then the
+// estimate is corrected to the TPI: over a slow bus the pulses' timing drifts it.
+constexpr double kThrottleMinAsked = 0.1;
+constexpr double kThrottleRatio = 0.4;
 // The brake: its potentiometer this far from its encoder for this many cycles in a row.
 constexpr double kBrakeOffFraction = 0.15;
 constexpr int kBrakeOffCycles = 5;
@@ -106,16 +108,23 @@ bool HummerBody::check_actuators(double time_s) {
     return false;
   }
   const double servo = sensor_fraction(tpi_v), estimate = s.throttle.estimate(time_s);
-  const bool throttle_off = !s.throttle.pulsing(time_s) && std::fabs(servo - estimate) > kThrottleOffFraction;
-  throttle_off_cycles_ = throttle_off ? throttle_off_cycles_ + 1 : 0;
-  char text[160];
-  if (throttle_off_cycles_ >= kThrottleOffCycles) {
-    std::snprintf(text, sizeof text,
-                  "throttle: the servo stands at %.0f%% (TPI) where its pulses put it at %.0f%% (stuck, or the clutch "
-                  "is out)",
-                  100.0 * servo, 100.0 * estimate);
-    fault(text);
-    return false;
+  char text[176];
+  if (s.throttle.pulsing(time_s)) {
+    throttle_pulsed_ = true;
+  } else {
+    const double asked = estimate - throttle_anchor_;
+    const double moved = asked >= 0 ? servo - throttle_anchor_ : throttle_anchor_ - servo;
+    if (throttle_pulsed_ && std::fabs(asked) >= kThrottleMinAsked && moved < kThrottleRatio * std::fabs(asked)) {
+      std::snprintf(text, sizeof text,
+                    "throttle: the servo does not follow its pulses: the TPI moved %.0f%% of the %.0f%% they gave "
+                    "(stuck, or the clutch is out)",
+                    100.0 * std::max(0.0, moved), 100.0 * std::fabs(asked));
+      fault(text);
+      return false;
+    }
+    throttle_pulsed_ = false;
+    throttle_anchor_ = std::clamp(servo, 0.0, 1.0);
+    s.throttle.correct(time_s, throttle_anchor_);
   }
   const double pot = sensor_fraction(pot_v);
   brake_off_cycles_ = std::fabs(pot - pedal) > kBrakeOffFraction ? brake_off_cycles_ + 1 : 0;

@@ -60,6 +60,12 @@ bool Throttle::close(double time_s) {
   return pulse(time_s, std::min(needed, kMaxPulseS), false);
 }
 
+void Throttle::correct(double time_s, double fraction) {
+  estimate_at_start_ = std::clamp(fraction, 0.0, 1.0);
+  pulse_start_s_ = pulse_end_s_ = time_s;
+  direction_ = 0.0;
+}
+
 bool Throttle::move_toward(double time_s, double fraction, double max_duration_s) {
   const double delta = std::clamp(fraction, 0.0, 1.0) - estimate(time_s);
   if (std::fabs(delta) < 0.005) return true;

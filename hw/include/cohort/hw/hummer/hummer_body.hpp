@@ -101,9 +101,10 @@ class HummerBody final : public body::Body {
   double last_heading_rad_ = 0.0;
   double last_time_s_ = -1.0;
   int slipping_windows_ = 0;
-  // The actuators' check: cycles in a row the TPI is off the throttle's estimate, and
-  // the brake's potentiometer off its encoder.
-  int throttle_off_cycles_ = 0;
+  // The throttle's check: pulses given since the TPI was last read with none running,
+  // and where it said the servo was then.
+  bool throttle_pulsed_ = false;
+  double throttle_anchor_ = 0.0;
   // The brake's check: cycles in a row its potentiometer is off its encoder.
   int brake_off_cycles_ = 0;
   mutable std::mutex fault_mutex_;

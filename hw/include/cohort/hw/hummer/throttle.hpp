@@ -28,6 +28,9 @@ class Throttle final : public Controller {
   /// Moves the estimate toward `fraction` (0..1) with one pulse of at most
   /// `max_duration_s`; nothing when within half a percent.
   bool move_toward(double time_s, double fraction, double max_duration_s);
+  /// The servo is at `fraction` (its TPI says so), no pulse running: the estimate goes
+  /// on from there. (Pulses' timing over a slow bus drifts the estimate.)
+  void correct(double time_s, double fraction);
   /// Where the servo is, from the pulses (0 closed .. 1 open), at `time_s`.
   double estimate(double time_s) const;
   /// Whether a pulse is still running at `time_s`.
