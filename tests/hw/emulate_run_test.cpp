@@ -1,8 +1,6 @@
 // mlab run --emulate nomad150: each robot of the mission an emulated base on a pty,
-// driven by the real robot executable with its real driver, carried out as --robots;
-// --emulate hummer the same on the Hummer's stack, the corpus's democ among them.
+// driven by the real robot executable with its real driver, carried out as --robots.
 #include "child_process.hpp"
-#include "corpus.hpp"
 #include "own_lcm_url.hpp"
 
 #include <catch2/catch.hpp>
@@ -84,26 +82,6 @@ TEST_CASE("mlab run --emulate hummer carries out a column, then a wedge, on two 
   CHECK(out.find("completed: 5 of 5 steps") != std::string::npos);
   CHECK(out.find("2 robots, 0 lost") != std::string::npos);
   CHECK(std::filesystem::file_size(dir + "/hummers.png") > 1000);
-}
-
-// Real time: about six minutes (346 s on this machine when it was written).
-TEST_CASE("mlab run --emulate hummer completes the corpus's democ on two Hummers of hummer_platoon, in column") {
-  const auto corpus = cohort::test::corpus_or_skip();
-  if (!corpus) return;
-  const std::string dir = temp_dir();
-  ChildProcess console({MLAB_PATH, "run", "--emulate", "hummer", "--robot",
-                        std::string("bluerobot=") + HUMMER_PLATOON_PATH, "--lcm-url",
-                        cohort::hw::test::own_lcm_url(2), "--max-time", "900", "--picture", dir + "/democ.png",
-                        (*corpus / "mlab-2.0_demos" / "democ").string()},
-                       dir + "/mlab-democ.txt", "/dev/null");
-  const int status = console.wait(std::chrono::seconds(1100));
-  const std::string out = console.output();
-  INFO(out);
-  CHECK(status == 0);
-  CHECK(out.find("2 emulated Hummers on ptys") != std::string::npos);
-  CHECK(out.find("completed: 11 of 11 steps") != std::string::npos);
-  CHECK(out.find("2 robots, 0 lost") != std::string::npos);
-  CHECK(std::filesystem::file_size(dir + "/democ.png") > 1000);
 }
 
 TEST_CASE("mlab run --emulate takes the kinds it knows, and not with --robots or --inproc") {

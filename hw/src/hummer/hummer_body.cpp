@@ -18,12 +18,15 @@ constexpr double kBeltMinWheelDeg = 4.0;
 constexpr double kBeltMinTurnRad = 0.1;
 constexpr double kBeltRatio = 0.7;
 constexpr int kBeltWindows = 2;
-// The throttle: at the first cycle with no pulse running after pulses, the TPI having
-// moved less than kThrottleRatio of the travel the pulses gave since the last such
-// cycle (at least kThrottleMinAsked) is a fault (stuck, or the clutch out). Then the
-// estimate is corrected to the TPI: over a slow bus the pulses' timing drifts it.
-constexpr double kThrottleMinAsked = 0.1;
+// The throttle: at the first cycle with no pulse running after pulses that moved the
+// estimate at least kThrottleMinAsked since the last such cycle, the TPI having moved
+// less than kThrottleRatio of that is a miss; kThrottleMisses of them in a row are a
+// fault (stuck, or the clutch out). Then the estimate is corrected to the TPI: over a
+// slow bus the pulses' timing drifts it (a loaded host's latency cuts pulses short,
+// hence the large moves and the misses in a row).
+constexpr double kThrottleMinAsked = 0.25;
 constexpr double kThrottleRatio = 0.4;
+constexpr int kThrottleMisses = 2;
 // The brake: its potentiometer this far from its encoder for this many cycles in a row.
 constexpr double kBrakeOffFraction = 0.15;
 constexpr int kBrakeOffCycles = 5;
@@ -114,7 +117,9 @@ bool HummerBody::check_actuators(double time_s) {
   } else {
     const double asked = estimate - throttle_anchor_;
     const double moved = asked >= 0 ? servo - throttle_anchor_ : throttle_anchor_ - servo;
-    if (throttle_pulsed_ && std::fabs(asked) >= kThrottleMinAsked && moved < kThrottleRatio * std::fabs(asked)) {
+    if (throttle_pulsed_ && std::fabs(asked) >= kThrottleMinAsked)
+      throttle_misses_ = moved < kThrottleRatio * std::fabs(asked) ? throttle_misses_ + 1 : 0;
+    if (throttle_misses_ >= kThrottleMisses) {
       std::snprintf(text, sizeof text,
                     "throttle: the servo does not follow its pulses: the TPI moved %.0f%% of the %.0f%% they gave "
                     "(stuck, or the clutch is out)",

@@ -104,6 +104,7 @@ class HummerBody final : public body::Body {
   // The throttle's check: pulses given since the TPI was last read with none running,
   // and where it said the servo was then.
   bool throttle_pulsed_ = false;
+  int throttle_misses_ = 0;
   double throttle_anchor_ = 0.0;
   // The brake's check: cycles in a row its potentiometer is off its encoder.
   int brake_off_cycles_ = 0;
