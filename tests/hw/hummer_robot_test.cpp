@@ -68,7 +68,7 @@ TraceRow last_row(const std::string& path) {
   std::stringstream fields(last);
   std::string f;
   while (std::getline(fields, f, ',')) v.push_back(std::atof(f.c_str()));
-  if (v.size() == 9) row = {v[0], v[8], v[5]};
+  if (v.size() == 10) row = {v[0], v[8], v[5]};
   return row;
 }
 
@@ -87,13 +87,23 @@ TEST_CASE("hummerctl moves each actuator of the emulated stack, refuses to steer
   r = hummerctl({"--emulate", "throttle", "0.3", "s"}, dir);
   CHECK(r.status == 0);
   CHECK(r.output.find("hummerctl: throttle 15.0% (from the pulses; TPI 1.10 V)") != std::string::npos);
+  // Standing, the steer is refused by the Steer class's rule: exit 1, said to be no device error.
   r = hummerctl({"--emulate", "steer", "20"}, dir);
   CHECK(r.status == 1);
-  CHECK(r.output.find("hummerctl: steer: not turned below 1 mph (at 0.0 mph)") != std::string::npos);
+  CHECK(r.output.find("hummerctl: refused: steer 20 deg: the wheels are not turned below 1 mph") != std::string::npos);
+  CHECK(r.output.find("the vehicle goes 0.0 mph. The stack is sound") != std::string::npos);
+  CHECK(r.output.find("device error") == std::string::npos);
+  CHECK(r.output.find("hummerctl: steer 0.00 deg") != std::string::npos);
   r = hummerctl({"--emulate", "--seconds", "20", "speed", "5mph"}, dir);
   CHECK(r.status == 0);
   CHECK(r.output.find("hummerctl: stopped at") != std::string::npos);
   CHECK(r.output.find("hummerctl: speed 0.00 mph") != std::string::npos);
+  r = hummerctl({"--emulate", "estop"}, dir);
+  CHECK(r.status == 0);
+  CHECK(r.output.find("hummerctl: emergency stop: throttle closed, brake on") != std::string::npos);
+  CHECK(r.output.find("hummerctl: brake 50.") != std::string::npos);
+  CHECK(r.output.find("hummerctl: e-stop loop closed: run (5.0 V)") != std::string::npos);
+  CHECK(hummerctl({"--emulate", "estop", "now"}, dir).status == 2);
   r = hummerctl({"--emulate", "release"}, dir);
   CHECK(r.status == 0);
   r = hummerctl({"--emulate", "status"}, dir);
@@ -104,6 +114,19 @@ TEST_CASE("hummerctl moves each actuator of the emulated stack, refuses to steer
   r = hummerctl({"--serial", dir + "/none", "status"}, dir);
   CHECK(r.status == 2);
   CHECK(r.output.find(dir + "/none") != std::string::npos);
+}
+
+TEST_CASE("hummerctl exits 1 on a device error, said to be one: a chip's command error") {
+  const std::string dir = temp_dir("ctl-error");
+  std::ofstream(dir + "/controls.txt") << "command-error 0 brake\n";
+  ChildProcess emulator({HUMMER_EMULATOR_PATH, "--start", "0,0,0", "--link-dir", dir}, dir + "/emulator.txt",
+                        dir + "/controls.txt");
+  REQUIRE(eventually([&] { return std::filesystem::exists(dir + "/hummer0"); }));
+  REQUIRE(eventually([&] { return emulator.output().find("chip: the next command an error") != std::string::npos; }));
+  const Run r = hummerctl({"--serial", dir + "/hummer0", "brake", "50%"}, dir);
+  CHECK(r.status == 1);
+  CHECK(r.output.find("hummerctl: device error: brake: command error") != std::string::npos);
+  CHECK(r.output.find("refused") == std::string::npos);
 }
 
 TEST_CASE("a robot executable killed with SIGKILL while the throttle is applied leaves it at rest within the LPES time") {

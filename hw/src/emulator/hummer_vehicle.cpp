@@ -153,6 +153,7 @@ void HummerVehicle::sample() {
   const double wheel = std::clamp(wheel_before + follow * moved, -stop_counts, stop_counts);
   wheel_offset_counts_ = steer_.position_counts - wheel;
   truth_.wheel_angle_deg = wheel / stack::kSteerCountsPerDeg;
+  truth_.belt_slip_deg = wheel_offset_counts_ / stack::kSteerCountsPerDeg;
 
   // The throttle servo: moves while driven, stays put unpowered.
   if (!throttle_.stuck && throttle_.clutch) {
@@ -188,8 +189,11 @@ void HummerVehicle::sample() {
   counter_.set_volts(stack::kAdCompassSine, stack::kCompassCentreV + stack::kCompassAmplitudeV * std::sin(compass_rad));
   counter_.set_volts(stack::kAdCompassCosine,
                      stack::kCompassCentreV + stack::kCompassAmplitudeV * std::cos(compass_rad));
-  counter_.set_volts(stack::kAdThrottlePosition, 0.5 + 4.0 * truth_.throttle_fraction);
-  counter_.set_volts(stack::kAdBrakePotentiometer, 0.5 + 4.0 * truth_.brake_fraction);
+  counter_.set_volts(stack::kAdEmergencyStop, emergency_stop_ ? 0.0 : stack::kEmergencyStopRunV);
+  counter_.set_volts(stack::kAdThrottlePosition,
+                     stack::kPositionSensorZeroV + stack::kPositionSensorSpanV * truth_.throttle_fraction);
+  counter_.set_volts(stack::kAdBrakePotentiometer,
+                     stack::kPositionSensorZeroV + stack::kPositionSensorSpanV * truth_.brake_fraction);
 }
 
 }  // namespace cohort::hw::emulator

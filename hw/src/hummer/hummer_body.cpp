@@ -18,6 +18,22 @@ constexpr double kBeltMinWheelDeg = 4.0;
 constexpr double kBeltMinTurnRad = 0.1;
 constexpr double kBeltRatio = 0.7;
 constexpr int kBeltWindows = 2;
+// The throttle: at the first cycle with no pulse running after pulses that moved the
+// estimate at least kThrottleMinAsked since the last such cycle, the TPI having moved
+// less than kThrottleRatio of that is a miss; kThrottleMisses of them in a row are a
+// fault (stuck, or the clutch out). Then the estimate is corrected to the TPI: over a
+// slow bus the pulses' timing drifts it (a loaded host's latency cuts pulses short,
+// hence the large moves and the misses in a row).
+constexpr double kThrottleMinAsked = 0.25;
+constexpr double kThrottleRatio = 0.4;
+constexpr int kThrottleMisses = 2;
+// The brake: its potentiometer this far from its encoder for this many cycles in a row.
+constexpr double kBrakeOffFraction = 0.15;
+constexpr int kBrakeOffCycles = 5;
+
+double sensor_fraction(double volts) {
+  return (volts - stack::kPositionSensorZeroV) / stack::kPositionSensorSpanV;
+}
 }  // namespace
 
 HummerBody::HummerBody(std::unique_ptr<HummerStack> stack, const HummerBodyConfig& config)
@@ -71,7 +87,8 @@ void HummerBody::check_belt(double time_s, double heading_rad, double wheel_deg)
       if (slipping_windows_ >= kBeltWindows) {
         char text[128];
         std::snprintf(text, sizeof text,
-                      "steer: the belt slips (the vehicle turns %.0f%% of what the wheels' encoder says)",
+                      "steer: the belt slips or the clutch is out (the vehicle turns %.0f%% of what the wheels' "
+                      "encoder says)",
                       100.0 * ratio);
         fault(text);
       }
@@ -79,6 +96,51 @@ void HummerBody::check_belt(double time_s, double heading_rad, double wheel_deg)
     window_start_s_ = time_s;
     expected_turn_rad_ = measured_turn_rad_ = 0.0;
   }
+}
+
+bool HummerBody::check_actuators(double time_s) {
+  HummerStack& s = *stack_;
+  double tpi_v = 0.0, pot_v = 0.0, pedal = 0.0;
+  if (!s.counter.read_volts(stack::kAdThrottlePosition, &tpi_v) ||
+      !s.counter.read_volts(stack::kAdBrakePotentiometer, &pot_v)) {
+    fault(s.counter.error());
+    return false;
+  }
+  if (!s.brake.read_fraction(&pedal)) {
+    fault(s.brake.error());
+    return false;
+  }
+  const double servo = sensor_fraction(tpi_v), estimate = s.throttle.estimate(time_s);
+  char text[176];
+  if (s.throttle.pulsing(time_s)) {
+    throttle_pulsed_ = true;
+  } else {
+    const double asked = estimate - throttle_anchor_;
+    const double moved = asked >= 0 ? servo - throttle_anchor_ : throttle_anchor_ - servo;
+    if (throttle_pulsed_ && std::fabs(asked) >= kThrottleMinAsked)
+      throttle_misses_ = moved < kThrottleRatio * std::fabs(asked) ? throttle_misses_ + 1 : 0;
+    if (throttle_misses_ >= kThrottleMisses) {
+      std::snprintf(text, sizeof text,
+                    "throttle: the servo does not follow its pulses: the TPI moved %.0f%% of the %.0f%% they gave "
+                    "(stuck, or the clutch is out)",
+                    100.0 * std::max(0.0, moved), 100.0 * std::fabs(asked));
+      fault(text);
+      return false;
+    }
+    throttle_pulsed_ = false;
+    throttle_anchor_ = std::clamp(servo, 0.0, 1.0);
+    s.throttle.correct(time_s, throttle_anchor_);
+  }
+  const double pot = sensor_fraction(pot_v);
+  brake_off_cycles_ = std::fabs(pot - pedal) > kBrakeOffFraction ? brake_off_cycles_ + 1 : 0;
+  if (brake_off_cycles_ >= kBrakeOffCycles) {
+    std::snprintf(text, sizeof text,
+                  "brake: the pedal stands at %.0f%% (potentiometer) where the encoder says %.0f%% (the clutch is out)",
+                  100.0 * pot, 100.0 * pedal);
+    fault(text);
+    return false;
+  }
+  return true;
 }
 
 bool HummerBody::sense(double time_s, runtime::Perception& out) {
@@ -92,6 +154,20 @@ bool HummerBody::sense(double time_s, runtime::Perception& out) {
   std::uint32_t pulses = 0;
   if (!read_heading(&heading) || !s.counter.read_pulses(&pulses)) {
     fault(s.counter.error());
+    s.speed.stop(time_s);
+    return false;
+  }
+  // The emergency stop first: its loop open, the vehicle stops this cycle.
+  double estop_v = 0.0;
+  if (!s.counter.read_volts(stack::kAdEmergencyStop, &estop_v)) {
+    fault(s.counter.error());
+    s.speed.stop(time_s);
+    return false;
+  }
+  if (estop_v < stack::kEmergencyStopThresholdV) {
+    char text[112];
+    std::snprintf(text, sizeof text, "emergency stop: the e-stop's loop is open (%.1f V)", estop_v);
+    fault(text);
     s.speed.stop(time_s);
     return false;
   }
@@ -111,14 +187,21 @@ bool HummerBody::sense(double time_s, runtime::Perception& out) {
     return false;
   }
 
-  // The wheels.
-  if (!safe_) {
+  // The wheels: turned while the vehicle goes and is not stopping; else a move still
+  // running is stopped where they are (at a crawl the belt slips).
+  if (stopping || !s.steer.can_turn()) {
+    if (!s.steer.hold()) {
+      fault(s.steer.error());
+      s.speed.stop(time_s);
+      return false;
+    }
+  } else {
     double wheel_deg = wanted_wheel_deg_;
     if (heading_mode_) {
       wheel_deg = runtime::rad_to_deg(config_.heading_gain * runtime::wrap_angle(wanted_heading_rad_ - pose_.heading_rad));
     }
     wheel_deg = std::clamp(wheel_deg, -stack::kSteerMaxDeg, stack::kSteerMaxDeg);
-    if (std::fabs(wheel_deg - s.steer.commanded_deg()) > kSteerDeadbandDeg && s.steer.can_turn()) {
+    if (std::fabs(wheel_deg - s.steer.commanded_deg()) > kSteerDeadbandDeg) {
       if (!s.steer.set_angle(wheel_deg)) {
         fault(s.steer.error());
         s.speed.stop(time_s);
@@ -133,6 +216,7 @@ bool HummerBody::sense(double time_s, runtime::Perception& out) {
   if (!s.brake.stalled(&brake_stalled)) fault(s.brake.error());
   if (brake_stalled) fault("brake: its chip's position error is beyond the limit (the brake is stuck)");
   check_belt(time_s, heading, wheel_deg);
+  check_actuators(time_s);
   last_heading_rad_ = heading;
   last_time_s_ = time_s;
   if (faulted(nullptr)) {

@@ -53,14 +53,17 @@ bool Throttle::pulse(double time_s, double duration_s, bool open) {
 }
 
 bool Throttle::close(double time_s) {
+  // Run to its end, the pulse leaves the servo against its stop and the estimate at 0
+  // (the margin is clamped off); cut short by the next pulse, the estimate is where the
+  // servo got to.
   const double needed = estimate(time_s) * stack::kThrottleFullTravelS + kCloseMarginS;
-  if (!pulse(time_s, std::min(needed, kMaxPulseS), false)) return false;
-  if (needed <= kMaxPulseS) {
-    // Against its stop: the servo is closed, whatever the estimate had drifted to.
-    estimate_at_start_ = 0.0;
-    direction_ = 0.0;
-  }
-  return true;
+  return pulse(time_s, std::min(needed, kMaxPulseS), false);
+}
+
+void Throttle::correct(double time_s, double fraction) {
+  estimate_at_start_ = std::clamp(fraction, 0.0, 1.0);
+  pulse_start_s_ = pulse_end_s_ = time_s;
+  direction_ = 0.0;
 }
 
 bool Throttle::move_toward(double time_s, double fraction, double max_duration_s) {

@@ -45,6 +45,7 @@ struct HummerTruth {
   double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
   double speed_mps = 0.0;
   double wheel_angle_deg = 0.0;   ///< The front wheels, + left.
+  double belt_slip_deg = 0.0;     ///< The steering motor's encoder less the wheels (the belt's slip so far).
   double brake_fraction = 0.0;    ///< The pedal, 0 released .. 1 down.
   double throttle_fraction = 0.0; ///< The servo, 0 closed .. 1 open.
   double engine_force_n = 0.0;
@@ -89,6 +90,8 @@ class HummerVehicle {
   void set_clutch_engaged(Actuator a, bool engaged);
   void set_belt_slipping(bool slipping) { belt_slipping_ = slipping; }
   void set_pulses_lost(bool lost) { pulses_lost_ = lost; }
+  /// The emergency stop's button pressed (its loop open) or released.
+  void set_emergency_stop(bool pressed) { emergency_stop_ = pressed; }
   void set_slope(double slope, double uphill_heading_rad);
 
  private:
@@ -110,6 +113,7 @@ class HummerVehicle {
   double pulses_ = 0.0;
   bool belt_slipping_ = false;
   bool pulses_lost_ = false;
+  bool emergency_stop_ = false;
   double slope_ = 0.0, uphill_heading_rad_ = 0.0;
   double carry_s_ = 0.0;
   HummerTruth truth_;

@@ -5,7 +5,9 @@
 ///   one is given); the speed is the Speed class's; the wheels' angle the steering's
 ///   encoder. The body's loop runs here, at the server's rate (10 Hz, more than the
 ///   report's 4 Hz): Speed toward the set speed (or its stop), and the wheels to
-///   their angle once the vehicle goes 1 mph.
+///   their angle while the vehicle goes 1 mph and is not stopping; below that, or
+///   stopping, a move of the wheels still running is stopped where they are (Steer's
+///   hold: at a crawl the belt would slip).
 /// - Act: a steer-and-speed command (UGV) is the wheels' angle and the set speed; a
 ///   velocity command (AuRA; the operator's compass heading and mph) is a heading loop
 ///   on the compass (the wheels turned `heading_gain` times the heading error) and the
@@ -13,11 +15,19 @@
 /// - The safe state (the server's: the robot's commands stopped for its timeout, the
 ///   robot gone, a fault): the throttle closed and the brake pressed to a steady stop,
 ///   held until the next command.
+/// - The emergency stop (its loop on the A/D, opened by the button, its radio or a
+///   broken wire): read first each cycle; open, it is a fault as below, so the vehicle
+///   brakes to a stop that cycle and stays stopped, whatever the commands, until the
+///   robot is restarted. The command timeout and the robot gone are the server's.
 /// - Faults, latched: a chip's command error or a device that does not answer (the
 ///   class's error), a stuck brake (its chip's position error), a slipping steering belt
-///   (the compass turns much less than the wheels' encoder says it should), the counter's
-///   pulses lost (Speed). Then sense fails, the body stays in its safe state, and
-///   faulted() says why, for the robot's status.
+///   or the steering's clutch disengaged (the compass turns much less than the wheels'
+///   encoder says it should), the counter's pulses lost (Speed), a throttle stuck or its
+///   clutch disengaged (the TPI does not follow the throttle's pulses), the brake's
+///   clutch disengaged (the pedal's potentiometer does not follow its encoder). Then
+///   sense fails, the body stays in its safe state, and faulted() says why, for the
+///   robot's status. With the brake's clutch out the safe state cannot brake: the
+///   throttle closed, the vehicle rolls to a stop.
 
 #include "cohort/body/body.hpp"
 #include "cohort/hw/hummer/hummer_stack.hpp"
@@ -72,6 +82,7 @@ class HummerBody final : public body::Body {
   bool read_heading(double* heading_rad);
   void fault(const std::string& why);
   void check_belt(double time_s, double heading_rad, double wheel_deg);
+  bool check_actuators(double time_s);
 
   std::unique_ptr<HummerStack> stack_;
   HummerBodyConfig config_;
@@ -90,6 +101,13 @@ class HummerBody final : public body::Body {
   double last_heading_rad_ = 0.0;
   double last_time_s_ = -1.0;
   int slipping_windows_ = 0;
+  // The throttle's check: pulses given since the TPI was last read with none running,
+  // and where it said the servo was then.
+  bool throttle_pulsed_ = false;
+  int throttle_misses_ = 0;
+  double throttle_anchor_ = 0.0;
+  // The brake's check: cycles in a row its potentiometer is off its encoder.
+  int brake_off_cycles_ = 0;
   mutable std::mutex fault_mutex_;
   std::string fault_;
   HummerBodyStats stats_;
