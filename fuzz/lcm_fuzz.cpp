@@ -70,7 +70,7 @@ void take(const lcmt_command& m) {
   cohort::runtime::Command c;
   rl::from_message(m, c);
   lcmt_command back;
-  rl::to_message(c, m.robot_id, m.perception_time_s, back);
+  rl::to_message(c, m.robot_id, m.perception_time_s, m.perception_tick, back);
   require(rl::refusal(back).empty());
 }
 void take(const lcmt_robot_status& m) { (void)rl::refusal(m); }

@@ -84,6 +84,7 @@ add_library(cohort_runtime_lcm STATIC
   src/lcm/robot_hardware.cpp
   src/lcm/robot_host.cpp
   src/lcm/robot_main.cpp
+  src/lcm/handle_any.cpp
 )
 add_library(cohort::runtime_lcm ALIAS cohort_runtime_lcm)
 target_link_libraries(cohort_runtime_lcm PUBLIC cohort::runtime cohort::lcmtypes

@@ -4,8 +4,10 @@
 #include "cohort/body/presence_watch.hpp"
 #include "cohort/body/teammate_reports.hpp"
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 #include "cohort/runtime/exec/executive.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/handle_any.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -19,6 +21,8 @@ struct BodyServer::Impl final : PresenceListener {
     std::int32_t id = -1;
     Body* body = nullptr;
     std::string perception_channel;
+    ::lcm::LCM* link = nullptr;        // its perceptions out and commands in
+    std::int64_t tick = 0;             // the next perception's
     bool safe = true;                  // in the safe state (until its first command)
     std::int64_t last_command_ns = 0;  // on the server's clock
   };
@@ -36,6 +40,8 @@ struct BodyServer::Impl final : PresenceListener {
   ::lcm::LCM& bus;
   runtime::exec::Executive executive;
   std::vector<Served> served;
+  std::vector<std::unique_ptr<::lcm::LCM>> owned_links;
+  std::vector<::lcm::LCM*> all_buses;  // `bus` and the links, to wait on
   std::vector<std::int32_t> slot_of_id;  // robot id -> index in served, -1 if none
   std::unique_ptr<TeamInbox> inbox;
   std::unique_ptr<PresenceWatch> presence;
@@ -65,8 +71,8 @@ struct BodyServer::Impl final : PresenceListener {
 
   void on_command(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
     if (!decode_command(rb, channel, command_message)) return void(++stats.malformed);
-    Served* s = find(command_message.robot_id);
-    if (s == nullptr) return void(++stats.foreign_commands);
+    Served* s = find(command_message.robot_id);  // subscribed on the served robots' channels alone
+    if (s == nullptr) return;
     runtime::lcm::from_message(command_message, command);
     s->body->act(time_s(), command);
     s->safe = false;
@@ -96,8 +102,8 @@ struct BodyServer::Impl final : PresenceListener {
       perception.robot_id = s.id;
       inbox->fill(s.id, perception);
       if (teammates) teammates->fill(s.id, config.teammate_max_age_s, perception);
-      if (!encode_perception(perception, perception_message, encoded)) continue;
-      bus.publish(s.perception_channel, encoded.data(), static_cast<unsigned>(encoded.size()));
+      if (!encode_perception(perception, s.tick++, perception_message, encoded)) continue;
+      s.link->publish(s.perception_channel, encoded.data(), static_cast<unsigned>(encoded.size()));
       ++stats.perceptions_sent;
     }
   }
@@ -126,6 +132,8 @@ std::unique_ptr<BodyServer> BodyServer::create(const std::vector<BoundBody>& bod
   auto impl = std::make_unique<Impl>(config, clock);
   if (!impl->bus.good()) return fail("cannot open LCM at '" + config.lcm_url + "'");
   std::vector<std::int32_t> ids;
+  const bool links_shared = config.shared_lcm != nullptr && config.lcm_url.empty();
+  impl->all_buses.push_back(&impl->bus);
   for (const auto& b : bodies) {
     if (b.body == nullptr) return fail("body server: robot " + std::to_string(b.robot_id) + " has no body");
     if (b.robot_id < 0) return fail("body server: robot id " + std::to_string(b.robot_id) + ": must be >= 0");
@@ -135,8 +143,19 @@ std::unique_ptr<BodyServer> BodyServer::create(const std::vector<BoundBody>& bod
     const auto at = static_cast<std::size_t>(b.robot_id);
     if (impl->slot_of_id.size() <= at) impl->slot_of_id.resize(at + 1, -1);
     impl->slot_of_id[at] = static_cast<std::int32_t>(impl->served.size());
+    std::string link_url;
+    if (!links_shared && !lcmtypes::robot_link_url(config.lcm_url, b.robot_id, &link_url))
+      return fail("body server: robot " + std::to_string(b.robot_id) + ": no link port on '" + config.lcm_url +
+                  "' (the run's port + 1 + id must be a port, at most 65535)");
+    ::lcm::LCM* link = &impl->bus;
+    if (!link_url.empty()) {
+      impl->owned_links.push_back(std::make_unique<::lcm::LCM>(link_url));
+      link = impl->owned_links.back().get();
+      if (!link->good()) return fail("cannot open robot " + std::to_string(b.robot_id) + "'s link LCM at '" + link_url + "'");
+      impl->all_buses.push_back(link);
+    }
     impl->served.push_back(
-        {b.robot_id, b.body, lcmtypes::robot_channel(b.robot_id, lcmtypes::RobotChannel::perception), true, 0});
+        {b.robot_id, b.body, lcmtypes::robot_channel(b.robot_id, lcmtypes::RobotChannel::perception), link, 0, true, 0});
   }
   Impl* p = impl.get();
   using runtime::exec::TaskFn;
@@ -147,8 +166,8 @@ std::unique_ptr<BodyServer> BodyServer::create(const std::vector<BoundBody>& bod
   p->inbox = std::make_unique<TeamInbox>(p->bus, ids);
   p->presence = std::make_unique<PresenceWatch>(p->bus, *p);
   if (config.teammates_from_status) p->teammates = std::make_unique<TeammateReports>(p->bus, clock);
-  p->bus.subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
-                   p);
+  for (const Impl::Served& s : p->served)
+    s.link->subscribe(lcmtypes::robot_channel(s.id, lcmtypes::RobotChannel::command), &Impl::on_command, p);
   p->start_ns = clock.now_ns();
   if (!p->executive.start(error)) return nullptr;
   return std::unique_ptr<BodyServer>(new BodyServer(std::move(impl)));
@@ -159,9 +178,7 @@ BodyServer::~BodyServer() = default;
 
 void BodyServer::spin_once(int timeout_ms) {
   Impl& s = *impl_;
-  if (s.bus.handleTimeout(timeout_ms) > 0)
-    while (s.bus.handleTimeout(0) > 0) {
-    }
+  runtime::lcm::handle_any(s.all_buses, timeout_ms);
   s.executive.poll(s.clock.now_ns());
 }
 

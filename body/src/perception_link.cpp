@@ -8,8 +8,10 @@
 
 namespace cohort::body {
 
-bool encode_perception(const runtime::Perception& perception, lcmt_perception& scratch, std::vector<std::uint8_t>& out) {
+bool encode_perception(const runtime::Perception& perception, std::int64_t tick, lcmt_perception& scratch,
+                       std::vector<std::uint8_t>& out) {
   runtime::lcm::to_message(perception, scratch);
+  scratch.tick = tick;
   const int size = scratch.getEncodedSize();
   out.resize(static_cast<std::size_t>(size));
   if (scratch.encode(out.data(), 0, size) != size) {

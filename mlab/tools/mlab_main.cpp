@@ -252,9 +252,9 @@ std::optional<int> set_up_operator(const mlab::Plan& plan, const RunSettings& r,
 // The LCM of the robot processes the run starts itself: --lcm-url, else one of the
 // run's own (said at the start), so that runs on one machine do not hear each other.
 // With --listen and no --lcm-url, LCM's default, where `mlab send` looks.
-std::string own_robots_lcm_url(const RunSettings& r) {
+std::string own_robots_lcm_url(const RunSettings& r, const mlab::Plan& plan) {
   if (!r.lcm_url.empty() || r.listen) return r.lcm_url;
-  const std::string url = mlab::own_lcm_url(static_cast<long>(getpid()));
+  const std::string url = mlab::own_lcm_url(static_cast<long>(getpid()), static_cast<int>(plan.robots.size()));
   if (!r.quiet) std::cout << "mlab: the robots are on LCM " << url << " (--lcm-url to choose one)\n";
   return url;
 }
@@ -294,7 +294,7 @@ bool run_emulated(const mlab::Plan& plan, const RunSettings& r, const mlab::Exec
   emulated.world = r.sim.world;
   emulated.world.seed = emulated.seed;
   mlab::RobotsRunOptions& real = emulated.robots;
-  real.lcm_url = own_robots_lcm_url(r);
+  real.lcm_url = own_robots_lcm_url(r, plan);
   real.wait_births_s = r.wait_births_s;
   real.lost_after_s = r.lost_after_s;
   real.max_time_s = r.max_time_s;
@@ -319,7 +319,7 @@ bool run_in_simulator(const mlab::Plan& plan, const RunSettings& r, const sim::F
   std::vector<std::string> notes;
   if (!mlab::resolve_executables(plan, r.executables, &sim.kinds, &notes, error)) return false;
   for (const auto& n : notes) std::cerr << "mlab: note: " << n << "\n";
-  sim.lcm_url = sim.inproc ? r.lcm_url : own_robots_lcm_url(r);
+  sim.lcm_url = sim.inproc ? r.lcm_url : own_robots_lcm_url(r, plan);
   sim.command_timeout_s = r.command_timeout_s;
   sim.wait_births_s = r.wait_births_s;
   sim.max_time_s = r.max_time_s;

@@ -61,7 +61,7 @@ struct Fixture {
     runtime::Command c;
     c.velocity_mps = velocity_mps;
     lcmt_command m;
-    runtime::lcm::to_message(c, 3, 0.0, m);
+    runtime::lcm::to_message(c, 3, 0.0, 0, m);
     bus.publish(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::command), &m);
   }
 };
@@ -173,13 +173,12 @@ TEST_CASE("a command on another robot's channel, or naming another id, is not gi
   Fixture f;
   runtime::Command c;
   lcmt_command m;
-  runtime::lcm::to_message(c, 4, 0.0, m);
+  runtime::lcm::to_message(c, 4, 0.0, 0, m);
   f.bus.publish(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::command), &m);  // id 4 on 3's channel
-  f.bus.publish(lcmtypes::robot_channel(4, lcmtypes::RobotChannel::command), &m);  // not served
+  f.bus.publish(lcmtypes::robot_channel(4, lcmtypes::RobotChannel::command), &m);  // not served: not heard
   f.run_for(0.1);
   CHECK(f.scripted.commands() == 0);
   CHECK(f.server->stats().malformed == 1);
-  CHECK(f.server->stats().foreign_commands == 1);
 }
 
 TEST_CASE("the body server refuses what cannot be served") {

@@ -272,6 +272,7 @@ TEST_CASE("a scout hosted on LCM reports its position, its mission step and its 
   for (const double t : {12.4, 12.5}) {
     p.time_s = t;
     cohort::runtime::lcm::to_message(p, message);
+    ++message.tick;  // a new tick each time, as the simulator's
     bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::perception), &message);
     host->spin_once(0);
   }
@@ -297,6 +298,7 @@ TEST_CASE("a scout hosted on LCM reports its position, its mission step and its 
   REQUIRE(scout->parameters().set("navigation_move_to_goal_gain", 0.25, &error));
   p.time_s = 12.6;
   cohort::runtime::lcm::to_message(p, message);
+  ++message.tick;
   bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::perception), &message);
   host->spin_once(0);
   host->publish_status();

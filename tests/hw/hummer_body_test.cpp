@@ -126,7 +126,7 @@ TEST_CASE("no command for 250 ms puts the Hummer in its safe state: throttle clo
     for (int i = 0; i < static_cast<int>(seconds * 100 + 0.5); ++i) {
       if (commanding && i % 10 == 0) {
         lcmt_command m;
-        runtime::lcm::to_message(steer_speed(0.0, 10 * kMph), 0, 0.0, m);
+        runtime::lcm::to_message(steer_speed(0.0, 10 * kMph), 0, 0.0, 0, m);
         bus.publish(lcmtypes::robot_channel(0, lcmtypes::RobotChannel::command), &m);
       }
       clock.advance(10'000'000);

@@ -10,6 +10,7 @@
 #include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_robot_birth.hpp"
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
 #include "cohort/runtime/mission_step.hpp"
 
@@ -69,7 +70,12 @@ TEST_CASE("a team on emulated Nomads keeps a leader-referenced column from visio
   REQUIRE(bus.good());
   Seen seen;
   bus.subscribe(std::string(lcmtypes::kBirthChannel), &Seen::on_birth, &seen);
-  bus.subscribe(lcmtypes::robot_channel(1, lcmtypes::RobotChannel::perception), &Seen::on_perception, &seen);
+  // Robot 1's perceptions, on its link port (its driver's and its host's only).
+  std::string link1;
+  REQUIRE(lcmtypes::robot_link_url(url, 1, &link1));
+  ::lcm::LCM link(link1);
+  REQUIRE(link.good());
+  link.subscribe(lcmtypes::robot_channel(1, lcmtypes::RobotChannel::perception), &Seen::on_perception, &seen);
   std::vector<std::unique_ptr<ChildProcess>> robots;
   for (int i = 0; i < 2; ++i) {
     // Every robot's teammates come from its camera alone: channel a is the leader's tape.
@@ -112,6 +118,8 @@ TEST_CASE("a team on emulated Nomads keeps a leader-referenced column from visio
   const bool arrived = eventually([&] {
     for (int i = 0; i < 2; ++i) bus.publish(lcmtypes::robot_channel(i, lcmtypes::RobotChannel::mission), &message);
     while (bus.handleTimeout(10) > 0) {
+    }
+    while (link.handleTimeout(0) > 0) {
     }
     const auto leader = emu->snapshot(0).pose.position_m;
     const auto follower = emu->snapshot(1).pose.position_m;

@@ -175,6 +175,7 @@ template <>
 inline lcmt_perception make<lcmt_perception>() {
   lcmt_perception m{};
   m.time_s = 123.456;
+  m.tick = 5000000123LL;  // beyond 32 bits
   m.robot_id = 2;
   m.pose = make<lcmt_pose2>();
   m.speed_mps = 1.75;
@@ -198,6 +199,7 @@ inline lcmt_command make<lcmt_command>() {
   lcmt_command m{};
   m.robot_id = 2;
   m.perception_time_s = 123.456;
+  m.perception_tick = 5000000123LL;
   m.mode = lcmt_command::MODE_STEER_SPEED;
   m.velocity_mps = vec2(-0.875, 1.125);
   m.steer_rad = 0.3125;
@@ -371,6 +373,7 @@ void check_same_array(const std::vector<Element>& a, const std::vector<Element>&
 
 inline void check_same(const lcmt_perception& a, const lcmt_perception& b) {
   CHECK(a.time_s == b.time_s);
+  CHECK(a.tick == b.tick);
   CHECK(a.robot_id == b.robot_id);
   check_same(a.pose, b.pose);
   CHECK(a.speed_mps == b.speed_mps);
@@ -391,6 +394,7 @@ inline void check_same(const lcmt_perception& a, const lcmt_perception& b) {
 inline void check_same(const lcmt_command& a, const lcmt_command& b) {
   CHECK(a.robot_id == b.robot_id);
   CHECK(a.perception_time_s == b.perception_time_s);
+  CHECK(a.perception_tick == b.perception_tick);
   CHECK(a.mode == b.mode);
   check_same(a.velocity_mps, b.velocity_mps);
   CHECK(a.steer_rad == b.steer_rad);

@@ -2,6 +2,8 @@
 cohort_add_test(mlab_executor_tests SOURCES executor_test.cpp LIBS cohort::mlab)
 # A run's pace (--realtime, pause, single step), on a wall clock passed in by hand.
 cohort_add_test(mlab_pacer_tests SOURCES run_pacer_test.cpp LIBS cohort::mlab)
+# The LCM URL a run picks for itself (its port and its robots' link ports free).
+cohort_add_test(mlab_own_lcm_url_tests SOURCES own_lcm_url_test.cpp LIBS cohort::mlab)
 # End to end: the mlab executable on Cohort's missions (missions/) and the corpus
 # missions, in process, with robot processes, and with robots started on their own
 # (--robots).

@@ -46,7 +46,7 @@ lcmt_perception a_perception_message() {
 TEST_CASE("a perception, a command and a status in range are taken") {
   CHECK(rl::refusal(a_perception_message()) == "");
   lcmt_command c;
-  rl::to_message(cohort::runtime::Command{}, 3, 2.5, c);
+  rl::to_message(cohort::runtime::Command{}, 3, 2.5, 25, c);
   CHECK(rl::refusal(c) == "");
   lcmt_robot_status s{};
   s.robot_id = 3;
@@ -79,19 +79,25 @@ TEST_CASE("a perception is refused for the first value out of range, named by it
   m = a_perception_message();
   m.robot_id = -1;
   CHECK(rl::refusal(m) == "robot_id is -1: not in 0..1048575");
+  m = a_perception_message();
+  m.tick = -3;
+  CHECK(rl::refusal(m) == "tick is -3: negative");
 }
 
 TEST_CASE("a command with an unknown mode or action, or a speed that is not a number, is refused") {
   lcmt_command c;
-  rl::to_message(cohort::runtime::Command{}, 3, 2.5, c);
+  rl::to_message(cohort::runtime::Command{}, 3, 2.5, 25, c);
   c.mode = 7;
   CHECK(rl::refusal(c) == "mode is 7: not in 0..1");
-  rl::to_message(cohort::runtime::Command{}, 3, 2.5, c);
+  rl::to_message(cohort::runtime::Command{}, 3, 2.5, 25, c);
   c.action = -1;
   CHECK(rl::refusal(c) == "action is -1: not in 0..2");
-  rl::to_message(cohort::runtime::Command{}, 3, 2.5, c);
+  rl::to_message(cohort::runtime::Command{}, 3, 2.5, 25, c);
   c.speed_mps = kNaN;
   CHECK(rl::refusal(c) == "speed_mps is nan: not a finite number");
+  rl::to_message(cohort::runtime::Command{}, 3, 2.5, 25, c);
+  c.perception_tick = -1;
+  CHECK(rl::refusal(c) == "perception_tick is -1: negative");
 }
 
 TEST_CASE("a status or a simulator state with a robot id out of range or a pose that is not a number is refused") {

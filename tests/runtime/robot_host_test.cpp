@@ -1,4 +1,5 @@
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 #include "cohort/runtime/controllers/formation_robot.hpp"
 #include "cohort/runtime/exec/manual_clock.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
@@ -18,6 +19,8 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <unistd.h>
 #include <vector>
 
 using namespace cohort;
@@ -89,9 +92,12 @@ struct Fixture {
     while (bus.handleTimeout(0) > 0) {
     }
   }
-  void send(const Perception& p) {
+  // As the server sends it: tick round(10 t) at 10 Hz, unless told.
+  void send(const Perception& p) { send(p, std::llround(p.time_s * 10.0)); }
+  void send(const Perception& p, std::int64_t tick) {
     lcmt_perception m;
     rl::to_message(p, m);
+    m.tick = tick;
     bus.publish(lcmtypes::robot_channel(3, lcmtypes::RobotChannel::perception), &m);
   }
 };
@@ -112,6 +118,7 @@ TEST_CASE("robot host answers each perception with the command the controller co
     const auto& c = f.peer.commands.back();
     CHECK(c.robot_id == 3);
     CHECK(c.perception_time_s == p.time_s);  // exact echo, for lockstep
+    CHECK(c.perception_tick == tick);
     CHECK(c.velocity_mps.x == direct.velocity_mps.x());  // bit for bit
     CHECK(c.velocity_mps.y == direct.velocity_mps.y());
   }
@@ -136,6 +143,8 @@ TEST_CASE("robot host answers a perception sent again with the same command, ste
     const auto& first = f.peer.commands[f.peer.commands.size() - 2];
     const auto& again = f.peer.commands.back();
     CHECK(again.perception_time_s == p.time_s);
+    CHECK(again.perception_tick == first.perception_tick);
+    CHECK(first.perception_tick == tick);
     CHECK(again.velocity_mps.x == first.velocity_mps.x);
     CHECK(again.velocity_mps.y == first.velocity_mps.y);
     CHECK(first.velocity_mps.x == direct.velocity_mps.x());  // stepped once: still the twin's, bit for bit
@@ -153,6 +162,125 @@ TEST_CASE("robot host answers a perception sent again with the same command, ste
   exchange(perception_at(0.2));
   CHECK(f.host->stats().commands == 4);
   CHECK(f.host->stats().repeated_commands == 3);
+}
+
+TEST_CASE("robot host tells a perception sent again from a new one by its tick, not its time") {
+  Fixture f;
+  auto exchange = [&](const Perception& p, std::int64_t tick) {
+    f.send(p, tick);
+    f.host->spin_once(0);
+    f.deliver();
+  };
+  Command direct;
+  const Perception p = perception_at(0.0);
+  exchange(p, 0);
+  f.twin->step(p, direct);
+  exchange(p, 1);  // a new tick at the same time: stepped
+  f.twin->step(p, direct);
+  exchange(p, 1);  // tick 1 again: answered, not stepped
+  CHECK(f.host->stats().commands == 2);
+  CHECK(f.host->stats().repeated_commands == 1);
+  REQUIRE(f.peer.commands.size() == 3);
+  CHECK(f.peer.commands[1].perception_tick == 1);
+  CHECK(f.peer.commands[2].perception_tick == 1);
+  CHECK(f.peer.commands[2].velocity_mps.x == direct.velocity_mps.x());  // the twin's second step, bit for bit
+  CHECK(f.peer.commands[2].velocity_mps.y == direct.velocity_mps.y());
+}
+
+namespace {
+
+// Robot `id`'s perceptions and commands, on a udpm URL of the test's own.
+struct LinkPeer {
+  std::vector<std::int32_t> heard;  // the robot ids of the commands heard
+  void on_command(const ::lcm::ReceiveBuffer*, const std::string&, const lcmt_command* m) { heard.push_back(m->robot_id); }
+};
+
+}  // namespace
+
+TEST_CASE("on udpm each robot host hears only its own link port: the run's port + 1 + its id") {
+  // A port of this process's own (several builds' tests may run at once).
+  const int port = 30000 + static_cast<int>(getpid() % 5000) * 2;
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+  std::string link0, link1;
+  REQUIRE(lcmtypes::robot_link_url(url, 0, &link0));
+  REQUIRE(lcmtypes::robot_link_url(url, 1, &link1));
+  CHECK(link0 == "udpm://239.255.76.67:" + std::to_string(port + 1) + "?ttl=0");
+  CHECK(link1 == "udpm://239.255.76.67:" + std::to_string(port + 2) + "?ttl=0");
+  std::string error;
+  FormationRobotConfig config;
+  auto robot0 = FormationRobot::create(config, &error);
+  auto robot1 = FormationRobot::create(config, &error);
+  rl::RobotHostConfig c0;
+  c0.lcm_url = url;
+  c0.id = 0;
+  c0.status_period_s = 0.0;
+  rl::RobotHostConfig c1 = c0;
+  c1.id = 1;
+  auto host0 = rl::RobotHost::create(*robot0, c0, &error);
+  REQUIRE(host0);
+  auto host1 = rl::RobotHost::create(*robot1, c1, &error);
+  REQUIRE(host1);
+  ::lcm::LCM team(url), on0(link0), on1(link1);
+  LinkPeer peer0, peer1, team_peer;
+  on0.subscribe(lcmtypes::robot_channel(0, lcmtypes::RobotChannel::command), &LinkPeer::on_command, &peer0);
+  on1.subscribe(lcmtypes::robot_channel(1, lcmtypes::RobotChannel::command), &LinkPeer::on_command, &peer1);
+  team.subscribe(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command).data(), &LinkPeer::on_command,
+                 &team_peer);
+  auto perception_of = [](std::int32_t id, std::int64_t tick) {
+    Perception p = perception_at(0.1 * static_cast<double>(tick));
+    p.robot_id = id;
+    lcmt_perception m;
+    rl::to_message(p, m);
+    m.tick = tick;
+    return m;
+  };
+  const std::string channel0 = lcmtypes::robot_channel(0, lcmtypes::RobotChannel::perception);
+  const std::string channel1 = lcmtypes::robot_channel(1, lcmtypes::RobotChannel::perception);
+  // Robot 0's perception on the run's port, and on robot 1's link port: robot 0 is bound to neither.
+  const lcmt_perception for0 = perception_of(0, 0);
+  team.publish(channel0, &for0);
+  on1.publish(channel0, &for0);
+  // Each robot's own, on its own link port.
+  const lcmt_perception for1 = perception_of(1, 0);
+  on1.publish(channel1, &for1);
+  // Up to 2 s for loopback multicast; no timing is asserted.
+  for (int i = 0; i < 200 && host1->stats().commands < 1; ++i) {
+    host0->spin_once(5);
+    host1->spin_once(5);
+  }
+  for (int i = 0; i < 20; ++i) host0->spin_once(5);
+  CHECK(host0->stats().perceptions == 0);
+  CHECK(host1->stats().perceptions == 1);
+  CHECK(host1->stats().commands == 1);
+  on0.publish(channel0, &for0);
+  for (int i = 0; i < 200 && host0->stats().commands < 1; ++i) host0->spin_once(5);
+  CHECK(host0->stats().perceptions == 1);
+  CHECK(host0->stats().commands == 1);
+  CHECK(host1->stats().perceptions == 1);
+  // The commands went back on each robot's link, not on the run's port.
+  for (int i = 0; i < 200 && (peer0.heard.empty() || peer1.heard.empty()); ++i) {
+    on0.handleTimeout(5);
+    on1.handleTimeout(5);
+  }
+  while (team.handleTimeout(20) > 0) {
+  }
+  CHECK(peer0.heard == std::vector<std::int32_t>{0});
+  CHECK(peer1.heard == std::vector<std::int32_t>{1});
+  CHECK(team_peer.heard.empty());
+}
+
+TEST_CASE("a robot's link URL is the run's udpm port + 1 + its id, and the run's own LCM otherwise") {
+  std::string link;
+  CHECK(lcmtypes::robot_link_url("udpm://239.255.76.67:7667?ttl=0", 3, &link));
+  CHECK(link == "udpm://239.255.76.67:7671?ttl=0");
+  CHECK(lcmtypes::robot_link_url("udpm://239.255.76.67:40000", 0, &link));
+  CHECK(link == "udpm://239.255.76.67:40001");
+  CHECK(lcmtypes::robot_link_url("memq://", 3, &link));
+  CHECK(link.empty());  // memq: the run's own instance
+  CHECK_FALSE(lcmtypes::robot_link_url("udpm://239.255.76.67:65535?ttl=0", 0, &link));
+  CHECK_FALSE(lcmtypes::robot_link_url("udpm://239.255.76.67:7667", -1, &link));
+  CHECK_FALSE(lcmtypes::robot_link_url("udpm://239.255.76.67?ttl=0", 0, &link));
+  CHECK_FALSE(lcmtypes::robot_link_url("udpm://239.255.76.67:76x7", 0, &link));
 }
 
 TEST_CASE("robot host counts and drops malformed perceptions") {
@@ -330,7 +458,9 @@ TEST_CASE("perception, mission step and command convert to their messages and ba
   c.fsa_state = 2;
   c.fsa_state_name = "Pick_up_can";
   lcmt_command cm;
-  rl::to_message(c, 5, 1.5, cm);
+  rl::to_message(c, 5, 1.5, 7, cm);
+  CHECK(cm.perception_time_s == 1.5);
+  CHECK(cm.perception_tick == 7);
   Command cb;
   rl::from_message(cm, cb);
   CHECK(cb.mode == CommandMode::steer_speed);

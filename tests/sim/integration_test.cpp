@@ -8,6 +8,7 @@
 #include "child_process.hpp"
 
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 
 #include "cohort/lcmt_sim_clock.hpp"
 
@@ -117,14 +118,18 @@ TEST_CASE("four robot processes in lockstep over LCM give the in-process run's t
   // Listening before the robots start: the run cannot begin without them.
   lcm::LCM bus(url);
   auto robots = start_robots(url, 4, "lcm");
-  // Malformed traffic on the robots' channels is counted and dropped, never a crash.
+  // Malformed traffic on the robots' channels (robot 2's link port) is counted and
+  // dropped, never a crash.
   {
+    std::string link;
+    REQUIRE(cohort::lcmtypes::robot_link_url(url, 2, &link));
+    lcm::LCM link_bus(link);
     REQUIRE(wait_for_sim_time(bus, 1.0));
     const std::vector<std::uint8_t> junk{0xde, 0xad, 0xbe, 0xef, 1, 2, 3};
     // Back to back, early in a run that lasts under a second of wall time.
     for (int i = 0; i < 5; ++i)
-      bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::command), junk.data(),
-                  static_cast<unsigned>(junk.size()));
+      link_bus.publish(cohort::lcmtypes::robot_channel(2, cohort::lcmtypes::RobotChannel::command), junk.data(),
+                       static_cast<unsigned>(junk.size()));
   }
   const int status = server.wait(std::chrono::seconds(400));
   const std::string out = server.output();

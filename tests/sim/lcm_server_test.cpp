@@ -64,6 +64,7 @@ struct StandIn {
     lcmt_command c{};
     c.robot_id = p->robot_id;
     c.perception_time_s = p->time_s;
+    c.perception_tick = p->tick;
     c.mode = lcmt_command::MODE_VELOCITY;
     c.velocity_mps.x = 1.0;
     bus->publish(lcmtypes::robot_channel(p->robot_id, lcmtypes::RobotChannel::command), &c);
@@ -174,18 +175,19 @@ TEST_CASE("an answer again for the tick before is a duplicate; one for an older 
     times.push_back(f.sim->state().time_s);
     REQUIRE(f.server->tick());
   }
-  auto answer = [&](double time_s) {
+  auto answer = [&](std::int64_t tick) {
     lcmt_command c{};
     c.robot_id = 0;
-    c.perception_time_s = time_s;
+    c.perception_time_s = times[static_cast<std::size_t>(tick)];
+    c.perception_tick = tick;
     c.mode = lcmt_command::MODE_VELOCITY;
     f.bus.publish(lcmtypes::robot_channel(0, lcmtypes::RobotChannel::command), &c);
     f.server->spin(0);
   };
-  answer(times[2]);  // robot 0 answered tick 2: this is its answer to a perception sent again
+  answer(2);  // robot 0 answered tick 2: this is its answer to a perception sent again
   CHECK(f.server->stats().duplicate_commands == 1);
   CHECK(f.server->stats().late_commands == 0);
-  answer(times[1]);
+  answer(1);
   CHECK(f.server->stats().late_commands == 1);
   CHECK(f.server->stats().commands == 9);
 }
@@ -250,9 +252,10 @@ TEST_CASE("quit stops the server; reset is reported to its owner; junk control m
 TEST_CASE("a command for an earlier tick is late and dropped") {
   Fixture f;
   REQUIRE(f.server->tick());
+  REQUIRE(f.server->tick());
   lcmt_command stale{};
   stale.robot_id = 0;
-  stale.perception_time_s = -1.0;  // no tick had that time
+  stale.perception_tick = 0;  // two ticks ago
   f.bus.publish(lcmtypes::robot_channel(0, lcmtypes::RobotChannel::command), &stale);
   REQUIRE(f.server->tick());
   CHECK(f.server->stats().late_commands == 1);

@@ -4,6 +4,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 
 namespace cohort::mlab {
@@ -26,12 +27,21 @@ bool port_is_free(long port) {
   return free;
 }
 
+// The run's port and its robots' link ports, port .. port + robots, are all free.
+bool range_is_free(long port, int robots) {
+  for (long p = port; p <= port + robots; ++p)
+    if (!port_is_free(p)) return false;
+  return true;
+}
+
 }  // namespace
 
-std::string own_lcm_url(long pid) {
-  long port = kFirstPort + (pid < 0 ? -pid : pid) % kPorts;
-  for (long tried = 0; tried < kPorts && !port_is_free(port); ++tried)
-    port = kFirstPort + (port - kFirstPort + 1) % kPorts;
+std::string own_lcm_url(long pid, int robots) {
+  robots = std::clamp(robots, 0, static_cast<int>(kPorts) - 1);
+  const long starts = kPorts - robots;  // a run port whose links stay below kFirstPort + kPorts
+  long port = kFirstPort + (pid < 0 ? -pid : pid) % starts;
+  for (long tried = 0; tried < starts && !range_is_free(port, robots); ++tried)
+    port = kFirstPort + (port - kFirstPort + 1) % starts;
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
 }
 

@@ -3,6 +3,7 @@
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
 #include "cohort/mlab/run/robot_arguments.hpp"
 #include "cohort/mlab/run/lcm_operator_input.hpp"
@@ -66,7 +67,7 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
                                                       RobotProcesses& processes, const std::atomic<bool>& stop,
                                                       std::ostream& out, std::ostream& err, std::string* why) {
   sim::LcmServerConfig sc;
-  sc.lcm_url = o.lcm_url;
+  sc.lcm_url = lcmtypes::resolved_lcm_url(o.lcm_url);  // `bus`'s: the robots' links are on ports above it
   sc.lockstep = true;
   sc.command_timeout_s = o.command_timeout_s;
   sc.resend_after_s = o.resend_after_s;
@@ -331,6 +332,9 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
     if (log) log->record_all(*bus);
     server = start_robot_processes(plan, o, *simulation, *bus, processes, stop, out, err, &why);
     if (!server) return fail(why);
+    // The perceptions and commands, each on its robot's link port.
+    if (log)
+      for (::lcm::LCM* robot_link : server->own_links()) log->record_all(*robot_link);
   }
 
   for (const auto& robot : plan.robots) simulation->set_robot_name(robot.id, robot.name);

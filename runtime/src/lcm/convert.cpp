@@ -139,9 +139,11 @@ void from_message(const lcmt_perception& m, Perception& out) {
   out.teleop.vector = get(m.teleop_vector);
 }
 
-void to_message(const Command& c, std::int32_t robot_id, double perception_time_s, lcmt_command& out) {
+void to_message(const Command& c, std::int32_t robot_id, double perception_time_s, std::int64_t perception_tick,
+                lcmt_command& out) {
   out.robot_id = robot_id;
   out.perception_time_s = perception_time_s;
+  out.perception_tick = perception_tick;
   out.mode = static_cast<std::int8_t>(c.mode);
   put(c.velocity_mps, out.velocity_mps);
   out.steer_rad = c.steer_rad;

@@ -76,6 +76,7 @@ std::string refusal(const lcmt_perception& m) {
   Check c;
   c.in_range("robot_id", m.robot_id, 0, kMaxRobotId)
       .not_negative("time_s", m.time_s)
+      .not_negative("tick", static_cast<double>(m.tick))
       .vec("pose.position_m", m.pose.position_m)
       .finite("pose.heading_rad", m.pose.heading_rad)
       .finite("speed_mps", m.speed_mps)
@@ -107,6 +108,7 @@ std::string refusal(const lcmt_command& m) {
   Check c;
   c.in_range("robot_id", m.robot_id, 0, kMaxRobotId)
       .finite("perception_time_s", m.perception_time_s)
+      .not_negative("perception_tick", static_cast<double>(m.perception_tick))
       .in_range("mode", m.mode, lcmt_command::MODE_VELOCITY, lcmt_command::MODE_STEER_SPEED)
       .vec("velocity_mps", m.velocity_mps)
       .finite("steer_rad", m.steer_rad)

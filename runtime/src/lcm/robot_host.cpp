@@ -1,10 +1,12 @@
 #include "cohort/runtime/lcm/robot_host.hpp"
 
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 #include "cohort/runtime/exec/executive.hpp"
 #include "cohort/runtime/exec/external_tick_clock.hpp"
 #include "cohort/runtime/exec/steady_clock.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/handle_any.hpp"
 #include "cohort/runtime/lcm/message_check.hpp"
 #include "cohort/support/format_number.hpp"
 
@@ -22,6 +24,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <string_view>
@@ -43,11 +46,13 @@ std::string host_name() {
 }  // namespace
 
 struct RobotHost::Impl {
-  Impl(Controller& c, const RobotHostConfig& cfg)
+  Impl(Controller& c, const RobotHostConfig& cfg, const std::string& link_url)
       : controller(c),
         config(cfg),
         owned_lcm(cfg.shared_lcm ? nullptr : std::make_unique<::lcm::LCM>(cfg.lcm_url)),
         lcm(cfg.shared_lcm ? *cfg.shared_lcm : *owned_lcm),
+        owned_link(link_url.empty() ? nullptr : std::make_unique<::lcm::LCM>(link_url)),
+        link(owned_link ? *owned_link : lcm),
         executive({cfg.rate_hz}, cfg.lockstep ? static_cast<exec::Clock&>(tick_clock) : steady_clock, steady_clock),
         wall(cfg.wall_clock ? *cfg.wall_clock : steady_clock),
         housekeeping({cfg.status_period_s > 0.0 ? 1.0 / cfg.status_period_s : 1.0 / cfg.heartbeat_period_s}, wall,
@@ -57,6 +62,9 @@ struct RobotHost::Impl {
   RobotHostConfig config;
   std::unique_ptr<::lcm::LCM> owned_lcm;
   ::lcm::LCM& lcm;
+  std::unique_ptr<::lcm::LCM> owned_link;
+  ::lcm::LCM& link;  // perceptions in, commands out: the robot's own port, or `lcm`
+  std::array<::lcm::LCM*, 2> buses{};
   exec::ExternalTickClock tick_clock;
   exec::SteadyClock steady_clock;
   exec::Executive executive;     // the control step, on the tick clock (lockstep) or steady
@@ -68,6 +76,7 @@ struct RobotHost::Impl {
   lcmt_robot_status status_message;    // filled in place, storage reused
   std::vector<std::uint8_t> encode_buffer;
   Perception perception;
+  std::int64_t perception_tick = 0;  // the latest perception's (the message's; a Perception has none)
   Command command;
   // What the status reports: the perception last stepped on and the command that
   // answered it (copied at each step; no allocation).
@@ -75,6 +84,7 @@ struct RobotHost::Impl {
     Pose2 pose;
     double speed_mps = 0.0;
     double time_s = 0.0;
+    std::int64_t tick = 0;
     std::int32_t step_index = -1;
     Label step_label;
     std::int32_t fsa_state = -1;
@@ -99,6 +109,7 @@ struct RobotHost::Impl {
       return;
     }
     from_message(perception_message, perception);
+    perception_tick = perception_message.tick;
     ++stats.perceptions;
     have_perception = true;
     fresh_perception = true;
@@ -160,12 +171,13 @@ struct RobotHost::Impl {
     stepped.pose = perception.pose;
     stepped.speed_mps = perception.speed_mps;
     stepped.time_s = perception.time_s;
+    stepped.tick = perception_tick;
     stepped.step_index = perception.mission.step_index;
     stepped.step_label = perception.mission.step_label;
     stepped.fsa_state = command.fsa_state;
     stepped.fsa_state_name = command.fsa_state_name;
     stepped.behaviors = command.behaviors;
-    to_message(command, config.id, perception.time_s, command_message);
+    to_message(command, config.id, perception.time_s, perception_tick, command_message);
     if (publish_command()) ++stats.commands;
   }
 
@@ -174,7 +186,7 @@ struct RobotHost::Impl {
     const int size = command_message.getEncodedSize();
     encode_buffer.resize(static_cast<std::size_t>(size));
     if (command_message.encode(encode_buffer.data(), 0, size) != size) return false;
-    lcm.publish(command_channel, encode_buffer.data(), static_cast<unsigned>(size));
+    link.publish(command_channel, encode_buffer.data(), static_cast<unsigned>(size));
     return true;
   }
 
@@ -236,10 +248,7 @@ struct RobotHost::Impl {
 
   void spin(int timeout_ms) {
     // In lockstep every perception is its own tick: step before taking the next.
-    if (lcm.handleTimeout(timeout_ms) > 0) {
-      after_message();
-      while (lcm.handleTimeout(0) > 0) after_message();
-    }
+    handle_any(buses, timeout_ms, exec::TaskFn::member<&Impl::after_message>(*this));
     check_hardware();
     if (suspended) return;
     if (!config.lockstep) executive.poll(steady_clock.now_ns());
@@ -291,7 +300,7 @@ struct RobotHost::Impl {
     fresh_perception = false;
     // The tick already stepped, sent again: the same answer again, and the controller
     // is not stepped twice.
-    if (stepped_once && perception.time_s == stepped.time_s) {
+    if (stepped_once && perception_tick == stepped.tick) {
       if (publish_command()) ++stats.repeated_commands;
       return;
     }
@@ -315,11 +324,24 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
     if (error) *error = "robot.status_period_s = " + std::to_string(config.status_period_s) + ": must be >= 0 (0: no status)";
     return nullptr;
   }
-  auto impl = std::make_unique<Impl>(controller, config);
+  std::string link_url;
+  const bool link_shared = config.shared_lcm != nullptr && config.lcm_url.empty();
+  if (!link_shared && !lcmtypes::robot_link_url(config.lcm_url, config.id, &link_url)) {
+    if (error)
+      *error = "robot " + std::to_string(config.id) + ": no link port on '" + config.lcm_url +
+               "' (the run's port + 1 + id must be a port, at most 65535)";
+    return nullptr;
+  }
+  auto impl = std::make_unique<Impl>(controller, config, link_url);
   if (!impl->lcm.good()) {
     if (error) *error = "cannot open LCM at '" + config.lcm_url + "'";
     return nullptr;
   }
+  if (!impl->link.good()) {
+    if (error) *error = "cannot open the robot's link LCM at '" + link_url + "'";
+    return nullptr;
+  }
+  impl->buses = {&impl->lcm, &impl->link};
   if (!impl->executive.valid()) {
     if (error) *error = impl->executive.config_error();
     return nullptr;
@@ -379,7 +401,7 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
   }
   p->status_message.num_traits = static_cast<std::int32_t>(p->status_message.traits.size());
   if (p->config.name.empty()) p->config.name = std::string(controller.name());
-  p->lcm.subscribe(p->perception_channel, &Impl::on_perception, p);
+  p->link.subscribe(p->perception_channel, &Impl::on_perception, p);
   p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);
   p->lcm.subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);
   return std::unique_ptr<RobotHost>(new RobotHost(std::move(impl)));

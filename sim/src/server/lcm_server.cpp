@@ -4,7 +4,9 @@
 #include "cohort/body/presence_watch.hpp"
 #include "cohort/body/team_inbox.hpp"
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 #include "cohort/runtime/lcm/convert.hpp"
+#include "cohort/runtime/lcm/handle_any.hpp"
 #include "cohort/runtime/rng.hpp"
 
 #include "cohort/lcmt_command.hpp"
@@ -41,6 +43,9 @@ struct LcmServer::Impl final : body::PresenceListener {
   std::uint64_t own_malformed = 0;  // commands and controls; the inbox and presence count theirs
   std::vector<std::pair<std::int32_t, std::string>> lost;
   std::vector<std::string> perception_channels;  // by robot position
+  std::vector<std::unique_ptr<::lcm::LCM>> owned_links;
+  std::vector<::lcm::LCM*> links;                 // by robot position: its link (or `bus`)
+  std::vector<::lcm::LCM*> all_buses;             // `bus` and the links, to wait on
   std::vector<Clock::time_point> sent_at;         // by robot position: this tick's perception
   std::vector<std::int32_t> position_of_id;       // robot id -> position, -1 if none
   lcmt_perception perception_message;
@@ -55,8 +60,7 @@ struct LcmServer::Impl final : body::PresenceListener {
   std::uint64_t steps_allowed = 0;  // single steps while paused
   std::uint64_t tick_index = 0;
   double tick_time_s = 0.0;
-  double previous_tick_time_s = -1.0;  // lockstep: the tick before, and who answered it
-  std::vector<bool> answered_previous;  // by robot position
+  std::vector<bool> answered_previous;  // by robot position: who answered the tick before
   Clock::time_point next_realtime_tick = Clock::now();
   runtime::Rng fault_rng{1};
 
@@ -76,11 +80,11 @@ struct LcmServer::Impl final : body::PresenceListener {
     const std::int32_t id = command_message.robot_id;
     if (fault_drops(id)) return;
     roster.on_presence(id);
-    if (config.lockstep && command_message.perception_time_s != tick_time_s) {
+    if (config.lockstep && command_message.perception_tick != static_cast<std::int64_t>(tick_index)) {
       // The tick before, answered already: the answer to a perception sent again.
       const auto at = static_cast<std::size_t>(id);
-      const bool repeat = command_message.perception_time_s == previous_tick_time_s && id >= 0 &&
-                          at < position_of_id.size() && position_of_id[at] >= 0 &&
+      const bool repeat = tick_index > 0 && command_message.perception_tick == static_cast<std::int64_t>(tick_index - 1) &&
+                          id >= 0 && at < position_of_id.size() && position_of_id[at] >= 0 &&
                           answered_previous[static_cast<std::size_t>(position_of_id[at])];
       ++(repeat ? stats.duplicate_commands : stats.late_commands);
       return;
@@ -160,10 +164,10 @@ struct LcmServer::Impl final : body::PresenceListener {
       if (e == nullptr || e->liveness == RobotLiveness::lost) continue;
       if (!sim->sense(ids[i], perception)) continue;
       if (const runtime::Teleautonomy t = inbox->teleop(ids[i]); t.active) perception.teleop = t;
-      if (!body::encode_perception(perception, perception_message, encoded)) continue;
+      if (!body::encode_perception(perception, static_cast<std::int64_t>(tick_index), perception_message, encoded)) continue;
       sent_at[i] = Clock::now();
       if (fault_drops(ids[i])) continue;  // kept for the resend
-      bus->publish(perception_channels[i], encoded.data(), static_cast<unsigned>(encoded.size()));
+      links[i]->publish(perception_channels[i], encoded.data(), static_cast<unsigned>(encoded.size()));
       ++stats.perceptions_sent;
     }
   }
@@ -177,16 +181,13 @@ struct LcmServer::Impl final : body::PresenceListener {
       const auto* e = roster.find(ids[i]);
       if (e == nullptr || e->answered || e->liveness == RobotLiveness::lost || sent_perception[i].empty()) continue;
       if (fault_drops(ids[i])) continue;
-      bus->publish(perception_channels[i], sent_perception[i].data(), static_cast<unsigned>(sent_perception[i].size()));
+      links[i]->publish(perception_channels[i], sent_perception[i].data(),
+                        static_cast<unsigned>(sent_perception[i].size()));
       ++stats.perceptions_resent;
     }
   }
 
-  void drain(int timeout_ms) {
-    if (bus->handleTimeout(timeout_ms) > 0)
-      while (bus->handleTimeout(0) > 0) {
-      }
-  }
+  void drain(int timeout_ms) { runtime::lcm::handle_any(all_buses, timeout_ms); }
 };
 
 std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmServerConfig& config,
@@ -215,8 +216,30 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
     return nullptr;
   }
   Impl* p = impl.get();
+  const bool links_shared = config.shared_lcm != nullptr && config.lcm_url.empty();
+  p->all_buses.push_back(p->bus);
   for (auto id : simulation.robot_ids()) {
     p->roster.expect(id);
+    std::string link_url;
+    if (!links_shared && !lcmtypes::robot_link_url(config.lcm_url, id, &link_url)) {
+      if (error)
+        *error = "simserver: robot " + std::to_string(id) + ": no link port on '" + config.lcm_url +
+                 "' (the run's port + 1 + id must be a port, at most 65535)";
+      return nullptr;
+    }
+    ::lcm::LCM* link = p->bus;
+    if (!link_url.empty()) {
+      p->owned_links.push_back(std::make_unique<::lcm::LCM>(link_url));
+      link = p->owned_links.back().get();
+      if (!link->good()) {
+        if (error) *error = "simserver: cannot open robot " + std::to_string(id) + "'s link LCM at '" + link_url + "'";
+        return nullptr;
+      }
+      p->all_buses.push_back(link);
+    }
+    p->links.push_back(link);
+    // Each robot's own channel on its own link: no pattern to match.
+    link->subscribe(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::command), &Impl::on_command, p);
     p->perception_channels.push_back(lcmtypes::robot_channel(id, lcmtypes::RobotChannel::perception));
     if (id >= 0) {
       if (p->position_of_id.size() <= static_cast<std::size_t>(id)) p->position_of_id.resize(id + 1, -1);
@@ -227,8 +250,6 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
   p->sent_perception.resize(p->perception_channels.size());
   p->answered_previous.assign(p->perception_channels.size(), false);
   p->stats.latencies_us.reserve(1 << 20);
-  p->bus->subscribe(std::string(lcmtypes::robot_channel_pattern(lcmtypes::RobotChannel::command)), &Impl::on_command,
-                    p);
   p->presence = std::make_unique<body::PresenceWatch>(*p->bus, *p);
   // The robot the step is for is the channel's; the world keeps it for the robot's
   // next perception and for its measures.
@@ -303,7 +324,6 @@ bool LcmServer::tick() {
       const auto* e = s.roster.find(ids[i]);
       s.answered_previous[i] = e != nullptr && e->answered;
     }
-    s.previous_tick_time_s = s.tick_time_s;
   }
   s.sim->advance();
   ++s.tick_index;
@@ -325,7 +345,6 @@ void LcmServer::set_simulation(Simulation& simulation) {
   impl_->sim = &simulation;
   impl_->reset = false;
   impl_->tick_index = 0;
-  impl_->previous_tick_time_s = -1.0;
   impl_->answered_previous.assign(impl_->answered_previous.size(), false);
 }
 const Roster& LcmServer::roster() const { return impl_->roster; }
@@ -336,5 +355,8 @@ const LcmServerStats& LcmServer::stats() const {
   return s;
 }
 const std::vector<std::pair<std::int32_t, std::string>>& LcmServer::lost() const { return impl_->lost; }
+std::span<::lcm::LCM* const> LcmServer::own_links() const {
+  return std::span<::lcm::LCM* const>(impl_->all_buses).subspan(1);
+}
 
 }  // namespace cohort::sim

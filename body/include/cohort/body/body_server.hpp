@@ -29,8 +29,12 @@ class LCM;
 namespace cohort::body {
 
 struct BodyServerConfig {
-  std::string lcm_url;             ///< "" is LCM's default.
-  ::lcm::LCM* shared_lcm = nullptr;  ///< Tests: use this instance instead of opening lcm_url.
+  /// The run's LCM ("" is LCM's default). On udpm each body's perceptions and commands
+  /// go on its robot's link port (lcmtypes::robot_link_url: the run's port + 1 + id).
+  std::string lcm_url;
+  /// Tests: use this instance instead of opening lcm_url, for the links as well unless
+  /// lcm_url names the udpm URL it was opened on.
+  ::lcm::LCM* shared_lcm = nullptr;
   double rate_hz = 10.0;           ///< Perceptions per second, > 0.
   /// A body whose robot has sent no command for this long is put in the safe state,
   /// s; > 0. (The first command is waited for as long as it takes.)
@@ -52,7 +56,6 @@ struct BodyServerStats {
   std::uint64_t cycles = 0;
   std::uint64_t perceptions_sent = 0;
   std::uint64_t commands = 0;          ///< Commands given to a body.
-  std::uint64_t foreign_commands = 0;  ///< For a robot id not served here (ignored).
   std::uint64_t malformed = 0;         ///< Commands that failed to decode or named the wrong id.
   std::uint64_t sense_failures = 0;
   std::uint64_t safe_stops = 0;        ///< Times a body was put in the safe state.

@@ -18,9 +18,11 @@ class ReceiveBuffer;
 
 namespace cohort::body {
 
-/// Encodes `perception` into `out` through `scratch` (both keep their storage, so a
-/// steady stream does not allocate). False, with `out` empty, when it does not encode.
-bool encode_perception(const runtime::Perception& perception, lcmt_perception& scratch, std::vector<std::uint8_t>& out);
+/// Encodes `perception`, the sender's tick `tick` (>= 0; the same when it is sent
+/// again), into `out` through `scratch` (both keep their storage, so a steady stream
+/// does not allocate). False, with `out` empty, when it does not encode.
+bool encode_perception(const runtime::Perception& perception, std::int64_t tick, lcmt_perception& scratch,
+                       std::vector<std::uint8_t>& out);
 
 /// Decodes a command into `message`. False when it does not decode, a value in it is
 /// out of range (runtime::lcm::refusal), or the robot id it carries is not the one

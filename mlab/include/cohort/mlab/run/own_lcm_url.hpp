@@ -7,11 +7,12 @@
 
 namespace cohort::mlab {
 
-/// udpm://239.255.76.67:PORT?ttl=0 (LCM's group, kept on this machine) on a UDP port
-/// no socket of this machine holds, the first free one from a place the pid `pid`
-/// picks in 40000..59999. The port is what keeps runs apart: Linux hands a socket
+/// udpm://239.255.76.67:PORT?ttl=0 (LCM's group, kept on this machine) where no socket
+/// of this machine holds PORT nor the `robots` ports above it, the links of robots 0 ..
+/// robots-1 (lcmtypes::robot_link_url): the first such PORT from a place the pid `pid`
+/// picks in 40000..59999. The ports are what keep runs apart: Linux hands a socket
 /// bound to a port the datagrams of every group joined on it, so a group of its own
 /// would not be enough.
-std::string own_lcm_url(long pid);
+std::string own_lcm_url(long pid, int robots);
 
 }  // namespace cohort::mlab

@@ -22,11 +22,14 @@ void to_message(const MissionStep& step, lcmt_mission_step& out);
 /// Lists longer than the runtime's capacities are cut (and counted by the list).
 void from_message(const lcmt_mission_step& message, MissionStep& out);
 
+/// The message's tick is the sender's (not a Perception's): to_message leaves it as it is.
 void to_message(const Perception& perception, lcmt_perception& out);
 void from_message(const lcmt_perception& message, Perception& out);
 
-/// `perception_time_s` is the time of the perception the command answers (lockstep).
-void to_message(const Command& command, std::int32_t robot_id, double perception_time_s, lcmt_command& out);
+/// `perception_time_s` and `perception_tick` are the time and tick of the perception the
+/// command answers (lockstep).
+void to_message(const Command& command, std::int32_t robot_id, double perception_time_s, std::int64_t perception_tick,
+                lcmt_command& out);
 void from_message(const lcmt_command& message, Command& out);
 
 }  // namespace cohort::runtime::lcm

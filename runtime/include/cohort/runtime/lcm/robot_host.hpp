@@ -24,7 +24,10 @@ namespace cohort::runtime::lcm {
 
 struct RobotHostConfig {
   std::int32_t id = 0;
-  std::string lcm_url;          ///< "" is LCM's default (udpm); "memq://" in tests.
+  /// The run's LCM: "" is LCM's default (udpm); "memq://" in tests. On udpm the
+  /// perceptions and commands go on the robot's link port instead
+  /// (lcmtypes::robot_link_url: the run's port + 1 + id).
+  std::string lcm_url;
   double rate_hz = 10.0;        ///< Control rate (real-time mode) and the executive's base rate.
   bool lockstep = true;         ///< Step once per perception received (the simulator's clock).
   /// Wall-clock seconds between heartbeats; > 0, and a whole multiple of
@@ -39,7 +42,8 @@ struct RobotHostConfig {
   /// controller's own traits of the same title. Must outlive create().
   const Personality* personality = nullptr;
   /// When set, the host uses this LCM instead of opening `lcm_url` (a memq:// test
-  /// shares one instance between the host and its peer). Must outlive the host.
+  /// shares one instance between the host and its peer), and for its link as well
+  /// unless `lcm_url` names the udpm URL it was opened on. Must outlive the host.
   ::lcm::LCM* shared_lcm = nullptr;
   /// The wall clock heartbeats and status run on (tasks of an executive of their own,
   /// whatever clock the controller steps on); null: a steady clock. Tests pass a

@@ -22,6 +22,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <span>
 #include <vector>
 
 namespace lcm {
@@ -31,7 +32,9 @@ class LCM;
 namespace cohort::sim {
 
 struct LcmServerConfig {
-  std::string lcm_url;              ///< "" is LCM's default.
+  /// The run's LCM ("" is LCM's default). On udpm each robot's perceptions and
+  /// commands go on its link port (lcmtypes::robot_link_url: the run's port + 1 + id).
+  std::string lcm_url;
   bool lockstep = true;
   double command_timeout_s = 2.0;   ///< Lockstep: how long a tick waits for commands.
   /// Lockstep: a robot that has not answered this long after its perception gets the
@@ -42,7 +45,9 @@ struct LcmServerConfig {
   int lost_after_misses = 3;        ///< Missed ticks in a row before a robot is lost.
   double wait_births_s = 30.0;      ///< How long to wait for every robot to announce itself.
   double speed_factor = 1.0;        ///< Real time: simulated seconds per wall second.
-  ::lcm::LCM* shared_lcm = nullptr; ///< Tests: use this instance instead of opening lcm_url.
+  /// Use this instance instead of opening lcm_url (mlab, tests); it carries the links
+  /// too unless lcm_url names the udpm URL it was opened on.
+  ::lcm::LCM* shared_lcm = nullptr;
   /// Loss and partitions put in on purpose (fault_plan.hpp); kills and freezes are
   /// for whoever holds the processes.
   FaultPlan faults;
@@ -94,6 +99,9 @@ class LcmServer {
   const LcmServerStats& stats() const;
   /// Robots lost so far, in the order they were lost, with a reason each.
   const std::vector<std::pair<std::int32_t, std::string>>& lost() const;
+  /// The robots' links on ports of their own (udpm), which the server handles while it
+  /// waits: a log subscribed on them records the perceptions and the commands.
+  std::span<::lcm::LCM* const> own_links() const;
 
  private:
   struct Impl;
