@@ -24,6 +24,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -220,9 +221,21 @@ class SimLink final : public TeamLink {
     }
     // Robot processes apply it themselves (those mlab starts get the personality file),
     // and say which they refuse (RobotRefusals).
-    publish(lcmtypes::kParamsChannel,
-            parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS,
-                              stamp()));
+    const lcmt_parameter_change change =
+        parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS, stamp());
+    if (!server_) {
+      publish(lcmtypes::kParamsChannel, change);
+      return true;
+    }
+    // On each robot's link, where it comes before the next tick's perception (the run's
+    // port is another socket: no order between the two), so the run is the in-process one.
+    std::vector<::lcm::LCM*> links;
+    for (const auto& robot : plan_.robots) {
+      if (action.robot_id >= 0 && robot.id != action.robot_id) continue;
+      ::lcm::LCM* l = server_->link(robot.id);
+      if (l != nullptr && std::find(links.begin(), links.end(), l) == links.end()) links.push_back(l);
+    }
+    for (::lcm::LCM* l : links) l->publish(std::string(lcmtypes::kParamsChannel), &change);
     return true;
   }
 

@@ -403,6 +403,8 @@ std::unique_ptr<RobotHost> RobotHost::create(Controller& controller, const Robot
   if (p->config.name.empty()) p->config.name = std::string(controller.name());
   p->link.subscribe(p->perception_channel, &Impl::on_perception, p);
   p->lcm.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);
+  // A lockstep simulator (mlab) puts its changes on the link, in order with the perceptions.
+  if (&p->link != &p->lcm) p->link.subscribe(std::string(lcmtypes::kParamsChannel), &Impl::on_parameter, p);
   p->lcm.subscribe(std::string(lcmtypes::kSimControlChannel), &Impl::on_control, p);
   return std::unique_ptr<RobotHost>(new RobotHost(std::move(impl)));
 }

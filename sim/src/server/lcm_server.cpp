@@ -355,6 +355,11 @@ const LcmServerStats& LcmServer::stats() const {
   return s;
 }
 const std::vector<std::pair<std::int32_t, std::string>>& LcmServer::lost() const { return impl_->lost; }
+::lcm::LCM* LcmServer::link(std::int32_t id) const {
+  const auto at = static_cast<std::size_t>(id);
+  if (id < 0 || at >= impl_->position_of_id.size() || impl_->position_of_id[at] < 0) return nullptr;
+  return impl_->links[static_cast<std::size_t>(impl_->position_of_id[at])];
+}
 std::span<::lcm::LCM* const> LcmServer::own_links() const {
   return std::span<::lcm::LCM* const>(impl_->all_buses).subspan(1);
 }

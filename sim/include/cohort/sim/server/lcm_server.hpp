@@ -102,6 +102,10 @@ class LcmServer {
   /// The robots' links on ports of their own (udpm), which the server handles while it
   /// waits: a log subscribed on them records the perceptions and the commands.
   std::span<::lcm::LCM* const> own_links() const;
+  /// Robot `id`'s link (the run's LCM when the links share it); null for a robot the
+  /// server does not serve. What goes on it before a tick reaches the robot before
+  /// that tick's perception, in order (one socket): mlab puts parameter changes there.
+  ::lcm::LCM* link(std::int32_t id) const;
 
  private:
   struct Impl;
