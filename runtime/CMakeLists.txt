@@ -87,6 +87,7 @@ add_library(cohort_runtime_lcm STATIC
   src/lcm/robot_hardware.cpp
   src/lcm/robot_host.cpp
   src/lcm/robot_main.cpp
+  src/lcm/handle_any.cpp
   src/lcm/signer.cpp
   src/lcm/team_key.cpp
   src/lcm/verifier.cpp

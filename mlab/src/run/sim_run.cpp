@@ -3,6 +3,7 @@
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_parameter_change.hpp"
 #include "cohort/lcmtypes/channels.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 #include "cohort/mlab/run/progress_line.hpp"
 #include "cohort/mlab/run/robot_arguments.hpp"
 #include "cohort/mlab/run/lcm_operator_input.hpp"
@@ -25,6 +26,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -68,7 +70,7 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
                                                       RobotProcesses& processes, const std::atomic<bool>& stop,
                                                       std::ostream& out, std::ostream& err, std::string* why) {
   sim::LcmServerConfig sc;
-  sc.lcm_url = o.lcm_url;
+  sc.lcm_url = lcmtypes::resolved_lcm_url(o.lcm_url);  // `bus`'s: the robots' links are on ports above it
   sc.lockstep = true;
   sc.command_timeout_s = o.command_timeout_s;
   sc.resend_after_s = o.resend_after_s;
@@ -119,6 +121,7 @@ class SimLink final : public TeamLink {
         server_(server),
         bus_(bus),
         commands_(bus ? std::make_unique<runtime::lcm::CommandSender>(*bus, team_key, "mlab") : nullptr),
+        team_key_(team_key),
         log_(log),
         processes_(processes),
         faults_(faults),
@@ -140,6 +143,14 @@ class SimLink final : public TeamLink {
     else if (log_) log_->write_message(channel, message, stamp());
   }
   // A command to the robots: signed with the team key, if the run has one.
+  // What signs (with a team key) what goes on a robot's link `link`.
+  runtime::lcm::CommandSender& link_sender(::lcm::LCM& link) {
+    for (auto& sender : link_senders_)
+      if (&sender->bus() == &link) return *sender;
+    link_senders_.push_back(std::make_unique<runtime::lcm::CommandSender>(link, team_key_, "mlab"));
+    return *link_senders_.back();
+  }
+
   template <class Message>
   void publish_command(std::string_view channel, const Message& message) {
     if (commands_) commands_->publish(std::string(channel), message);
@@ -233,9 +244,21 @@ class SimLink final : public TeamLink {
     }
     // Robot processes apply it themselves (those mlab starts get the personality file),
     // and say which they refuse (RobotRefusals).
-    publish_command(lcmtypes::kParamsChannel,
-            parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS,
-                              stamp()));
+    const lcmt_parameter_change change =
+        parameter_message(action, action.robot_id >= 0 ? action.robot_id : lcmt_parameter_change::ALL_ROBOTS, stamp());
+    if (!server_) {
+      publish_command(lcmtypes::kParamsChannel, change);
+      return true;
+    }
+    // On each robot's link, where it comes before the next tick's perception (the run's
+    // port is another socket: no order between the two), so the run is the in-process one.
+    std::vector<::lcm::LCM*> links;
+    for (const auto& robot : plan_.robots) {
+      if (action.robot_id >= 0 && robot.id != action.robot_id) continue;
+      ::lcm::LCM* l = server_->link(robot.id);
+      if (l != nullptr && std::find(links.begin(), links.end(), l) == links.end()) links.push_back(l);
+    }
+    for (::lcm::LCM* l : links) link_sender(*l).publish(std::string(lcmtypes::kParamsChannel), change);
     return true;
   }
 
@@ -302,6 +325,8 @@ class SimLink final : public TeamLink {
   sim::LcmServer* server_;
   ::lcm::LCM* bus_;
   std::unique_ptr<runtime::lcm::CommandSender> commands_;  // on bus_, when there is one
+  const runtime::lcm::TeamKey* team_key_;
+  std::vector<std::unique_ptr<runtime::lcm::CommandSender>> link_senders_;  // one per robot link used
   ::lcm::LCM* listen_bus_ = nullptr;
   std::vector<render::RunMark> marks_;
   RunLog* log_;
@@ -354,6 +379,9 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
     if (log) log->record_all(*bus);
     server = start_robot_processes(plan, o, *simulation, *bus, processes, stop, out, err, &why);
     if (!server) return fail(why);
+    // The perceptions and commands, each on its robot's link port.
+    if (log)
+      for (::lcm::LCM* robot_link : server->own_links()) log->record_all(*robot_link);
   }
 
   for (const auto& robot : plan.robots) simulation->set_robot_name(robot.id, robot.name);

@@ -24,6 +24,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <span>
 #include <vector>
 
 namespace lcm {
@@ -33,7 +34,9 @@ class LCM;
 namespace cohort::sim {
 
 struct LcmServerConfig {
-  std::string lcm_url;              ///< "" is LCM's default.
+  /// The run's LCM ("" is LCM's default). On udpm each robot's perceptions and
+  /// commands go on its link port (lcmtypes::robot_link_url: the run's port + 1 + id).
+  std::string lcm_url;
   bool lockstep = true;
   double command_timeout_s = 2.0;   ///< Lockstep: how long a tick waits for commands.
   /// Lockstep: a robot that has not answered this long after its perception gets the
@@ -47,7 +50,9 @@ struct LcmServerConfig {
   /// Real time: a robot whose commands stop coming for this long (simulated seconds)
   /// is stopped, as a vehicle's command timeout stops it (a robot cut off, frozen).
   double command_hold_s = 1.0;
-  ::lcm::LCM* shared_lcm = nullptr; ///< Tests: use this instance instead of opening lcm_url.
+  /// Use this instance instead of opening lcm_url (mlab, tests); it carries the links
+  /// too unless lcm_url names the udpm URL it was opened on.
+  ::lcm::LCM* shared_lcm = nullptr;
   /// Loss and partitions put in on purpose (fault_plan.hpp); kills and freezes are
   /// for whoever holds the processes.
   FaultPlan faults;
@@ -108,6 +113,13 @@ class LcmServer {
   const LcmServerStats& stats() const;
   /// Robots lost so far, in the order they were lost, with a reason each.
   const std::vector<std::pair<std::int32_t, std::string>>& lost() const;
+  /// The robots' links on ports of their own (udpm), which the server handles while it
+  /// waits: a log subscribed on them records the perceptions and the commands.
+  std::span<::lcm::LCM* const> own_links() const;
+  /// Robot `id`'s link (the run's LCM when the links share it); null for a robot the
+  /// server does not serve. What goes on it before a tick reaches the robot before
+  /// that tick's perception, in order (one socket): mlab puts parameter changes there.
+  ::lcm::LCM* link(std::int32_t id) const;
 
  private:
   struct Impl;
