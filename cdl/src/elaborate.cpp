@@ -167,6 +167,9 @@ bool Elaborator::bind(const Binding& b, const std::string& robot_override, bool 
       if (n.name == state_node_) n.is_public = true;
   keys_unlike_nodes();
   traits_cnl_ = personality_cnl(*agent);
+  teammates_cnl_ = !b.teammates_given ? ""
+                   : b.teammates_sensed ? "teammate_source sensed;\n"
+                                        : "teammate_source reported;\n";
   if (d_.error_count() > errors_before) return false;
 
   out.agent = agent->name;

@@ -1,4 +1,5 @@
-// The network written as CNL: the banner, the architecture's library files, the robot's
+// The network written as CNL: the banner, the architecture's library files, its name and
+// where it wants its teammates from (when the binding says), the robot's
 // parameter keys and their aliases, its personality's traits, then every node in the order it was made.
 
 #include "elaborator.hpp"
@@ -12,7 +13,7 @@ std::string Elaborator::render(const CompiledRobot& r) const {
                     p_.files[static_cast<std::size_t>(p_.main_file)] + " by cdlc " + kVersion +
                     ". Do not edit: edit the .cdl file.\n";
   for (const auto& f : arch_->cnl_files) out += "use \"" + f + "\";\n";
-  out += "\nnetwork " + r.network + ";\n\n";
+  out += "\nnetwork " + r.network + ";\n" + teammates_cnl_ + "\n";
   for (const auto& [key, k] : keys_) out += "param number " + key + " = " + support::exact_number(k.value) + ";\n";
   for (const auto& [alias, a] : aliases_) out += "param number " + alias + " = " + a.key + ";\n";
   if (!traits_cnl_.empty()) out += "\n" + traits_cnl_;

@@ -187,6 +187,7 @@ class Elaborator {
   int counter_ = 0;
   std::set<std::string> missing_keys_;
   std::string traits_cnl_;  // the bound agent's traits, as render() writes them
+  std::string teammates_cnl_;  // the binding's `teammate_source ...;` statement, if it gives one
   bool abandoned_ = false;  ///< the binding met an error after which cdlc stops elaborating it
   static constexpr std::size_t kMaxAssemblageDepth = 256;
   static constexpr std::size_t kMaxNodes = 20000;  // one robot's controller; the formation robot has 34

@@ -648,6 +648,17 @@ class Parser {
     b.architecture = name(kinds::expected_bind_architecture, "the architecture (aura or ugv)", &b.architecture_where);
     expect_keyword(kinds::expected_on, "on", "after the architecture (bind AGENT to ARCHITECTURE on ROBOT;)");
     b.robot = name(kinds::expected_bind_robot, "the robot type", &b.robot_where);
+    if (at("with")) {
+      take();
+      const std::string form = " (with teammates reported; or with teammates sensed;)";
+      expect_keyword(kinds::expected_teammate_source, "teammates", "after 'with'" + form);
+      if (!at("reported") && !at("sensed"))
+        fail(kinds::expected_teammate_source, "expected reported or sensed after 'teammates'" + form + ", found " +
+                                                  show(token_));
+      b.teammates_given = true;
+      b.teammates_sensed = at("sensed");
+      take();
+    }
     expect(kinds::expected_after_binding, TokenKind::semicolon, "after the binding");
     program_.bindings.push_back(std::move(b));
   }

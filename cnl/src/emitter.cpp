@@ -170,6 +170,9 @@ class Emitter {
     w << "  std::string_view name() const override { return \"" << network_.name << "\"; }\n";
     if (!program_.traits.empty())
       w << "  const cohort::runtime::Personality& personality() const override { return personality_; }\n";
+    if (program_.teammate_source.present)
+      w << "  cohort::runtime::TeammateSource teammate_source() const override {\n    return cohort::runtime::TeammateSource::"
+        << (program_.teammate_source.sensed ? "sensed" : "reported") << ";\n  }\n";
     w << "\n";
     w << "  /// Runs every node's check section on its current inputs.\n";
     w << "  bool validate(std::string* error) const;\n\n";

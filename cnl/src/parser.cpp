@@ -11,8 +11,8 @@
 namespace cohort::cnl {
 namespace {
 
-constexpr std::array<std::string_view, 10> kTopLevel{"use", "init", "type", "procedure", "param", "trait", "node",
-                                                      "public", "network", "nend"};
+constexpr std::array<std::string_view, 11> kTopLevel{"use", "init", "type", "procedure", "param", "trait", "node",
+                                                      "public", "network", "teammate_source", "nend"};
 
 bool is_top_level(const Token& t) {
   if (t.kind != TokenKind::identifier) return false;
@@ -121,6 +121,7 @@ class Parser {
     if (at("trait")) return trait();
     if (at("public") || at("node")) return node();
     if (at("network")) return network();
+    if (at("teammate_source")) return teammate_source();
     if (is_section_keyword(token_) || at("pend") || at("iend")) {
       error_here(at("iend") ? kinds::stray_iend : kinds::stray_section_keyword,
                  "'" + token_.text + "' outside " + (at("iend") ? "an init block" : "a procedure"));
@@ -130,7 +131,8 @@ class Parser {
       return;
     } else {
       error_here(kinds::expected_statement,
-                 "expected a statement (use, init, type, procedure, param, trait, node, public node or network), found " +
+                 "expected a statement (use, init, type, procedure, param, trait, node, public node, network or "
+                     "teammate_source), found " +
                      show(token_));
     }
     take();
@@ -522,6 +524,29 @@ class Parser {
     }
     d.present = true;
     program_.network = std::move(d);
+  }
+
+  // teammate_source reported; | teammate_source sensed;
+  void teammate_source() {
+    take();
+    TeammateSourceDecl d;
+    d.where = here();
+    constexpr const char* form = " (teammate_source reported; or teammate_source sensed;)";
+    if (!at("reported") && !at("sensed")) {
+      error_here(kinds::expected_teammate_source, "expected reported or sensed" + std::string(form) + ", found " + show(token_));
+      return recover();
+    }
+    d.sensed = at("sensed");
+    take();
+    if (!expect(kinds::expected_teammate_source, TokenKind::semicolon, "after the teammate source")) return recover();
+    if (program_.teammate_source.present) {
+      error_at(kinds::teammate_source_twice, d.where,
+               std::string("the teammate source is given twice (first ") +
+                   (program_.teammate_source.sensed ? "sensed" : "reported") + ")");
+      return;
+    }
+    d.present = true;
+    program_.teammate_source = d;
   }
 
   Program& program_;

@@ -180,6 +180,16 @@ void add_run_options(CLI::App& run, RunSettings* r) {
       ->type_name("S");
   cli::add_number(run, "--lost-after", &r->lost_after_s, "--robots: silence after which a robot is lost (3)")
       ->type_name("S");
+  run.add_option_function<std::string>("--teammates", [r](const std::string& v) {
+    const auto source = runtime::parse_teammate_source(v);
+    if (!source) throw CLI::ValidationError("--teammates must be reported or sensed");
+    r->sim.teammate_source = *source;
+  }, "Every robot's teammates from their position reports or its own sensors, whatever its configuration says")
+      ->type_name("reported|sensed");
+  cli::add_number(run, "--sensor-range", &r->sim.world.sensor_range_m,
+                  "How far the simulated sensors see obstacles, objects and sensed teammates (60)")->type_name("M");
+  cli::add_number(run, "--sensor-noise", &r->sim.world.position_noise_m,
+                  "Sigma of the noise on sensed positions: obstacles, objects, teammates (0)")->type_name("M");
   run.add_flag("--solid-boundaries", r->sim.world.solid_boundaries,
                "BOUNDARY lines are walls (MissionLab only drew them)");
   run.add_flag("--quiet", r->quiet, "No progress lines, only the summary");
@@ -580,6 +590,11 @@ int main(int argc, char** argv) {
                                    "--realtime");
     if (!run_settings.faults.empty() && (run_settings.robots || !run_settings.emulate.empty()))
       return cli::usage_error(app, "--fault goes into mlab's simulator: not with --robots or --emulate");
+    if ((run_settings.sim.teammate_source || run_settings.sim.world.position_noise_m != 0.0 ||
+         run_settings.sim.world.sensor_range_m != mlab::WorldOptions{}.sensor_range_m) &&
+        (run_settings.robots || !run_settings.emulate.empty()))
+      return cli::usage_error(app, "--teammates, --sensor-range and --sensor-noise set mlab's simulated sensors: not with --robots or "
+                                   "--emulate (a robot's --hw spec says where its teammates come from)");
     if (run_settings.robots && !run_settings.overrides.empty())
       return cli::usage_error(app, "--param sets the parameters of robots mlab starts; with --robots give them to "
                                    "the robots");

@@ -125,6 +125,12 @@ void add_running_options(CLI::App& app, Settings* s) {
                   "Lockstep: perception again to a robot slow to answer (0.05; 0 never)")->type_name("S")->group(group);
   cli::add_number(app, "--wait-births", &s->server.wait_births_s,
                   "Wait for robot processes to announce themselves (30)")->type_name("S")->group(group);
+  add_word(app, "--teammates", [s](const std::string& v) {
+    const auto source = runtime::parse_teammate_source(v);
+    if (!source) throw CLI::ValidationError("--teammates must be reported or sensed");
+    s->server.teammate_source = *source;
+  }, "Every robot's teammates from their reports or its own sensors, whatever its birth says", "reported|sensed")
+      ->group(group);
   cli::add_number(app, "--rate", &s->scenario.control_rate_hz, "Control rate (10)")->type_name("HZ")->group(group);
   cli::add_number(app, "--physics-rate", &s->scenario.physics_rate_hz, "Physics rate (20)")
       ->type_name("HZ")->group(group);
@@ -193,6 +199,8 @@ std::optional<int> start_robots(const Settings& s, Run* run) {
       controllers.push_back(
           generated::formation_robot::make_controller(s.scenario.seed + static_cast<std::uint64_t>(id), &error));
     run->team = std::make_unique<InProcessTeam>(simulation, std::move(controllers));
+    if (s.server.teammate_source)
+      for (auto id : simulation.robot_ids()) simulation.set_teammate_source(id, *s.server.teammate_source);
     return std::nullopt;
   }
   run->lcm_server = LcmServer::create(simulation, s.server, &error);

@@ -126,6 +126,7 @@ inline lcmt_robot_birth make<lcmt_robot_birth>() {
   m.host = "ugv-2.local";
   m.robot_type = "nomad150";
   m.pid = 48'213;
+  m.teammate_source = lcmt_robot_birth::TEAMMATES_SENSED;
   return m;
 }
 
@@ -325,6 +326,7 @@ inline void check_same(const lcmt_robot_birth& a, const lcmt_robot_birth& b) {
   CHECK(a.host == b.host);
   CHECK(a.robot_type == b.robot_type);
   CHECK(a.pid == b.pid);
+  CHECK(a.teammate_source == b.teammate_source);
 }
 
 inline void check_same(const lcmt_robot_heartbeat& a, const lcmt_robot_heartbeat& b) {

@@ -18,6 +18,14 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_nomad150(const runtime::lcm::H
                                                            std::string* error) {
   hw::nomad::NomadSpec spec;
   if (!hw::nomad::parse_nomad_spec(request.spec, &spec, error)) return nullptr;
+  // A configuration that senses its teammates sees them on the vision board alone.
+  if (request.teammate_source == runtime::TeammateSource::sensed) {
+    if (!spec.body.has_vision) {
+      *error = "the robot senses its teammates (its configuration's with teammates sensed): give vision=DEVICE";
+      return nullptr;
+    }
+    spec.teammates_from_status = false;
+  }
   auto base = hw::nomad::NomadBody::connect(spec.body, error);
   if (!base) return nullptr;
   body::BodyServerConfig server;
@@ -31,6 +39,11 @@ std::unique_ptr<runtime::lcm::RobotHardware> open_hummer(const runtime::lcm::Har
                                                          std::string* error) {
   hw::hummer::HummerSpec spec;
   if (!hw::hummer::parse_hummer_spec(request.spec, &spec, error)) return nullptr;
+  if (request.teammate_source == runtime::TeammateSource::sensed) {
+    *error = "the robot senses its teammates (its configuration's with teammates sensed): the Hummer has no sensor "
+             "that sees them";
+    return nullptr;
+  }
   std::unique_ptr<hw::hummer::RegisterBus> bus;
   if (spec.serial.empty()) {
     bus = hw::hummer::PortIoBus::open(spec.port, error);

@@ -55,7 +55,10 @@ std::unique_ptr<sim::InProcessTeam> make_inproc_team(const Plan& plan, const Sim
       }
     controllers.push_back(std::move(c));
   }
-  return std::make_unique<sim::InProcessTeam>(simulation, std::move(controllers));
+  auto team = std::make_unique<sim::InProcessTeam>(simulation, std::move(controllers));
+  if (o.teammate_source)
+    for (auto id : simulation.robot_ids()) simulation.set_teammate_source(id, *o.teammate_source);
+  return team;
 }
 
 // One robot process a robot, over `bus`, in lockstep with the simulation; waits for
@@ -74,6 +77,7 @@ std::unique_ptr<sim::LcmServer> start_robot_processes(const Plan& plan, const Si
   sc.shared_lcm = &bus;
   sc.faults = o.faults;
   sc.fault_seed = o.seed;
+  sc.teammate_source = o.teammate_source;
   auto server = sim::LcmServer::create(simulation, sc, why);
   if (!server) return nullptr;
   std::vector<RobotLaunch> launches;

@@ -49,6 +49,7 @@ std::optional<sim::SimulationConfig> make_world_config(const Plan& plan,
   c.world.solid_boundaries = options.solid_boundaries;
   c.sensor.obstacle_range_m = options.sensor_range_m;
   c.sensor.object_range_m = options.sensor_range_m;
+  c.sensor.position_noise_m = options.position_noise_m;
   c.sensor.teammate_delay_s = options.teammate_delay_s;
   // A report that arrives late is still taken: kept at least 3 s past its delay.
   c.sensor.teammate_max_age_s = std::max(c.sensor.teammate_max_age_s, options.teammate_delay_s + 3.0);

@@ -272,6 +272,8 @@ struct RobotHost::Impl {
     birth.host = host_name();
     birth.robot_type = config.robot_type;
     birth.pid = static_cast<std::int32_t>(getpid());
+    birth.teammate_source = controller.teammate_source() == TeammateSource::sensed ? lcmt_robot_birth::TEAMMATES_SENSED
+                                                                                   : lcmt_robot_birth::TEAMMATES_REPORTED;
     lcm.publish(std::string(lcmtypes::kBirthChannel), &birth);
   }
 

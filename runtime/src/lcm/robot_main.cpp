@@ -143,7 +143,8 @@ int robot_main(int argc, char** argv, ControllerFactory make) {
   if (s.hardware != nullptr) {
     s.config.lockstep = false;
     if (s.config.robot_type.empty()) s.config.robot_type = s.hardware->kind;
-    const HardwareRequest request{s.config.id, s.config.lcm_url, s.config.rate_hz, s.hardware_spec};
+    const HardwareRequest request{s.config.id, s.config.lcm_url, s.config.rate_hz, s.hardware_spec,
+                                  controller->teammate_source()};
     hardware = s.hardware->open(request, &error);
     if (!hardware) {
       std::fprintf(stderr, "%s: --hw %s: %s\n", argv[0], s.hardware->kind.c_str(), error.c_str());

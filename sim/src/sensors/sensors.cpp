@@ -127,6 +127,13 @@ std::uint32_t Sensors::slot_of(std::int32_t robot_id) const {
   return it != slot_lookup_.end() && it->first == robot_id ? it->second : kNoSlot;
 }
 
+bool Sensors::set_teammate_source(std::int32_t robot_id, runtime::TeammateSource source) {
+  const std::uint32_t slot = slot_of(robot_id);
+  if (slot == kNoSlot) return false;
+  configs_[slot].teammate_source = source;
+  return true;
+}
+
 const SensorConfig* Sensors::config_of(std::int32_t robot_id) const {
   const std::uint32_t slot = slot_of(robot_id);
   return slot == kNoSlot ? nullptr : &configs_[slot];
@@ -140,6 +147,7 @@ void Sensors::update(const WorldState& state) {
 
   std::fill(state_index_.begin(), state_index_.end(), -1);
   robot_grid_.clear();
+  largest_robot_radius_m_ = 0.0;
   for (std::size_t i = 0; i < state.robots.size(); ++i) {
     const RobotBody& body = state.robots[i];
     // The world usually keeps the set-up's order: try the same place first.
@@ -150,6 +158,7 @@ void Sensors::update(const WorldState& state) {
     if (!body.alive || !runtime::is_finite(body.pose.position_m)) continue;
     history_.set(slot, body.pose.position_m, body.pose.heading_rad, body.speed_mps);
     robot_grid_.add_point(static_cast<std::int32_t>(slot), body.pose.position_m);
+    largest_robot_radius_m_ = std::max(largest_robot_radius_m_, body.radius_m);
   }
   robot_grid_.build();
 
@@ -235,7 +244,10 @@ bool Sensors::sense(const WorldState& state, std::int32_t robot_id, Perception& 
 
   const Vec2 own = body->pose.position_m;
   sense_obstacles(slot, own, when, out, scratch);
-  sense_teammates(state, slot, own, out.pose.position_m, out, scratch);
+  if (c.teammate_source == runtime::TeammateSource::sensed)
+    sense_sensed_teammates(state, slot, own, when, out, scratch);
+  else
+    sense_teammates(state, slot, own, out.pose.position_m, out, scratch);
   sense_objects(state, slot, own, when, out, scratch);
 
   out.holding_object_id = body->holding_object_id;
@@ -352,6 +364,40 @@ void Sensors::sense_teammates(const WorldState& state, std::size_t slot, const V
     }
   }
 
+  std::sort(found.begin(), found.end(), [](const SenseScratch::Teammate& a, const SenseScratch::Teammate& b) {
+    if (a.other_unit != b.other_unit) return b.other_unit;
+    if (a.key_m != b.key_m) return a.key_m < b.key_m;
+    return a.reading.id < b.reading.id;
+  });
+  for (const auto& f : found) out.teammates.push_back(f.reading);
+}
+
+void Sensors::sense_sensed_teammates(const WorldState& state, std::size_t slot, const Vec2& own, std::uint64_t when,
+                                     Perception& out, SenseScratch& scratch) const {
+  out.teammates.clear();
+  const SensorConfig& c = configs_[slot];
+  const std::int32_t unit = units_[slot];
+  auto& found = scratch.teammates_;
+  found.clear();
+  // Robots are points in the index: widen the query by the largest body, then
+  // measure each one's edge, as an obstacle's.
+  robot_grid_.query(own, c.obstacle_range_m + largest_robot_radius_m_, scratch.near_);
+  for (const SpatialGrid::Entry& e : scratch.near_) {
+    const auto other = static_cast<std::size_t>(e.id);
+    if (other == slot) continue;
+    const std::int32_t index = state_index_[other];
+    if (index < 0 || static_cast<std::size_t>(index) >= state.robots.size()) continue;
+    const RobotBody& body = state.robots[static_cast<std::size_t>(index)];
+    Vec2 offset = e.a_m - own;
+    if (offset.norm() - body.radius_m > c.obstacle_range_m) continue;
+    const auto seen = static_cast<std::uint64_t>(static_cast<std::uint32_t>(ids_[other]));
+    if (c.position_noise_m > 0.0)
+      offset += noise(c.position_noise_m, draw_key(keys_[slot], DrawPurpose::sensed_teammate, seen, when));
+    runtime::TeammateReading reading;
+    reading.id = ids_[other];
+    reading.offset_m = offset;
+    found.push_back({unit < 0 || units_[other] != unit, offset.norm(), reading});
+  }
   std::sort(found.begin(), found.end(), [](const SenseScratch::Teammate& a, const SenseScratch::Teammate& b) {
     if (a.other_unit != b.other_unit) return b.other_unit;
     if (a.key_m != b.key_m) return a.key_m < b.key_m;

@@ -8,7 +8,8 @@
 namespace cohort::sim::sensors_detail {
 
 // What a draw is for; part of its key.
-enum class DrawPurpose : std::uint64_t { localization = 1, obstacle = 2, wall = 3, teammate = 4, object = 5, drop = 6 };
+enum class DrawPurpose : std::uint64_t { localization = 1, obstacle = 2, wall = 3, teammate = 4, object = 5, drop = 6,
+                                       sensed_teammate = 7 };
 
 // SplitMix64's output function (Steele, Lea and Flood): a bijection that spreads
 // every input bit over the whole word.

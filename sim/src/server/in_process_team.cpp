@@ -5,7 +5,12 @@ namespace cohort::sim {
 InProcessTeam::InProcessTeam(Simulation& simulation, std::vector<std::unique_ptr<runtime::Controller>> controllers)
     : simulation_(simulation),
       controllers_(std::move(controllers)),
-      commands_(controllers_.size()) {}
+      commands_(controllers_.size()) {
+  // Each controller's teammates from where its configuration wants them.
+  const auto& ids = simulation_.robot_ids();
+  for (std::size_t i = 0; i < controllers_.size() && i < ids.size(); ++i)
+    simulation_.set_teammate_source(ids[i], controllers_[i]->teammate_source());
+}
 
 void InProcessTeam::tick() {
   const auto& ids = simulation_.robot_ids();

@@ -43,6 +43,7 @@ struct LcmServer::Impl final : body::PresenceListener {
   std::vector<std::string> perception_channels;  // by robot position
   std::vector<Clock::time_point> sent_at;         // by robot position: this tick's perception
   std::vector<std::int32_t> position_of_id;       // robot id -> position, -1 if none
+  std::vector<runtime::TeammateSource> teammate_sources;  // by robot position: as its birth asked
   lcmt_perception perception_message;
   lcmt_command command_message;
   std::unique_ptr<body::TeamInbox> inbox;  // the console's mission steps and joystick
@@ -107,7 +108,22 @@ struct LcmServer::Impl final : body::PresenceListener {
     }
   }
 
-  void on_birth(const lcmt_robot_birth& m) override { roster.on_presence(m.robot_id); }
+  void on_birth(const lcmt_robot_birth& m) override {
+    roster.on_presence(m.robot_id);
+    const auto at = static_cast<std::size_t>(m.robot_id);
+    if (config.teammate_source || m.robot_id < 0 || at >= position_of_id.size() || position_of_id[at] < 0) return;
+    auto& source = teammate_sources[static_cast<std::size_t>(position_of_id[at])];
+    if (m.teammate_source == lcmt_robot_birth::TEAMMATES_SENSED) source = runtime::TeammateSource::sensed;
+    else if (m.teammate_source == lcmt_robot_birth::TEAMMATES_REPORTED) source = runtime::TeammateSource::reported;
+    sim->set_teammate_source(m.robot_id, source);
+  }
+
+  // Every robot's teammate source on the simulation (a new one after a reset too).
+  void apply_teammate_sources() {
+    const auto& ids = sim->robot_ids();
+    for (std::size_t i = 0; i < ids.size() && i < teammate_sources.size(); ++i)
+      sim->set_teammate_source(ids[i], config.teammate_source.value_or(teammate_sources[i]));
+  }
   void on_heartbeat(const lcmt_robot_heartbeat& m) override { roster.on_presence(m.robot_id); }
   void on_death(const lcmt_robot_death& m) override {
     const auto* e = roster.find(m.robot_id);
@@ -223,6 +239,9 @@ std::unique_ptr<LcmServer> LcmServer::create(Simulation& simulation, const LcmSe
       p->position_of_id[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(p->perception_channels.size() - 1);
     }
   }
+  // Until its birth says otherwise, a robot has what the simulation was set up with.
+  for (auto id : simulation.robot_ids()) p->teammate_sources.push_back(simulation.teammate_source(id));
+  p->apply_teammate_sources();
   p->sent_at.assign(p->perception_channels.size(), Clock::now());
   p->sent_perception.resize(p->perception_channels.size());
   p->answered_previous.assign(p->perception_channels.size(), false);
@@ -323,6 +342,7 @@ bool LcmServer::paused() const { return impl_->paused; }
 bool LcmServer::reset_requested() const { return impl_->reset; }
 void LcmServer::set_simulation(Simulation& simulation) {
   impl_->sim = &simulation;
+  impl_->apply_teammate_sources();
   impl_->reset = false;
   impl_->tick_index = 0;
   impl_->previous_tick_time_s = -1.0;

@@ -123,6 +123,15 @@ void Simulation::set_teleautonomy(std::int32_t id, const runtime::Teleautonomy& 
   if (i >= 0) teleop_[static_cast<std::size_t>(i)] = input;
 }
 
+void Simulation::set_teammate_source(std::int32_t id, runtime::TeammateSource source) {
+  sensors_->set_teammate_source(id, source);
+}
+
+runtime::TeammateSource Simulation::teammate_source(std::int32_t id) const {
+  const SensorConfig* c = sensors_->config_of(id);
+  return c != nullptr ? c->teammate_source : runtime::TeammateSource::reported;
+}
+
 void Simulation::remove_robot(std::int32_t id) { world_->remove_robot(id); }
 
 const WorldState& Simulation::state() const { return world_->state(); }

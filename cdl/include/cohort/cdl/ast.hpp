@@ -210,11 +210,15 @@ struct Society {
   Where where;
 };
 
-/// `bind AGENT to ARCHITECTURE on ROBOT;`: the late binding a robot executable is built from.
+/// `bind AGENT to ARCHITECTURE on ROBOT [with teammates reported|sensed];`: the late
+/// binding a robot executable is built from, and where its teammates come from (their
+/// position reports, the default, or the robot's own sensors).
 struct Binding {
   std::string agent;
   std::string architecture;
   std::string robot;
+  bool teammates_given = false;  ///< `with teammates ...` written.
+  bool teammates_sensed = false;
   Where where;
   Where architecture_where;
   Where robot_where;

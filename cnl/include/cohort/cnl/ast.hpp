@@ -133,6 +133,14 @@ struct NetworkDecl {
   bool present = false;
 };
 
+/// `teammate_source reported;` or `teammate_source sensed;`: where the controller wants
+/// its teammates from (runtime::TeammateSource; reported when not written).
+struct TeammateSourceDecl {
+  bool sensed = false;
+  Where where;
+  bool present = false;
+};
+
 /// `use "file.cnl";`
 struct UseDecl {
   std::string path;
@@ -151,6 +159,7 @@ struct Program {
   std::vector<NodeDecl> nodes;
   std::vector<UseDecl> uses;
   NetworkDecl network;
+  TeammateSourceDecl teammate_source;
   int main_file = 0;
 };
 

@@ -7,6 +7,7 @@
 #include "cohort/runtime/params/parameter_store.hpp"
 #include "cohort/runtime/params/personality.hpp"
 #include "cohort/runtime/perception.hpp"
+#include "cohort/runtime/teammate_source.hpp"
 
 #include <string_view>
 
@@ -28,6 +29,10 @@ class Controller {
     static const Personality none;
     return none;
   }
+  /// Where the configuration wants its teammates from (CDL's `with teammates`, CNL's
+  /// `teammate_source`): what the simulator or the hardware puts in
+  /// Perception::teammates for this robot.
+  virtual TeammateSource teammate_source() const { return TeammateSource::reported; }
 };
 
 }  // namespace cohort::runtime

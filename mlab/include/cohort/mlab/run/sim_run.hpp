@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct SimRunOptions {
   RunPacer* pacer = nullptr;        ///< Paces it (--realtime, pause); null: as fast as it goes.
   RunOperator operator_setup;       ///< The operator, if any (docs/operator.md).
   sim::FaultPlan faults;            ///< Robot processes: faults put in on purpose (--fault).
+  /// Every robot's teammates from here (--teammates), whatever its configuration
+  /// wants; unset: each robot's own (Controller::teammate_source, its birth message).
+  std::optional<runtime::TeammateSource> teammate_source;
 };
 
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.

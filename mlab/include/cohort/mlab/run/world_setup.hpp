@@ -26,6 +26,9 @@ struct WorldOptions {
   double max_accel_mps2 = 10.0;
   std::uint64_t seed = 1;          ///< Sensors' seed.
   double sensor_range_m = 60.0;
+  /// Sigma (m, per axis) of the noise on every sensed position: obstacles, objects,
+  /// teammates reported or sensed (sim::SensorConfig::position_noise_m).
+  double position_noise_m = 0.0;
   double teammate_delay_s = 0.0;
   double teammate_drop_rate = 0.0;
   /// BOUNDARY lines as walls; MissionLab drew them only (see sim::WorldConfig).

@@ -10,6 +10,8 @@
 /// The runtime knows no driver and no serial library: the drivers are linked into the
 /// robot executables (cmake/CohortCnl.cmake links the registration of Cohort's own).
 
+#include "cohort/runtime/teammate_source.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -32,6 +34,9 @@ struct HardwareRequest {
   std::string lcm_url;      ///< The robot's LCM ("" LCM's default).
   double rate_hz = 10.0;    ///< The robot's control rate: perceptions go out at it.
   std::string spec;         ///< What follows "KIND:" in --hw.
+  /// Where the controller wants its teammates from: `sensed` asks the hardware for
+  /// what its own sensors see of them (a Nomad's vision board), or a refusal.
+  TeammateSource teammate_source = TeammateSource::reported;
 };
 
 using HardwareOpener = std::unique_ptr<RobotHardware> (*)(const HardwareRequest& request, std::string* error);

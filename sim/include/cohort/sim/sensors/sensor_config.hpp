@@ -2,6 +2,8 @@
 /// What each simulated robot's sensors can see: ranges, noise, and the delay and loss
 /// of teammates' position reports; and the set-up of the sensors for a whole world.
 
+#include "cohort/runtime/teammate_source.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -36,6 +38,11 @@ struct SensorConfig {
   double teammate_drop_rate = 0.0;
   /// A teammate report older than this is no longer given. Must be >= teammate_delay_s.
   double teammate_max_age_s = 10.0;
+  /// Where this robot's teammates come from: their position reports (the model
+  /// above), or its own sensors, which see every alive robot whose edge is within
+  /// obstacle_range_m, where it is now (age 0), with position_noise_m, through
+  /// obstacles (as obstacles are seen), heading and speed 0 (unknown).
+  runtime::TeammateSource teammate_source = runtime::TeammateSource::reported;
   /// Seeds this robot's noise and losses (together with its id).
   std::uint64_t seed = 1;
 };

@@ -92,6 +92,13 @@ class SenseScratch {
 /// was due sent none: a lossless receiver then has nothing from it until a report taken
 /// after its return arrives; a lossy one keeps what it got before, up to the max age.
 ///
+/// Sensed teammates (SensorConfig::teammate_source = sensed) replace the reports for
+/// that robot: every alive robot other than itself whose edge is within
+/// obstacle_range_m of it now, of any unit, at its current position (offset from the
+/// robot's true position, as obstacles are) with position_noise_m, age 0, heading
+/// and speed 0 (a range sensor does not see them). Unit mates first, then the others;
+/// each group nearest first (ties by id). Delay, loss and max age do not apply.
+///
 /// Randomness: every draw comes from runtime::Rng seeded from the robot's seed and
 /// id (SplitMix64 of seed ^ id), mixed with what is drawn for (the obstacle's index,
 /// the teammate and report, the object's id) and the world tick and time. So a
@@ -135,6 +142,10 @@ class Sensors {
     return sense(state, robot_id, out, scratch_);
   }
 
+  /// Switches robot `robot_id`'s teammates to `source` from the next `sense` on (a
+  /// robot says which it wants when it is born). False for a robot with no set-up.
+  bool set_teammate_source(std::int32_t robot_id, runtime::TeammateSource source);
+
   /// Robots set up.
   std::size_t robot_count() const { return ids_.size(); }
   /// The configuration of robot `robot_id`, or null when it has none.
@@ -158,6 +169,8 @@ class Sensors {
                        SenseScratch& scratch) const;
   void sense_teammates(const WorldState& state, std::size_t slot, const Vec2& own_m, const Vec2& perceived_m,
                        runtime::Perception& out, SenseScratch& scratch) const;
+  void sense_sensed_teammates(const WorldState& state, std::size_t slot, const Vec2& own_m, std::uint64_t time_key,
+                              runtime::Perception& out, SenseScratch& scratch) const;
   void sense_objects(const WorldState& state, std::size_t slot, const Vec2& own_m, std::uint64_t time_key,
                      runtime::Perception& out, SenseScratch& scratch) const;
 
@@ -181,6 +194,7 @@ class Sensors {
   std::uint64_t updates_ = 0;
 
   SpatialGrid robot_grid_;
+  double largest_robot_radius_m_ = 0.0;  // over the robots in robot_grid_
   SpatialGrid obstacle_grid_;  // circle obstacles and walls
   std::vector<CircleObstacle> indexed_obstacles_;  // what obstacle_grid_ holds
   std::vector<WallSegment> indexed_walls_;

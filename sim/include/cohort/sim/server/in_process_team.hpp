@@ -16,6 +16,8 @@ namespace cohort::sim {
 class InProcessTeam {
  public:
   /// `controllers[i]` drives `simulation.robot_ids()[i]`; both must outlive the team.
+  /// Each robot's teammates come from where its controller wants them
+  /// (Controller::teammate_source), until the simulation is told otherwise.
   InProcessTeam(Simulation& simulation, std::vector<std::unique_ptr<runtime::Controller>> controllers);
 
   /// One control tick for the whole team, then the world's advance.

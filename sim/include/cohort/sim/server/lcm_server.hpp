@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct LcmServerConfig {
   /// for whoever holds the processes.
   FaultPlan faults;
   std::uint64_t fault_seed = 1;     ///< The loss's draws.
+  /// Where every robot's teammates come from, whatever its birth asks for
+  /// (`--teammates`); unset: each robot's own choice (lcmt_robot_birth), reported
+  /// until it is born.
+  std::optional<runtime::TeammateSource> teammate_source;
 };
 
 struct LcmServerStats {

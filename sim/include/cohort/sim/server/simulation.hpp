@@ -90,6 +90,11 @@ class Simulation {
   /// Sets the joystick in robot `id`'s perceptions only (a unit's joystick); an
   /// unknown id is ignored.
   void set_teleautonomy(std::int32_t id, const runtime::Teleautonomy& input);
+  /// Where robot `id`'s teammates come from from the next sense on (see
+  /// SensorConfig::teammate_source); an unknown id is ignored.
+  void set_teammate_source(std::int32_t id, runtime::TeammateSource source);
+  /// Where robot `id`'s teammates come from now; reported for an unknown id.
+  runtime::TeammateSource teammate_source(std::int32_t id) const;
   /// Takes a robot out of the run (its process died or was lost).
   void remove_robot(std::int32_t id);
 
