@@ -22,3 +22,8 @@ cohort_set_warnings(cdl_bench)
 add_executable(console_bench console_bench.cpp)
 target_link_libraries(console_bench PRIVATE cohort::console benchmark::benchmark)
 cohort_set_warnings(console_bench)
+
+# The latency lesson's picture (bench/latency_lesson.sh draws it with this).
+add_executable(latency_plot latency_plot.cpp)
+target_link_libraries(latency_plot PRIVATE PkgConfig::CAIRO)
+cohort_set_warnings(latency_plot)
