@@ -29,3 +29,8 @@ cohort_add_test(example_hummer_lot_tests SOURCES hummer_lot_test.cpp LIBS cohort
 target_compile_definitions(example_hummer_lot_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
   HUMMER_PLATOON_PATH="$<TARGET_FILE:hummer_platoon>" COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 add_dependencies(example_hummer_lot_tests mlab hummer_platoon)
+# A robot bound `with teammates sensed` (testdata/passive_driver.cdl) on the same course.
+cohort_add_robot(passive_driver CONFIG testdata/passive_driver.cdl)
+cohort_add_test(example_passive_driver_tests SOURCES passive_driver_test.cpp LIBS passive_driver_controller cohort::sim)
+target_compile_definitions(example_passive_driver_tests PRIVATE
+  COHORT_EXAMPLES_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata")

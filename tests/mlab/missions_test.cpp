@@ -447,3 +447,18 @@ TEST_CASE("teammates' position reports 3 s late change the run, which still comp
   // Steering by stale positions, the unit takes longer (dogleg: 449.3 s, 525.8 s).
   CHECK(mission_seconds(late.output) > mission_seconds(prompt.output));
 }
+
+// The report's remedy: teammates from the robots' own sensors (--teammates sensed). The
+// mission completes, and late reports change nothing, for none are used.
+TEST_CASE("with sensed teammates dogleg completes in process, and teammates-latency does not change the run") {
+  const Run reported = mlab({"run", "--inproc", "--quiet", kDogleg}, "dogleg_reported");
+  const Run sensed = mlab({"run", "--inproc", "--quiet", "--teammates", "sensed", kDogleg}, "dogleg_sensed");
+  const Run sensed_late = mlab({"run", "--inproc", "--quiet", "--teammates", "sensed", "--fault", "teammates-latency=7",
+                                kDogleg},
+                               "dogleg_sensed_late");
+  require_completed(sensed, "6 of 6");
+  CHECK(hash_of(sensed.output) != hash_of(reported.output));
+  CHECK(hash_of(sensed_late.output) == hash_of(sensed.output));
+  const Run bad = mlab({"run", "--inproc", "--quiet", "--teammates", "seen", kDogleg}, "dogleg_seen");
+  CHECK(bad.status == 2);
+}

@@ -3,7 +3,7 @@ cohort_add_test(sim_server_tests SOURCES roster_test.cpp lcm_server_test.cpp fau
 cohort_add_test(sim_world_tests CORPUS SOURCES world_vehicle_test.cpp world_field_test.cpp world_test.cpp
                 world_overlay_test.cpp LIBS cohort::sim)
 cohort_add_test(sim_sensors_tests SOURCES sensors_grid_test.cpp sensors_view_test.cpp sensors_reports_test.cpp
-                sensors_noise_test.cpp sensors_alloc_test.cpp LIBS cohort::sim)
+                sensors_noise_test.cpp sensors_alloc_test.cpp sensors_sensed_teammates_test.cpp LIBS cohort::sim)
 # End-to-end: simserver and formation_robot processes over LCM on loopback, on the
 # demo mission's overlay (missions/dogleg.ovl).
 cohort_add_test(sim_integration_tests SOURCES integration_test.cpp LIBS cohort::lcmtypes PkgConfig::LCM)

@@ -402,3 +402,33 @@ TEST_CASE("a mission step for a robot the world lacks, or one that does not deco
   CHECK(f.robots.missions[2].step_index == first_index);
   CHECK(f.server->stats().missed_commands == 0);
 }
+
+TEST_CASE("a robot born sensing its teammates has them sensed, after a reset too, and --teammates overrides births") {
+  Fixture f;
+  CHECK(f.sim->teammate_source(1) == runtime::TeammateSource::reported);
+  lcmt_robot_birth birth{};
+  birth.robot_id = 1;
+  birth.teammate_source = lcmt_robot_birth::TEAMMATES_SENSED;
+  f.bus.publish(std::string(lcmtypes::kBirthChannel), &birth);
+  f.server->spin(0);
+  CHECK(f.sim->teammate_source(1) == runtime::TeammateSource::sensed);
+  CHECK(f.sim->teammate_source(0) == runtime::TeammateSource::reported);
+  std::string error;
+  REQUIRE(apply_reset(*f.server, f.overlay, *f.config, f.sim, &error));
+  CHECK(f.sim->teammate_source(1) == runtime::TeammateSource::sensed);
+  CHECK(f.sim->teammate_source(2) == runtime::TeammateSource::reported);
+
+  LcmServerConfig sc;
+  sc.shared_lcm = &f.bus;
+  sc.teammate_source = runtime::TeammateSource::sensed;
+  auto other = Simulation::create(f.overlay, *f.config, &error);
+  REQUIRE(other);
+  auto server = LcmServer::create(*other, sc, &error);
+  REQUIRE(server);
+  CHECK(other->teammate_source(0) == runtime::TeammateSource::sensed);
+  birth.robot_id = 0;
+  birth.teammate_source = lcmt_robot_birth::TEAMMATES_REPORTED;
+  f.bus.publish(std::string(lcmtypes::kBirthChannel), &birth);
+  server->spin(0);
+  CHECK(other->teammate_source(0) == runtime::TeammateSource::sensed);
+}
