@@ -563,3 +563,18 @@ TEST_CASE("a live run given corrupt, truncated, NaN and replayed messages comple
   CHECK(out.find("terminate called") == std::string::npos);
   CHECK(out.find("exited with") == std::string::npos);
 }
+
+// The report's remedy: teammates from the robots' own sensors (--teammates sensed). The
+// mission completes, and late reports change nothing, for none are used.
+TEST_CASE("with sensed teammates dogleg completes in process, and teammates-latency does not change the run") {
+  const Run reported = mlab({"run", "--inproc", "--quiet", kDogleg}, "dogleg_reported");
+  const Run sensed = mlab({"run", "--inproc", "--quiet", "--teammates", "sensed", kDogleg}, "dogleg_sensed");
+  const Run sensed_late = mlab({"run", "--inproc", "--quiet", "--teammates", "sensed", "--fault", "teammates-latency=7",
+                                kDogleg},
+                               "dogleg_sensed_late");
+  require_completed(sensed, "6 of 6");
+  CHECK(hash_of(sensed.output) != hash_of(reported.output));
+  CHECK(hash_of(sensed_late.output) == hash_of(sensed.output));
+  const Run bad = mlab({"run", "--inproc", "--quiet", "--teammates", "seen", kDogleg}, "dogleg_seen");
+  CHECK(bad.status == 2);
+}

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <memory>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ struct SimRunOptions {
   RunOperator operator_setup;       ///< The operator, if any (docs/operator.md).
   sim::FaultPlan faults;            ///< Robot processes: faults put in on purpose (--fault).
   TeamKeySetup team_key;            ///< Robot processes: the team key (--team-key); none in process.
+  /// Every robot's teammates from here (--teammates), whatever its configuration
+  /// wants; unset: each robot's own (Controller::teammate_source, its birth message).
+  std::optional<runtime::TeammateSource> teammate_source;
 };
 
 /// Runs `plan`; prints progress lines and the summary on `out`, problems on `err`.

@@ -12,6 +12,7 @@
 
 #include "cohort/runtime/lcm/command_gate.hpp"
 #include "cohort/runtime/lcm/team_key.hpp"
+#include "cohort/runtime/teammate_source.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -39,6 +40,9 @@ struct HardwareRequest {
   /// the joystick only signed with it (docs/security.md). Outlives the hardware.
   const TeamKey* team_key = nullptr;
   CommandGate::Log auth_log;  ///< Where the first refusals are told.
+  /// Where the controller wants its teammates from: `sensed` asks the hardware for
+  /// what its own sensors see of them (a Nomad's vision board), or a refusal.
+  TeammateSource teammate_source = TeammateSource::reported;
 };
 
 using HardwareOpener = std::unique_ptr<RobotHardware> (*)(const HardwareRequest& request, std::string* error);

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <span>
 #include <vector>
@@ -62,6 +63,10 @@ struct LcmServerConfig {
   /// perceptions and commands of lockstep stay unsigned. Must outlive the server.
   const runtime::lcm::TeamKey* team_key = nullptr;
   runtime::lcm::CommandGate::Log auth_log;  ///< Where the first refusals are told.
+  /// Where every robot's teammates come from, whatever its birth asks for
+  /// (`--teammates`); unset: each robot's own choice (lcmt_robot_birth), reported
+  /// until it is born.
+  std::optional<runtime::TeammateSource> teammate_source;
 };
 
 struct LcmServerStats {
