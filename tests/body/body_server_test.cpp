@@ -135,7 +135,7 @@ TEST_CASE("a joystick out of range is refused and counted, and the perception ke
   CHECK_FALSE(f.perceptions.got.back().teleop_active);
 }
 
-TEST_CASE("commands move the body; a controller gone quiet leaves it in the safe state") {
+TEST_CASE("commands move the body, a controller gone quiet leaves it in the safe state") {
   Fixture f;
   f.run_for(0.1);
   f.command({2.0, 0.0});

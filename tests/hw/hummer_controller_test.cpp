@@ -138,7 +138,7 @@ TEST_CASE("gains loaded by LFIL act only after UDF") {
   CHECK(rig.position_counts > 500);
 }
 
-TEST_CASE("LPES turns a stalled motor off when the error passes the limit; LPEI only flags it") {
+TEST_CASE("LPES turns a stalled motor off when the error passes the limit, LPEI only flags it") {
   Rig rig;
   rig.stalled = true;
   REQUIRE(rig.controller.reset());

@@ -223,7 +223,7 @@ TEST_CASE("with an operator, OCCUPY UNTIL TIMEOUT and MOVETO do not wait for con
   CHECK(ex.finished());
 }
 
-TEST_CASE("with an operator, TELOP hands the unit to the joystick until continue; headless nothing waits") {
+TEST_CASE("with an operator, TELOP hands the unit to the joystick until continue, headless nothing waits") {
   Plan p = team_plan();
   p.steps.push_back({"1", {command(1, MissionCommand::telop), command(2, MissionCommand::moveto, {Vec2(50, 0)})}, {}});
   ExecutorConfig config;
@@ -254,7 +254,7 @@ TEST_CASE("with an operator, TELOP hands the unit to the joystick until continue
   CHECK(headless.finished());
 }
 
-TEST_CASE("FORMATION holds until a step names another; SWEEPTO sweeps unless told") {
+TEST_CASE("FORMATION holds until a step names another, SWEEPTO sweeps unless told") {
   Plan p = team_plan();
   PlanCommand wedge = command(0, MissionCommand::moveto, {Vec2(0, 0)});
   wedge.formation = FormationShape::wedge;
@@ -310,7 +310,7 @@ TEST_CASE("a step not done within the step timeout fails the mission") {
   CHECK(events[events.size() - 2].kind == ProgressKind::step_failed);
 }
 
-TEST_CASE("lost robots leave their unit; a unit left empty skips its step, or stops the mission when asked") {
+TEST_CASE("lost robots leave their unit, a unit left empty skips its step, or stops the mission when asked") {
   Plan p = team_plan();
   p.steps.push_back({"1", {command(1, MissionCommand::moveto, {Vec2(100, 0)})}, {}});
   TeamView gone = all_at(5, Vec2(0, 0));

@@ -11,6 +11,7 @@
 #include "cohort/lcmt_fault_event.hpp"
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_perception.hpp"
+#include "cohort/lcmtypes/robot_link_url.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -25,9 +26,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 using cohort::test::ChildProcess;
@@ -211,19 +214,19 @@ void require_stuck(const Run& r, const std::string& steps) {
 
 const std::string kNoAvoidPast = "navigation_avoid_past_gain=0";
 
-TEST_CASE("box: the scouts leave the box canyon by avoid-past; without it they stay in it") {
+TEST_CASE("box: the scouts leave the box canyon by avoid-past, without it they stay in it") {
   const auto demos = corpus_demos();
   if (!demos) return;
   require_completed(mlab({"run", "--inproc", "--quiet", *demos + "box"}, "box"), "6 of 6");
   require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, *demos + "box"}, "box_stuck"), "2 of 6");
 }
-TEST_CASE("squeeze: the scouts go around the canyon with the gap; without avoid-past they stay in it") {
+TEST_CASE("squeeze: the scouts go around the canyon with the gap, without avoid-past they stay in it") {
   const auto demos = corpus_demos();
   if (!demos) return;
   require_completed(mlab({"run", "--inproc", "--quiet", *demos + "squeeze"}, "squeeze"), "6 of 6");
   require_stuck(mlab({"run", "--inproc", "--param", kNoAvoidPast, *demos + "squeeze"}, "squeeze_stuck"), "2 of 6");
 }
-TEST_CASE("tech-demo4: the scouts get around the wall by avoid-past; without it they stay at it") {
+TEST_CASE("tech-demo4: the scouts get around the wall by avoid-past, without it they stay at it") {
   const auto demos = corpus_demos();
   if (!demos) return;
   require_completed(mlab({"run", "--inproc", "--quiet", *demos + "tech-demo4"}, "td4"), "14 of 14");
@@ -484,20 +487,42 @@ TEST_CASE("teammates' position reports 3 s late change the run, which still comp
 TEST_CASE("a live run given corrupt, truncated, NaN and replayed messages completes, and nothing crashes") {
   const std::string url = lcm_url(17719);
   ChildProcess run({MLAB_PATH, "run", "--lcm-url", url, kDogleg}, temp_path("malformed.txt"));
-  ::lcm::LCM bus(url);
-  REQUIRE(bus.good());
-  // What the run says, kept as it went by: perceptions, commands, mission steps.
+  // The run's port and its four robots' links (their perceptions and commands).
+  std::vector<std::unique_ptr<::lcm::LCM>> buses;
+  buses.push_back(std::make_unique<::lcm::LCM>(url));
+  for (int id = 0; id < 4; ++id) {
+    std::string link;
+    REQUIRE(cohort::lcmtypes::robot_link_url(url, id, &link));
+    buses.push_back(std::make_unique<::lcm::LCM>(link));
+  }
+  for (const auto& b : buses) REQUIRE(b->good());
+  // What the run says, kept as it went by, with the bus it came on.
   struct Heard {
-    std::vector<std::pair<std::string, std::vector<std::uint8_t>>> messages;
+    ::lcm::LCM* bus = nullptr;
+    std::vector<std::tuple<::lcm::LCM*, std::string, std::vector<std::uint8_t>>>* messages = nullptr;
     void on(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
-      if (messages.size() >= 400) return;
+      if (messages->size() >= 400) return;
       const auto* bytes = static_cast<const std::uint8_t*>(rb->data);
-      messages.emplace_back(channel, std::vector<std::uint8_t>(bytes, bytes + rb->data_size));
+      messages->emplace_back(bus, channel, std::vector<std::uint8_t>(bytes, bytes + rb->data_size));
     }
+  };
+  std::vector<std::tuple<::lcm::LCM*, std::string, std::vector<std::uint8_t>>> messages;
+  std::vector<Heard> taps(buses.size());
+  for (std::size_t i = 0; i < buses.size(); ++i) {
+    taps[i] = {buses[i].get(), &messages};
+    buses[i]->subscribe("COHORT/ROBOT/.*/(PERCEPTION|COMMAND|MISSION)", &Heard::on, &taps[i]);
+  }
+  for (int i = 0; i < 3000 && messages.size() < 200; ++i)
+    for (const auto& b : buses) b->handleTimeout(2);
+  REQUIRE(messages.size() >= 200);
+  struct {
+    std::vector<std::pair<std::string, std::vector<std::uint8_t>>> messages;
   } heard;
-  bus.subscribe("COHORT/ROBOT/.*/(PERCEPTION|COMMAND|MISSION)", &Heard::on, &heard);
-  for (int i = 0; i < 600 && heard.messages.size() < 200; ++i) bus.handleTimeout(20);
-  REQUIRE(heard.messages.size() >= 200);
+  std::vector<::lcm::LCM*> came_on;
+  for (auto& [bus, channel, bytes] : messages) {
+    heard.messages.emplace_back(channel, bytes);
+    came_on.push_back(bus);
+  }
   std::uint64_t state = 12345;  // the bending's own seeded draws
   auto draw = [&state](std::uint64_t n) {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -506,7 +531,8 @@ TEST_CASE("a live run given corrupt, truncated, NaN and replayed messages comple
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::uint64_t sent = 0;
   for (int round = 0; run.running() && round < 4000; ++round) {
-    const auto& [channel, original] = heard.messages[draw(heard.messages.size())];
+    const std::size_t pick = draw(heard.messages.size());
+    const auto& [channel, original] = heard.messages[pick];
     std::vector<std::uint8_t> bytes = original;
     switch (round % 5) {
       case 0:  // a length made huge: 0x7fffffff over 4 bytes past the fingerprint
@@ -548,7 +574,7 @@ TEST_CASE("a live run given corrupt, truncated, NaN and replayed messages comple
       default:  // an old message again, as it was
         break;
     }
-    bus.publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+    came_on[pick]->publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
     ++sent;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

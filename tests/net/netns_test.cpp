@@ -125,7 +125,7 @@ std::string line_with(const std::string& text, const std::string& key) {
 
 }  // namespace
 
-TEST_CASE("a mission across five network namespaces completes; a robot cut off is lost, and rejoins when back") {
+TEST_CASE("a mission across five network namespaces completes, a robot cut off is lost, and rejoins when back") {
   if (!can_make_namespaces()) return;
   const Lan lan({"console", "world", "r1", "r2", "r3"});
   const std::string dir = temp_dir();

@@ -346,7 +346,7 @@ TEST_CASE("no input crashes or hangs the parser: every prefix of an overlay and 
   }
 }
 
-TEST_CASE("a word after a bare name suggests quoting; after a quoted name it is only unexpected") {
+TEST_CASE("a word after a bare name suggests quoting, after a quoted name it is only unexpected") {
   CHECK(errors("SITE Robot Lab\n") ==
         "t.ovl:1:12: error: unexpected 'Lab' after the name 'Robot': a name with spaces must be quoted\n"
         "SITE Robot Lab\n           ^\n");

@@ -107,7 +107,7 @@ TEST_CASE("a signed message with any byte changed, or signed with another key, i
   CHECK(verifier.open(kParams, wire, &payload) == rl::Verdict::accepted);
 }
 
-TEST_CASE("a truncated signed message is forged; an unsigned one, or too short for a fingerprint, is unsigned") {
+TEST_CASE("a truncated signed message is forged, an unsigned one, or too short for a fingerprint, is unsigned") {
   const rl::TeamKey key = key_of(1);
   rl::Signer signer(key, "mlab:test:1:1");
   std::vector<std::uint8_t> wire;
@@ -139,7 +139,7 @@ TEST_CASE("an envelope with no sender, or one longer than 63 characters, is refu
   CHECK(rl::unique_sender_name("mlab") != rl::unique_sender_name("mlab"));
 }
 
-TEST_CASE("a sender heard first is taken only above the verifier's floor; a restarted sender goes on above it") {
+TEST_CASE("a sender heard first is taken only above the verifier's floor, a restarted sender goes on above it") {
   const rl::TeamKey key = key_of(1);
   rl::Signer before(key, "console");
   std::vector<std::uint8_t> old_message;
@@ -179,7 +179,7 @@ TEST_CASE("a verifier that forgets senders raises its floor, so a forgotten send
   CHECK(verifier.open(kParams, first_message, &payload) == rl::Verdict::replayed);
 }
 
-TEST_CASE("a gate without a key takes every message as it is; with one it counts and logs what it refuses") {
+TEST_CASE("a gate without a key takes every message as it is, with one it counts and logs what it refuses") {
   const auto message = parameter_change_bytes(3.0);
   std::span<const std::uint8_t> taken;
   rl::CommandGate open_gate;
@@ -213,7 +213,7 @@ TEST_CASE("a gate without a key takes every message as it is; with one it counts
   CHECK(log.back().find("further refusals are only counted") != std::string::npos);
 }
 
-TEST_CASE("a command sender without a key publishes the message's own bytes; with one, an envelope the key opens") {
+TEST_CASE("a command sender without a key publishes the message's own bytes, with one, an envelope the key opens") {
   ::lcm::LCM bus("memq://");
   std::vector<std::vector<std::uint8_t>> heard;
   struct Tap {
@@ -225,6 +225,7 @@ TEST_CASE("a command sender without a key publishes the message's own bytes; wit
   } tap{&heard};
   bus.subscribe(kParams, &Tap::on, &tap);
   lcmt_parameter_change m{};
+  m.target_robot_id = lcmt_parameter_change::ALL_ROBOTS;
   m.kind = lcmt_parameter_change::KIND_KEY_VALUE;
   m.key = "base_velocity";
   m.value = 3.0;
@@ -244,7 +245,7 @@ TEST_CASE("a command sender without a key publishes the message's own bytes; wit
   CHECK(std::vector<std::uint8_t>(payload.begin(), payload.end()) == heard[0]);
 }
 
-TEST_CASE("mlab keygen's key file: written once with mode 0600, read back; refused when others may read it") {
+TEST_CASE("mlab keygen's key file: written once with mode 0600, read back, refused when others may read it") {
   const std::string path = temp_path("ok");
   std::filesystem::remove(path);
   rl::TeamKey key, again, read;

@@ -680,7 +680,7 @@ void console_step(::lcm::LCM& bus) {
 
 }  // namespace
 
-TEST_CASE("a simulated robot whose console goes silent announces it and quits; before any console it waits") {
+TEST_CASE("a simulated robot whose console goes silent announces it and quits, before any console it waits") {
   ClockedHost h(nullptr, 5.0);
   auto& host = h.host;
   auto& peer = h.peer;

@@ -227,7 +227,7 @@ TEST_CASE("real-time mode ticks on the wall clock and drives robot processes tha
   for (auto& r : robots) CHECK(r->wait(std::chrono::seconds(20)) == 0);
 }
 
-TEST_CASE("simserver --fault: robots arrive under latency with jitter, a skewed clock and loss; kill is mlab's") {
+TEST_CASE("simserver --fault: robots arrive under latency with jitter, a skewed clock and loss, kill is mlab's") {
   const std::string url = lcm_url(17679);
   ChildProcess server(server_args({"--lcm-url", url, "--robots", "3", "--resend-after", "0.005", "--fault",
                                    "latency=0.3,jitter=0.2", "--fault", "clock-skew=1:3600.5", "--fault", "loss=0.05"}),

@@ -172,7 +172,7 @@ TEST_CASE("a second answer for a tick is counted duplicate and dropped") {
   CHECK(f.server->stats().missed_commands == 0);
 }
 
-TEST_CASE("an answer again for the tick before is a duplicate; one for an older tick is late") {
+TEST_CASE("an answer again for the tick before is a duplicate, one for an older tick is late") {
   Fixture f;
   std::vector<double> times;
   for (int t = 0; t < 3; ++t) {
@@ -240,7 +240,7 @@ TEST_CASE("pause holds the simulation, step runs single ticks while paused, resu
   CHECK(f.sim->metrics().ticks == 3);
 }
 
-TEST_CASE("quit stops the server; reset is reported to its owner; junk control messages are dropped") {
+TEST_CASE("quit stops the server, reset is reported to its owner, junk control messages are dropped") {
   Fixture f;
   const std::vector<std::uint8_t> junk{9, 9, 9};
   f.bus.publish(std::string(lcmtypes::kSimControlChannel), junk.data(), static_cast<unsigned>(junk.size()));

@@ -59,7 +59,7 @@ TEST_CASE("an unresponsive robot that answers again is alive and its miss count 
   CHECK(roster.find(5)->liveness == RobotLiveness::unresponsive);
 }
 
-TEST_CASE("a death message loses the robot at once; a lost robot counts as present") {
+TEST_CASE("a death message loses the robot at once, a lost robot counts as present") {
   Roster roster;
   roster.expect(0);
   roster.expect(1);

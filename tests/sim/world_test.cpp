@@ -108,7 +108,7 @@ std::unique_ptr<World> mixed_scene(std::uint64_t field_seed) {
 
 }  // namespace
 
-TEST_CASE("the same scene stepped twice gives the same hash; a different command changes it") {
+TEST_CASE("the same scene stepped twice gives the same hash, a different command changes it") {
   auto a = mixed_scene(7);
   auto b = mixed_scene(7);
   CHECK(a->hash() == b->hash());
@@ -174,7 +174,7 @@ TEST_CASE("two robots driven into each other count one contact each and one in a
   CHECK(world->robot(0)->pose.position_m.x() == Approx(4.5).margin(0.02));
 }
 
-TEST_CASE("a gap in a boundary lets a robot through; elsewhere the wall stops it") {
+TEST_CASE("a gap in a boundary lets a robot through, elsewhere the wall stops it") {
   odl::Overlay overlay = area_overlay(20.0, 20.0);
   overlay.measures.push_back(measure(odl::MeasureKind::boundary, {Vec2(10.0, 0.0), Vec2(10.0, 20.0)}));
   overlay.measures.push_back(measure(odl::MeasureKind::gap, {Vec2(9.8, 10.0), Vec2(10.2, 10.0)}, 2.0));
@@ -197,7 +197,7 @@ TEST_CASE("a gap in a boundary lets a robot through; elsewhere the wall stops it
   CHECK(world->robot(1)->obstacle_collisions == 1);
 }
 
-TEST_CASE("a door drawn on a room's wall cuts its own span; a hallway has two side walls") {
+TEST_CASE("a door drawn on a room's wall cuts its own span, a hallway has two side walls") {
   odl::Overlay overlay = area_overlay(30.0, 30.0);
   overlay.measures.push_back(
       measure(odl::MeasureKind::room, {Vec2(0.0, 0.0), Vec2(10.0, 0.0), Vec2(10.0, 10.0), Vec2(0.0, 10.0)}));

@@ -38,7 +38,7 @@ TEST_CASE("read_file reads every byte of a file, and says why it cannot read one
   CHECK(error == "Is a directory");
 }
 
-TEST_CASE("a FileLoader finds regular files only; a MemoryLoader serves the texts it was given") {
+TEST_CASE("a FileLoader finds regular files only, a MemoryLoader serves the texts it was given") {
   const fs::path path = scratch_file("team.cnl", "network team;\n");
   FileLoader disk;
   CHECK(disk.exists(path.string()));
