@@ -94,6 +94,22 @@ TEST_CASE("START, MOVETO and QUIT run in order and the mission completes") {
   CHECK(events.back().kind == ProgressKind::mission_completed);
 }
 
+TEST_CASE("a unit that first OCCUPYs its START area starts facing the goal it then drives to") {
+  // democ: START AA-Alpha-1, OCCUPY AA-Alpha-1, MOVETO Split (north).
+  Plan p = team_plan();
+  PlanCommand start = command(0, MissionCommand::start, {Vec2(10, 10)});
+  start.start_spacing = Vec2(0, 20);
+  p.steps.push_back({"0", {start}, {}});
+  p.steps.push_back({"1", {command(0, MissionCommand::occupy, {Vec2(10, 10)})}, {}});
+  p.steps.push_back({"2", {command(0, MissionCommand::moveto, {Vec2(10, 200)})}, {}});
+  const auto starts = MissionExecutor(p, {}).start_poses();
+  REQUIRE(starts.size() == 4);
+  for (const auto& s : starts) {
+    CHECK(s.has_start);
+    CHECK(s.pose.heading_rad == Approx(runtime::kPi / 2.0).epsilon(1e-12));
+  }
+}
+
 TEST_CASE("a unit has arrived when its centre is within the success radius and slop") {
   Plan p = team_plan();
   p.steps.push_back({"1", {command(1, MissionCommand::moveto, {Vec2(100, 0)})}, {}});

@@ -264,6 +264,65 @@ TEST_CASE("avoid-obstacles-steer with no obstacles, or one on top of the robot, 
   }
 }
 
+TEST_CASE("held clearance is the whole clearance outside it, touching inside it, and a quarter less once touching") {
+  // Touching at 3, margin 1: the clearance is 4.
+  CHECK(held_clearance_m(5.0, 3.0, 1.0) == 4.0);
+  CHECK(held_clearance_m(4.0, 3.0, 1.0) == 4.0);  // on the edge: still outside
+  CHECK(held_clearance_m(3.5, 3.0, 1.0) == 3.0);  // inside the margin: not nearer than touching
+  CHECK(held_clearance_m(3.0, 3.0, 1.0) == 2.0);  // touching: 3 - 4 / 4
+  CHECK(held_clearance_m(2.0, 3.0, 1.0) == 1.0);
+  CHECK(held_clearance_m(0.5, 3.0, 1.0) == 0.0);
+  CHECK(held_clearance_m(0.0, 3.0, 1.0) == 0.0);
+  // A wide margin: a quarter of the clearance is less than the margin.
+  CHECK(held_clearance_m(9.0, 2.0, 8.0) == 6.5);
+}
+
+TEST_CASE("avoid-obstacles-steer inside an obstacle's clearance frees the arcs that lead away and blocks the way in") {
+  const AvoidObstaclesSteerConfig config;  // half width 1.1, margin 0.5: clearance radius + 1.6
+  const SteeringArcs arcs = nine_arcs();    // arc 0 is the hardest right, 8 the hardest left
+  // A teammate (radius 2) 2 m away, 30 degrees to the left: the bodies overlap, and
+  // the held clearance is 2 - 3.6 / 4 = 1.1.
+  const double bearing = 30.0 * kPi / 180.0;
+  const std::vector<ObstacleReading> left{obstacle(2.0 * std::cos(bearing), 2.0 * std::sin(bearing), 2.0)};
+  const AvoidObstaclesSteerResult r = avoid_obstacles_steer(config, Pose2{}, left, arcs);
+  CHECK(r.votes.values[0] == 0.0);   // hard right: away
+  CHECK(r.votes.values[4] < -0.9);   // straight: into it at once
+  CHECK(r.votes.values[8] < -0.9);   // hard left: the same
+  // Straight ahead and inside: every arc leads in.
+  const std::vector<ObstacleReading> ahead{obstacle(2.0, 0.0, 2.0)};
+  CHECK(avoid_obstacles_steer(config, Pose2{}, ahead, arcs).blocked_arcs == 9);
+  // Behind and inside: nothing is blocked.
+  const std::vector<ObstacleReading> behind{obstacle(-2.0, 0.0, 2.0)};
+  CHECK(avoid_obstacles_steer(config, Pose2{}, behind, arcs).blocked_arcs == 0);
+  // Inside the margin only (3.4 m: touching at 3.1): a path may not come nearer
+  // than touching, so straight at it is blocked where the bodies would meet.
+  const std::vector<ObstacleReading> margin{obstacle(3.4, 0.0, 2.0)};
+  const AvoidObstaclesSteerResult m = avoid_obstacles_steer(config, Pose2{}, margin, arcs);
+  CHECK(m.contact_m[4] == Approx(0.3).epsilon(1e-12));
+}
+
+TEST_CASE("two Hummers stopped inside each other's clearance each have a way out at speed") {
+  // Where the corpus democ left two emulated Hummers for good before the clearance
+  // was held: (558, 88.3) heading 37.2 and (558, 90.9) heading -177.6 degrees, 2.6 m
+  // apart, each 2 m in radius (touching at 3.1), avoid_robots' margin 1 m.
+  AvoidObstaclesSteerConfig steer;
+  steer.margin_m = 1.0;
+  ObstacleSpeedConfig speed;
+  speed.margin_m = 1.0;
+  const SteeringArcs arcs = nine_arcs();
+  const Pose2 a{Vec2(558.0, 88.3), 37.2 * kPi / 180.0}, b{Vec2(558.0, 90.9), -177.6 * kPi / 180.0};
+  for (const auto& [self, other] : {std::pair{a, b}, std::pair{b, a}}) {
+    const std::vector<ObstacleReading> teammate{obstacle(other.position_m.x() - self.position_m.x(),
+                                                         other.position_m.y() - self.position_m.y(), 2.0)};
+    const AvoidObstaclesSteerResult r = avoid_obstacles_steer(steer, self, teammate, arcs);
+    std::size_t free_arc = arcs.count();
+    for (std::size_t k = 0; k < arcs.count(); ++k)
+      if (r.votes.values[k] == 0.0) free_arc = k;
+    REQUIRE(free_arc < arcs.count());
+    CHECK(obstacle_speed(speed, self, arcs.angle_rad(free_arc), teammate, 5.0).speed_vote_mps == 5.0);
+  }
+}
+
 TEST_CASE("avoid-obstacles-steer skips non-finite readings and counts them") {
   const AvoidObstaclesSteerConfig config;
   const SteeringArcs arcs = nine_arcs();

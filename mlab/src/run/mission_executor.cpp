@@ -108,14 +108,17 @@ double MissionExecutor::kind_parameter(std::size_t unit, const char* key, double
 std::vector<MissionExecutor::StartPose> MissionExecutor::start_poses() const {
   std::vector<StartPose> out(plan_.robots.size());
   std::vector<bool> placed(plan_.units.size(), false);
-  // The first goal each unit moves to, for the heading it starts with.
-  auto first_goal = [&](std::size_t unit) -> const Vec2* {
+  // The first goal each unit moves to away from `from`, for the heading it starts
+  // with (democ's units OCCUPY their START area first and then drive off).
+  auto first_goal = [&](std::size_t unit, const Vec2* from) -> const Vec2* {
     for (const auto& step : plan_.steps)
       for (const auto& c : step.commands)
         if (c.unit && !places(c.command) && !c.waypoints.empty()) {
           const auto& members = plan_.units[*c.unit].members;
           const auto& mine = plan_.units[unit].members;
-          if (std::find(members.begin(), members.end(), mine.front()) != members.end()) return &c.waypoints.front();
+          if (std::find(members.begin(), members.end(), mine.front()) == members.end()) continue;
+          const Vec2& goal = c.waypoints.front();
+          if (from == nullptr || (goal - *from).norm() > 1e-9) return &goal;
         }
     return nullptr;
   };
@@ -125,7 +128,7 @@ std::vector<MissionExecutor::StartPose> MissionExecutor::start_poses() const {
       const auto& members = plan_.units[*c.unit].members;
       if (members.empty()) continue;
       const Vec2 centre = c.waypoints.front();
-      const Vec2* goal = first_goal(*c.unit);
+      const Vec2* goal = first_goal(*c.unit, &centre);
       const double heading = goal && (*goal - centre).norm() > 1e-9 ? runtime::direction_of(*goal - centre) : 0.0;
       const double half = 0.5 * static_cast<double>(members.size() - 1);
       for (std::size_t k = 0; k < members.size(); ++k) {
@@ -139,7 +142,7 @@ std::vector<MissionExecutor::StartPose> MissionExecutor::start_poses() const {
   for (std::size_t u = 0; u < plan_.units.size(); ++u) {
     const auto& members = plan_.units[u].members;
     if (members.empty() || out[static_cast<std::size_t>(members.front())].has_start) continue;
-    const Vec2* goal = first_goal(u);
+    const Vec2* goal = first_goal(u, nullptr);
     const Vec2 centre = goal ? *goal : Vec2::Zero();
     for (std::size_t k = 0; k < members.size(); ++k) {
       auto& s = out[static_cast<std::size_t>(members[k])];

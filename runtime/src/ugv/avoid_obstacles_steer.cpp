@@ -56,7 +56,8 @@ AvoidObstaclesSteerResult avoid_obstacles_steer(const AvoidObstaclesSteerConfig&
         continue;
       }
       const Vec2 p = to_robot(ob.offset_m);
-      const double clearance = std::max(ob.radius_m, 0.0) + c.vehicle.half_width_m + c.margin_m;
+      const double clearance =
+          held_clearance_m(p.norm(), std::max(ob.radius_m, 0.0) + c.vehicle.half_width_m, c.margin_m);
       // No path of lookahead_m length reaches a disc farther than that.
       const double nearest = p.norm() - clearance;
       if (nearest > c.lookahead_m) continue;
@@ -71,8 +72,8 @@ AvoidObstaclesSteerResult avoid_obstacles_steer(const AvoidObstaclesSteerConfig&
       // k is in [2 (p_y - c) / D, 2 (p_y + c) / D], D = |p|^2 - c^2 (from
       // (|rho| - c)^2 <= |p - C|^2 <= (|rho| + c)^2 with C = (0, 1/k)). Arcs outside
       // cannot touch it; the bounds are widened a little so that rounding leaves the
-      // decision at the edge to first_contact_m. D <= 0 (robot inside the clearance)
-      // touches on every arc.
+      // decision at the edge to first_contact_m. D <= 0 (robot inside the clearance,
+      // only when it is over the obstacle's centre) touches on every arc.
       const double dd = p.squaredNorm() - clearance * clearance;
       double k_lo = -std::numeric_limits<double>::infinity(), k_hi = std::numeric_limits<double>::infinity();
       if (dd > 0.0) {

@@ -37,7 +37,8 @@ ObstacleSpeedResult obstacle_speed(const ObstacleSpeedConfig& c, const Pose2& ro
       continue;
     }
     const Vec2 p = to_robot(ob.offset_m);
-    const double clearance = std::max(ob.radius_m, 0.0) + c.vehicle.half_width_m + c.margin_m;
+    const double clearance =
+        held_clearance_m(p.norm(), std::max(ob.radius_m, 0.0) + c.vehicle.half_width_m, c.margin_m);
     const std::optional<double> s = first_contact_m(curvature, p, clearance, c.caution_distance_m);
     if (s && *s < out.contact_m) out.contact_m = *s;
   }

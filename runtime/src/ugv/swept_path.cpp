@@ -40,6 +40,14 @@ bool validate(const VehicleGeometry& v, std::string* error, std::string_view own
 
 double path_curvature_per_m(double steer_rad, double wheelbase_m) { return std::tan(steer_rad) / wheelbase_m; }
 
+double held_clearance_m(double distance_m, double contact_m, double margin_m) {
+  const double clearance = contact_m + margin_m;
+  if (!(distance_m < clearance)) return clearance;
+  const double leeway = distance_m - 0.25 * clearance;
+  if (distance_m > contact_m) return std::max(contact_m, leeway);
+  return std::max(leeway, 0.0);
+}
+
 Vec2 path_point_m(double curvature_per_m, double arc_length_m) {
   const double k = curvature_per_m, s = arc_length_m;
   const double bend = k * s;

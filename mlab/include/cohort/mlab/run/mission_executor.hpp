@@ -60,8 +60,8 @@ class MissionExecutor {
 
   /// Where each robot starts (by id), from the units' START commands: the unit's
   /// robots side by side `start_spacing` apart, centred on the point, facing the
-  /// unit's first goal. A robot whose unit has no START starts at its unit's first
-  /// goal (`has_start` false then).
+  /// unit's first goal away from it (past an OCCUPY of the START area). A robot whose
+  /// unit has no START starts at its unit's first goal (`has_start` false then).
   struct StartPose {
     runtime::Pose2 pose;
     bool has_start = false;

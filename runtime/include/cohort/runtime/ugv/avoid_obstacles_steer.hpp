@@ -41,9 +41,11 @@ struct AvoidObstaclesSteerResult {
 /// For each arc k: the path of curvature tan(a_k) / wheelbase from the robot; for
 /// each obstacle (offset rotated into the robot's frame by -heading), the first
 /// arc length s at which the reference point comes within radius + half_width +
-/// margin of its centre (first_contact_m); the vote is -(1 - s / lookahead) for
-/// the nearest such s, 0 without one. An obstacle over the robot blocks every arc
-/// with -1. A negative radius counts as 0. Pure.
+/// margin of its centre (first_contact_m), or of the held clearance once the robot
+/// is inside that (held_clearance_m: then only the arcs that lead in are blocked);
+/// the vote is -(1 - s / lookahead) for the nearest such s, 0 without one. An
+/// obstacle right over the robot blocks every arc with -1. A negative radius counts
+/// as 0. Pure.
 AvoidObstaclesSteerResult avoid_obstacles_steer(const AvoidObstaclesSteerConfig& config, const Pose2& robot,
                                                 std::span<const ObstacleReading> obstacles,
                                                 const SteeringArcs& arcs);

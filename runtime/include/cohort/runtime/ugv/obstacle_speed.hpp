@@ -34,7 +34,8 @@ struct ObstacleSpeedResult {
 };
 
 /// The path ahead is the arc of front-wheel angle `steer_rad` (+ left), checked over
-/// caution_distance_m with the same contact test as avoid_obstacles_steer. Pass this
+/// caution_distance_m with the same contact test as avoid_obstacles_steer (the held
+/// clearance inside an obstacle's: a path that leads away is not slowed). Pass this
 /// cycle's TurnDecision::steer_rad (decide the turn first): with the previous angle,
 /// a vehicle turning away from an obstacle is slowed by the path it is leaving.
 /// A non-finite heading or |steer_rad| >= pi/2 votes 0 (input_valid false). Pure.

@@ -42,6 +42,19 @@ Vec2 path_point_m(double curvature_per_m, double arc_length_m);
 std::optional<double> first_contact_m(double curvature_per_m, const Vec2& point_m, double clearance_m,
                                       double lookahead_m);
 
+/// The clearance the obstacle checks hold a vehicle to from an obstacle whose centre
+/// is `distance_m` away, where `contact_m` (the obstacle's radius and the vehicle's
+/// half width) is where they touch and `margin_m` is kept beyond: the whole
+/// clearance, contact + margin, while the vehicle is outside it. Once it is inside
+/// (a teammate that turned into it, an obstacle seen late), holding it to the whole
+/// clearance would block every path, and two vehicles inside each other's would
+/// stand still for ever. Then a path is blocked only where it comes nearer than
+/// touching, or, already touching (emulated vehicles pass through each other), nearer
+/// than the distance it is at less a quarter of the clearance (at least 0): a path
+/// that leads away is free, as is one that turns away after coming a little closer
+/// (every path starts straight ahead), and one that leads in is still blocked.
+double held_clearance_m(double distance_m, double contact_m, double margin_m);
+
 /// The robot's own frame (+x forward, +y left) for a robot heading `heading_rad`:
 /// turns world-aligned, robot-centred offsets (as in Perception) into egocentric
 /// positions. The sine and cosine are taken once, not per reading.
