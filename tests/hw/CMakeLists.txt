@@ -17,9 +17,10 @@ cohort_add_test(hw_vision_formation_tests SOURCES vision_formation_test.cpp
                 LIBS cohort::hw_emulators cohort::runtime_lcm LABELS hw)
 target_compile_definitions(hw_vision_formation_tests PRIVATE SCOUTS_PATH="$<TARGET_FILE:scouts>")
 add_dependencies(hw_vision_formation_tests scouts)
-cohort_add_test(hw_emulate_run_tests SOURCES emulate_run_test.cpp LIBS LABELS hw)
+cohort_add_test(hw_emulate_run_tests CORPUS SERIAL SOURCES emulate_run_test.cpp LIBS LABELS hw)
 target_compile_definitions(hw_emulate_run_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
-                           HUMMER_PLATOON_PATH="$<TARGET_FILE:hummer_platoon>")
+                           HUMMER_PLATOON_PATH="$<TARGET_FILE:hummer_platoon>"
+                           COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 add_dependencies(hw_emulate_run_tests mlab scouts nomad-emulator hummer_platoon hummer-emulator)
 cohort_add_test(hw_hummer_bus_tests SOURCES hummer_bus_test.cpp LIBS cohort::hw_emulators LABELS hw)
 cohort_add_test(hw_hummer_controller_tests SOURCES hummer_controller_test.cpp LIBS cohort::hw_emulators LABELS hw)

@@ -1,6 +1,7 @@
 // mlab run --emulate nomad150: each robot of the mission an emulated base on a pty,
 // driven by the real robot executable with its real driver, carried out as --robots.
 #include "child_process.hpp"
+#include "corpus.hpp"
 #include "own_lcm_url.hpp"
 
 #include <catch2/catch.hpp>
@@ -54,34 +55,48 @@ TEST_CASE("mlab run --emulate nomad150 carries out a mission on an emulated Noma
   CHECK(std::filesystem::file_size(dir + "/run.png") > 1000);
 }
 
-TEST_CASE("mlab run --emulate hummer carries out a column, then a wedge, on two emulated Hummers") {
+namespace {
+
+// `mission` on emulated Hummers, every robot kind `kind` the hummer_platoon robot, in
+// real time: completed with `steps`, none lost, and its picture drawn.
+void require_completed_on_hummers(const std::string& mission, const std::string& kind, std::size_t hummers,
+                                  const std::string& steps, int port) {
   const std::string dir = temp_dir();
-  write(dir + "/lot.ovl",
-        "SCENARIO \"Emulated Hummers\"\nMISSION-AREA 300 200\nCONTROL MEASURES:\n"
-        "AA Staging 20 20  80 20  80 80  20 80\nPP Column-End 150 50 30\nPP Wedge-End 250 50 30\n");
-  write(dir + "/mission",
-        "MISSION NAME \"Column and wedge\"\n"
-        "OVERLAY \"" + dir + "/lot.ovl\"\n"
-        "NEW-ROBOT hummer \"hummer_platoon\" ( robot_type = HUMMER, formation_spacing = 25, formation_slop = 10 )\n"
-        "UNIT <hummers> hummer hummer\n"
-        "COMMAND LIST:\n"
-        " 0. UNIT hummers START AA-Staging 0 15\n"
-        " 1. UNIT hummers MOVETO Column-End FORMATION Column\n"
-        " 2. UNIT hummers MOVETO Wedge-End FORMATION Wedge\n"
-        " 3. UNIT hummers STOP\n"
-        " 4. QUIT\n");
-  ChildProcess console({MLAB_PATH, "run", "--emulate", "hummer", "--robot", std::string("hummer=") + HUMMER_PLATOON_PATH,
-                        "--lcm-url", cohort::hw::test::own_lcm_url(1), "--max-time", "300", "--picture",
-                        dir + "/hummers.png", dir + "/mission"},
-                       dir + "/mlab-hummer.txt", "/dev/null");
-  const int status = console.wait(std::chrono::seconds(400));
+  const std::string name = std::filesystem::path(mission).filename().string();
+  ChildProcess console({MLAB_PATH, "run", "--emulate", "hummer", "--robot", kind + "=" + HUMMER_PLATOON_PATH,
+                        "--lcm-url", cohort::hw::test::own_lcm_url(port), "--max-time", "900", "--picture",
+                        dir + "/" + name + ".png", mission},
+                       dir + "/mlab-" + name + ".txt", "/dev/null");
+  const int status = console.wait(std::chrono::seconds(1000));
   const std::string out = console.output();
   INFO(out);
   CHECK(status == 0);
-  CHECK(out.find("2 emulated Hummers on ptys") != std::string::npos);
-  CHECK(out.find("completed: 5 of 5 steps") != std::string::npos);
-  CHECK(out.find("2 robots, 0 lost") != std::string::npos);
-  CHECK(std::filesystem::file_size(dir + "/hummers.png") > 1000);
+  CHECK(out.find(std::to_string(hummers) + " emulated Hummers on ptys") != std::string::npos);
+  CHECK(out.find("completed: " + steps + " steps") != std::string::npos);
+  CHECK(out.find(std::to_string(hummers) + " robots, 0 lost") != std::string::npos);
+  CHECK(std::filesystem::file_size(dir + "/" + name + ".png") > 1000);
+}
+
+}  // namespace
+
+// The report's Demo C formations, column to wedge to line (missions/hummer_democ and
+// hummer_democ2, one overlay), on three and on two emulated Hummers.
+TEST_CASE("mlab run --emulate hummer drives column, wedge and line on three emulated Hummers") {
+  require_completed_on_hummers(COHORT_MISSIONS_DIR "/hummer_democ", "hummer", 3, "6 of 6", 1);
+}
+
+TEST_CASE("mlab run --emulate hummer drives column, wedge and line on two emulated Hummers") {
+  require_completed_on_hummers(COHORT_MISSIONS_DIR "/hummer_democ2", "hummer", 2, "6 of 6", 2);
+}
+
+// The corpus's own democ, unchanged, its two bluerobots on emulated Hummers: the
+// column splits to Rec-1 and Rec-2, on to Op-1 and Op-2, and back in column (both
+// Hummers turn about at once, which once left them stopped inside each other's
+// clearance for good: held_clearance_m).
+TEST_CASE("mlab run --emulate hummer completes the corpus democ on two emulated Hummers") {
+  const auto corpus = cohort::test::corpus_or_skip();
+  if (!corpus) return;
+  require_completed_on_hummers((*corpus / "mlab-2.0_demos/democ").string(), "bluerobot", 2, "11 of 11", 3);
 }
 
 TEST_CASE("mlab run --emulate takes the kinds it knows, and not with --robots or --inproc") {

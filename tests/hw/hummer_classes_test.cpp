@@ -212,6 +212,24 @@ TEST_CASE("Speed finds lost distance pulses and stops the vehicle") {
   CHECK(rig.vehicle.truth().throttle_fraction == 0.0);
 }
 
+TEST_CASE("Speed takes a cycle held up by a stall of the line, and the empty one after it, for no lost pulses") {
+  Rig rig;
+  rig.speed.set_mph(10);
+  rig.run(20.0, [&] { REQUIRE(rig.speed.update(rig.time_s)); });
+  // A cycle stamped on time whose readings come half a second late (the vehicle went
+  // on meanwhile), and the next cycle, stamped when it really began, straight after:
+  // its counter reading is the same as the late one's.
+  rig.vehicle.advance(0.5);
+  REQUIRE(rig.speed.update(rig.time_s));
+  rig.time_s += 0.5;
+  const bool after_stall = rig.speed.update(rig.time_s);
+  INFO(rig.speed.error());
+  CHECK(after_stall);
+  rig.run(20.0, [&] { REQUIRE(rig.speed.update(rig.time_s)); });
+  CHECK_FALSE(rig.speed.pulses_lost());
+  CHECK(rig.vehicle.truth().speed_mps == Approx(10 * kMph).margin(1 * kMph));
+}
+
 TEST_CASE("the Counter reads the compass's heading and the A/D's volts") {
   Rig rig({.heading_rad = std::numbers::pi / 6});  // 30 degrees left of east: compass 60
   double compass = 0;

@@ -12,9 +12,9 @@ namespace {
 constexpr double kWindowS = 0.5;          // the speed is the pulses over this long
 constexpr double kLongestPulseS = 0.25;   // a cycle's throttle pulse (4 Hz)
 constexpr double kFirstCycleS = 0.1;
-// Pulses lost: none in a cycle after one at this speed or more (the pulses' own, over
-// that cycle: stopping from it within a cycle needs more than any brake gives, for
-// cycles of 0.25 s or less), or none for this long with the throttle open.
+// Pulses lost: none in two cycles after one at this speed or more (the pulses' own,
+// over that cycle: stopping from it within two cycles needs more than any brake gives,
+// for cycles of 0.25 s or less), or none for this long with the throttle open.
 constexpr double kLostAboveMps = 2.5;
 // Cycles shorter than this (a stop right after a cycle) are not judged, nor measured by.
 constexpr double kShortestCycleS = 0.05;
@@ -37,13 +37,24 @@ bool Speed::fail(const std::string& what) {
 }
 
 bool Speed::judge_cycle(std::uint32_t cycle, double dt, double time_s) {
-  if (cycle == 0 && cycle_mps_ >= kLostAboveMps) {
+  // A cycle's readings are stamped when the cycle begins: one held up by a stall of
+  // the line (the stack's reply late, its pulses too), and the next one straight after
+  // it, read the counter moments apart and show no pulse. So the first empty cycle
+  // after a fast one is a suspect, and the second in a row is the fault.
+  if (cycle == 0 && (cycle_mps_ >= kLostAboveMps || empty_after_mps_ >= kLostAboveMps)) {
+    if (empty_after_mps_ < kLostAboveMps) {
+      empty_after_mps_ = cycle_mps_;
+      empty_for_s_ = dt;
+      cycle_mps_ = 0.0;
+      return true;
+    }
     pulses_lost_ = true;
     char text[128];
-    std::snprintf(text, sizeof text, "counter: no distance pulse in %.2f s at %.1f mph (the pulses are lost)", dt,
-                  cycle_mps_ / stack::kMpsPerMph);
+    std::snprintf(text, sizeof text, "counter: no distance pulse in %.2f s at %.1f mph (the pulses are lost)",
+                  empty_for_s_ + dt, empty_after_mps_ / stack::kMpsPerMph);
     return fail(text);
   }
+  empty_after_mps_ = 0.0;
   cycle_mps_ = cycle / stack::kDistancePulsesPerM / dt;
   const bool open = throttle_.estimate(time_s) >= kOpenThrottle && brake_.commanded_fraction() == 0.0;
   if (cycle == 0 && open) {
@@ -70,7 +81,7 @@ bool Speed::measure(double time_s) {
       // A missed cycle (the host stalled), or the pulses of one (the stack stalled and
       // caught up): nothing to judge by, nor to measure. The readings start afresh.
       count_ = next_ = 0;
-      cycle_mps_ = 0.0;
+      cycle_mps_ = empty_after_mps_ = 0.0;
       open_since_s_ = -1.0;
       ++missed_cycles_;
     } else if (!judge_cycle(cycle, dt, time_s)) {

@@ -70,6 +70,8 @@ class Speed {
   double set_mps_ = 0.0;
   double measured_mps_ = 0.0;
   double cycle_mps_ = 0.0;  // over the last cycle alone
+  double empty_after_mps_ = 0.0;  // a cycle with no pulse came after one this fast (0: none)
+  double empty_for_s_ = 0.0;      // that cycle's length
   double integral_ = 0.0;
   double last_time_s_ = -1.0;
   double brake_target_ = 0.0;
