@@ -29,6 +29,18 @@ set(COHORT_MLAB_OPERATOR_SOURCES
   src/operator/check_operator.cpp
   src/operator/personality_file.cpp
 )
+# The Formation Expert (mlab advise): the rule language, the legs, the advice, --apply.
+set(COHORT_MLAB_ADVISE_SOURCES
+  src/advise/diagnostic_kinds.cpp
+  src/advise/rule_lexer.cpp
+  src/advise/rule_parser.cpp
+  src/advise/evaluate.cpp
+  src/advise/analyse_legs.cpp
+  src/advise/advise_legs.cpp
+  src/advise/format_advice.cpp
+  src/advise/apply_advice.cpp
+  src/tools/advise_mission.cpp
+)
 # Carrying out a plan: the mission executor, the simulator and robot backends, the log.
 set(COHORT_MLAB_RUN_SOURCES
   src/run/mission_executor.cpp
@@ -60,21 +72,28 @@ set(COHORT_MLAB_RUN_SOURCES
 )
 
 target_sources(cohort_mlab PRIVATE ${COHORT_MLAB_CMDL_SOURCES} ${COHORT_MLAB_OPERATOR_SOURCES}
-                                   ${COHORT_MLAB_RUN_SOURCES})
+                                   ${COHORT_MLAB_ADVISE_SOURCES} ${COHORT_MLAB_RUN_SOURCES})
 target_include_directories(cohort_mlab PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(cohort_mlab PRIVATE src)
+target_link_libraries(cohort_mlab PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(cohort_mlab PUBLIC cohort::support cohort::sim cohort::body cohort::odl cohort::render cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM)
 cohort_set_warnings(cohort_mlab)
 
 # The default robot (CMDL's ROBOT, "mlab-2.0-robot", "robot") is the scouts robot:
 # its controller for --inproc, its executable for robot processes.
 add_executable(mlab tools/mlab_main.cpp)
-target_link_libraries(mlab PRIVATE cohort::mlab cohort::console scouts_controller cohort::command_line)
+# (cohort::cnl for installed_library_dir: the rule base beside an installed mlab.)
+target_link_libraries(mlab PRIVATE cohort::mlab cohort::console scouts_controller cohort::command_line cohort::cnl)
 # --emulate nomad150 (hummer) starts the built nomad-emulator (hummer-emulator) (hw/).
 target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>"
                            COHORT_NOMAD_EMULATOR="$<TARGET_FILE:nomad-emulator>"
-                           COHORT_HUMMER_EMULATOR="$<TARGET_FILE:hummer-emulator>")
+                           COHORT_HUMMER_EMULATOR="$<TARGET_FILE:hummer-emulator>"
+                           COHORT_MLAB_RULES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/rules")
 add_dependencies(mlab scouts nomad-emulator hummer-emulator)
 cohort_set_warnings(mlab)
+
+# The Formation Expert's default rule base (mlab advise), found beside an installed mlab
+# in <prefix>/share/cohort/rules, else in the source tree.
+install(FILES rules/formation.rules DESTINATION share/cohort/rules)

@@ -1,13 +1,15 @@
 // mlab: the Cohort console. See docs/mlab.md.
 //
 //   mlab check MISSION [--operator FILE] [--personality FILE]
+//   mlab advise MISSION [--rules FILE] [--apply OUT] [--json]
 //   mlab run [options] MISSION
 //   mlab replay LOG --picture FILE.png [--svg FILE.svg]
 //   mlab send ACTION ...
 //   mlab keygen FILE [--force]
 //   mlab watch [ADDR:]PORT [options]
 //
-// Exit status: check: 0 the script is valid, 1 it has errors; run: 0 the mission
+// Exit status: check: 0 the script is valid, 1 it has errors; advise: 0 advised, 1 the
+// script or the rules have errors; run: 0 the mission
 // completed, 1 it did not (or the script has errors); replay: 0 drawn; send: 0 the
 // run carried the action out, 1 it refused it or none answered; watch: 0 when
 // stopped (Ctrl-C); 2 for usage or I/O errors in every command.
@@ -25,6 +27,8 @@
 #include "cohort/mlab/run/replay.hpp"
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
+#include "cohort/cnl/tool_support.hpp"
+#include "cohort/mlab/tools/advise_mission.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
 #include "cohort/runtime/lcm/team_key.hpp"
 #include "cohort/support/command_line.hpp"
@@ -76,6 +80,12 @@ std::string default_robot_path() {
 std::string nomad_emulator_path() {
   if (const char* env = std::getenv("COHORT_NOMAD_EMULATOR"); env != nullptr && *env != '\0') return env;
   return COHORT_NOMAD_EMULATOR;
+}
+
+// The shipped rule base: beside an installed mlab (<prefix>/share/cohort/rules), else
+// the source tree's.
+std::string default_rules_path() {
+  return cohort::cnl::installed_library_dir("rules", "formation.rules", COHORT_MLAB_RULES_DIR) + "/formation.rules";
 }
 
 std::string hummer_emulator_path() {
@@ -587,6 +597,19 @@ int main(int argc, char** argv) {
                     "The operator's personality (personality_file beside the mission)")
       ->type_name("FILE");
   check->footer("Exit status: 0 the script is valid, 1 it has errors, 2 usage or I/O.");
+  std::string advise_mission;
+  mlab::tools::AdviseOptions advise_options;
+  advise_options.rules_path = default_rules_path();
+  auto* advise = app.add_subcommand("advise", "Recommend each leg's formation, spacing and zones from a rule base "
+                                              "(the Formation Expert, docs/advise.md)");
+  advise->add_option("MISSION", advise_mission, "The CMDL script")->required();
+  advise->add_option("--rules", advise_options.rules_path, "The rule base (the shipped formation.rules)")
+      ->type_name("FILE");
+  advise->add_option("--apply", advise_options.apply_path,
+                     "Write the mission with the advice in FORMATION clauses and NEW-ROBOT parameters")
+      ->type_name("OUT");
+  advise->add_flag("--json", advise_options.json, "Print the advice as JSON");
+  advise->footer("Exit status: 0 advised, 1 the script or the rules have errors, 2 usage or I/O.");
   RunSettings run_settings;
   run_settings.executables.default_robot = default_robot_path();
   auto* run = app.add_subcommand("run", "Carry the mission out in the embedded simulator (or with robots: --robots)");
@@ -634,6 +657,7 @@ int main(int argc, char** argv) {
     }
     return mlab::tools::check_mission(check_mission, std::cout, std::cerr, check_options);
   }
+  if (advise->parsed()) return mlab::tools::advise_mission(advise_mission, std::cout, std::cerr, advise_options);
   if (send->parsed()) {
     std::string words;
     for (const auto& w : send_words) words += (words.empty() ? "" : " ") + w;

@@ -47,3 +47,15 @@ cohort_add_test(mlab_operator_experiments_tests CORPUS SOURCES operator_experime
 target_compile_definitions(mlab_operator_experiments_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
                            COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions" COHORT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 add_dependencies(mlab_operator_experiments_tests mlab scouts)
+# The Formation Expert (mlab advise): the golden rule bases (testdata/rules, rewritten by
+# scripts/regen-rules-golden with advise_check), the legs, --apply (checked, and run with
+# the mlab executable) and every corpus mission advised.
+cohort_add_test(mlab_advise_tests CORPUS SOURCES advise_golden_test.cpp advise_test.cpp LIBS cohort::mlab)
+target_compile_definitions(mlab_advise_tests PRIVATE
+                           COHORT_RULES_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/rules"
+                           COHORT_RULES_DIR="${PROJECT_SOURCE_DIR}/mlab/rules"
+                           COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions" MLAB_PATH="$<TARGET_FILE:mlab>")
+add_dependencies(mlab_advise_tests mlab scouts)
+add_executable(advise_check advise_check_main.cpp)
+target_link_libraries(advise_check PRIVATE cohort::mlab)
+cohort_set_warnings(advise_check)
