@@ -73,7 +73,7 @@ cohort_set_warnings(cdl_fuzz)
 get_target_property(cohort_mlab_sources cohort_mlab SOURCES)
 set(cmdl_sources ${cohort_mlab_sources})
 # (check_mission checks operator scripts too: the operator sources and the personality.)
-list(FILTER cmdl_sources INCLUDE REGEX "^src/(cmdl|plan|tools|operator)/")
+list(FILTER cmdl_sources INCLUDE REGEX "^src/(cmdl|plan|operator)/|^src/tools/check_mission")
 list(TRANSFORM cmdl_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
 add_executable(cmdl_fuzz cmdl_fuzz.cpp ${cmdl_sources} ${odl_sources}
   ${PROJECT_SOURCE_DIR}/runtime/src/formation/shape.cpp ${PROJECT_SOURCE_DIR}/runtime/src/formation/stations.cpp
@@ -112,6 +112,24 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 target_link_options(operator_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
 cohort_set_warnings(operator_fuzz)
+
+# The Formation Expert's rule bases (mlab advise --rules): the words, the grammar, the
+# catalogue, and every expression evaluated. Built from the mlab advise sources that read
+# text (not the legs, which need a plan and a world).
+set(rules_sources ${cohort_mlab_sources})
+list(FILTER rules_sources INCLUDE REGEX "^src/advise/(diagnostic_kinds|rule_lexer|rule_parser|evaluate)\\.cpp$")
+list(TRANSFORM rules_sources PREPEND "${PROJECT_SOURCE_DIR}/mlab/")
+add_executable(rules_fuzz rules_fuzz.cpp ${rules_sources} ${PROJECT_SOURCE_DIR}/runtime/src/formation/shape.cpp
+  ${support_sources})
+target_include_directories(rules_fuzz PRIVATE
+  ${PROJECT_SOURCE_DIR}/mlab/include ${PROJECT_SOURCE_DIR}/mlab/src ${PROJECT_SOURCE_DIR}/runtime/include
+  ${PROJECT_SOURCE_DIR}/support/include ${PROJECT_BINARY_DIR}/support/include)
+target_compile_options(rules_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+if(NOT CMAKE_BUILD_TYPE)
+  target_compile_options(rules_fuzz PRIVATE -O2 -g)
+endif()
+target_link_options(rules_fuzz PRIVATE ${COHORT_FUZZ_FLAGS})
+cohort_set_warnings(rules_fuzz)
 
 # The Nomad codec: the packet decoder, requests and the State on any line, and the
 # host's client given the bytes as a reply. Built from cohort_hw's codec sources.

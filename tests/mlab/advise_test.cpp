@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <filesystem>
 #include <sstream>
 
@@ -143,12 +144,13 @@ TEST_CASE("mlab advise --apply writes the demo mission with the advice, and the 
   CHECK_THAT(r.out, Contains("mlab advise: wrote " + options.apply_path));
   std::string text, why;
   REQUIRE(cohort::support::read_file(options.apply_path, &text, &why));
-  // ROBOT cannot carry parameters: a kind of its own does, and the unit names it.
-  CHECK_THAT(text, Contains("NEW-ROBOT advised-robot \"mlab-2.0-robot\" ( formation_dead_zone_radius = 5, "
-                            "formation_saturation_length = 20 )"));
-  CHECK_THAT(text, Contains("UNIT <scouts> (<scouts-1> advised-robot advised-robot) (<scouts-2> advised-robot "
-                            "advised-robot)"));
-  CHECK_THAT(text, Contains("-- mlab advise: scouts: formation"));
+  // A column through the field on every leg; the zones the scouts have already are
+  // not written again.
+  CHECK_THAT(text, Contains("-- mlab advise: scouts: formation Column (rule narrow_passage)\n"
+                            " 1. UNIT scouts MOVETO PP-Bend FORMATION Column\n"));
+  CHECK_THAT(text, Contains("\n 2. UNIT scouts MOVETO PP-Saddle FORMATION Column\n"));
+  CHECK_THAT(text, Contains(" 3. UNIT scouts MOVETO OBJ-Summit FORMATION Column\n"));
+  CHECK_THAT(text, !Contains("NEW-ROBOT"));
   // The rest as it was; the overlay from the mission's folder.
   CHECK_THAT(text, Contains("SET SEED 2718"));
   CHECK_THAT(text, Contains("OVERLAY \"" + fs::weakly_canonical(kMissions + "dogleg.ovl").string() + "\""));
@@ -163,6 +165,37 @@ TEST_CASE("mlab advise --apply writes the demo mission with the advice, and the 
   INFO(run.output());
   CHECK(status == 0);
   CHECK_THAT(run.output(), Contains("completed: 6 of 6 steps"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("mlab advise --apply gives the built-in ROBOT's robots a NEW-ROBOT of their own for advised parameters") {
+  const fs::path dir = temp_dir("robot");
+  const fs::path rules = dir / "closer.rules";
+  {
+    std::ofstream(rules) << "rule closer: recommend spacing_m 30 because \"closer\"\n";
+  }
+  tools::AdviseOptions options;
+  options.rules_path = rules.string();
+  options.apply_path = (dir / "dogleg").string();
+  const Result r = advised(kMissions + "dogleg", options);
+  INFO(r.err);
+  REQUIRE(r.status == tools::kAdviseOk);
+  std::string text, why;
+  REQUIRE(cohort::support::read_file(options.apply_path, &text, &why));
+  // ROBOT cannot carry parameters: a kind of its own does, and the unit names it.
+  CHECK_THAT(text, Contains("NEW-ROBOT advised-robot \"mlab-2.0-robot\" ( formation_spacing = 30 )\n"
+                            "UNIT <scouts> (<scouts-1> advised-robot advised-robot) (<scouts-2> advised-robot "
+                            "advised-robot)"));
+  CHECK_THAT(text, Contains("-- mlab advise: the robots of ROBOT get formation_spacing = 30 for the whole run"));
+  std::ostringstream out, err;
+  CHECK(tools::check_mission(options.apply_path, out, err) == tools::kCheckOk);
+  Plan plan;
+  cohort::support::Diagnostics diags;
+  REQUIRE(load_plan(options.apply_path, &plan, diags));
+  REQUIRE(plan.robots.size() == 4);
+  CHECK(plan.robots[0].name == "scouts-1-1");
+  CHECK(plan.kinds.at(plan.robots[0].kind).parameters ==
+        std::vector<std::pair<std::string, double>>{{"formation_spacing", 30.0}});
   fs::remove_all(dir);
 }
 
@@ -226,8 +259,9 @@ TEST_CASE("mlab advise --json gives every leg's facts and advice") {
 }
 
 // Every mission of the corpus (the extension-less scripts of mlab-2.0_demos and the
-// usability tasks' examples), advised with the shipped rules.
-TEST_CASE("mlab advise prints advice for every corpus mission without an error") {
+// usability tasks' examples), advised with the shipped rules, and --apply's script
+// passing mlab check.
+TEST_CASE("mlab advise prints advice for every corpus mission without an error, and --apply's script checks") {
   const auto corpus = cohort::test::corpus_or_skip();
   if (!corpus) return;
   std::vector<fs::path> missions;
@@ -240,6 +274,7 @@ TEST_CASE("mlab advise prints advice for every corpus mission without an error")
     if (e.is_regular_file() && e.path().filename() == "example") missions.push_back(e.path());
   std::sort(missions.begin(), missions.end());
   REQUIRE(missions.size() >= 15);
+  const fs::path dir = temp_dir("corpus");
   for (const auto& m : missions) {
     INFO(m.string());
     tools::AdviseOptions options;
@@ -249,5 +284,12 @@ TEST_CASE("mlab advise prints advice for every corpus mission without an error")
     CHECK(r.status == tools::kAdviseOk);
     CHECK(r.err.find(": error:") == std::string::npos);
     CHECK_THAT(r.out, Contains("mlab advise: " + m.string()));
+    // And the advised script is a valid mission.
+    options.apply_path = (dir / ("advised_" + std::to_string(&m - missions.data()))).string();
+    REQUIRE(advised(m.string(), options).status == tools::kAdviseOk);
+    std::ostringstream out, err;
+    CHECK(tools::check_mission(options.apply_path, out, err) == tools::kCheckOk);
+    CHECK(err.str().find(": error:") == std::string::npos);
   }
+  fs::remove_all(dir);
 }

@@ -67,6 +67,12 @@ Architecture kind_architecture(const RobotKind& kind) {
   return Architecture::aura;
 }
 
+// Whether the advice gives `field` a value other than the unit's `now` (as written: to
+// the hundredth).
+bool changes(const LegAdvice& a, Field field, double now) {
+  return a[field].given() && number_text(a[field].value) != number_text(now);
+}
+
 // The parameters to write for one robot kind, and the leg they come from.
 struct KindAdvice {
   std::vector<std::pair<std::string, double>> parameters;
@@ -81,12 +87,14 @@ std::optional<KindAdvice> kind_advice(const Plan& plan, std::size_t kind, const 
       return plan.robots[static_cast<std::size_t>(id)].kind == kind;
     });
     if (!has_kind) continue;
-    const bool numbers = a[Field::spacing_m].given() || a[Field::dead_zone_m].given() ||
-                         a[Field::controlled_zone_m].given();
+    const LegFacts& f = a.leg.facts;
+    const bool numbers = changes(a, Field::spacing_m, f.spacing_m) || changes(a, Field::dead_zone_m, f.dead_zone_m) ||
+                         changes(a, Field::controlled_zone_m, f.controlled_zone_m);
     if (!numbers) continue;
     if (governing == nullptr) governing = &a;
-    else if (a[Field::spacing_m].given() &&
-             (!(*governing)[Field::spacing_m].given() || a[Field::spacing_m].value < (*governing)[Field::spacing_m].value))
+    else if (changes(a, Field::spacing_m, f.spacing_m) &&
+             (!changes(*governing, Field::spacing_m, governing->leg.facts.spacing_m) ||
+              a[Field::spacing_m].value < (*governing)[Field::spacing_m].value))
       governing = &a;
   }
   if (governing == nullptr) return std::nullopt;
@@ -94,14 +102,16 @@ std::optional<KindAdvice> kind_advice(const Plan& plan, std::size_t kind, const 
   out.from = governing;
   const LegAdvice& g = *governing;
   const ZoneKeys zones = zone_keys(kind_architecture(plan.kinds[kind]));
-  if (g[Field::spacing_m].given()) out.parameters.emplace_back("formation_spacing", g[Field::spacing_m].value);
-  const double dead = g[Field::dead_zone_m].given() ? g[Field::dead_zone_m].value : g.leg.facts.dead_zone_m;
-  const double controlled =
-      g[Field::controlled_zone_m].given() ? g[Field::controlled_zone_m].value : g.leg.facts.controlled_zone_m;
-  if (g[Field::dead_zone_m].given()) out.parameters.emplace_back(zones.dead_zone_key, dead);
+  const LegFacts& f = g.leg.facts;
+  if (changes(g, Field::spacing_m, f.spacing_m)) out.parameters.emplace_back("formation_spacing", g[Field::spacing_m].value);
+  const bool new_dead = changes(g, Field::dead_zone_m, f.dead_zone_m);
+  const bool new_controlled = changes(g, Field::controlled_zone_m, f.controlled_zone_m);
+  const double dead = new_dead ? g[Field::dead_zone_m].value : f.dead_zone_m;
+  const double controlled = new_controlled ? g[Field::controlled_zone_m].value : f.controlled_zone_m;
+  if (new_dead) out.parameters.emplace_back(zones.dead_zone_key, dead);
   // The scouts hold the controlled zone as its length beyond the dead zone: a new dead
   // zone moves it.
-  if (g[Field::controlled_zone_m].given() || (zones.controlled_is_length && g[Field::dead_zone_m].given()))
+  if (new_controlled || (zones.controlled_is_length && new_dead))
     out.parameters.emplace_back(zones.controlled_zone_key, zones.controlled_is_length ? controlled - dead : controlled);
   return out;
 }
@@ -112,24 +122,26 @@ std::string parameter_list(const std::vector<std::pair<std::string, double>>& pa
   return out;
 }
 
-// The comment line before an advised step: what each of its legs was advised.
+// The comment line before an advised step: what the advice changes on the leg, and by
+// which rule; "" when it changes nothing.
 std::string step_comment(const Plan& plan, const RuleBase& rules, const LegAdvice& a) {
-  std::string out = "-- mlab advise: " + plan.units[a.leg.unit].name;
-  auto by = [&](const FieldAdvice& f) { return " (rule " + rules.rules[static_cast<std::size_t>(f.rule)].name + ")"; };
+  const LegFacts& f = a.leg.facts;
+  auto by = [&](const FieldAdvice& x) { return " (rule " + rules.rules[static_cast<std::size_t>(x.rule)].name + ")"; };
   std::string parts;
   auto add = [&](std::string part) { parts += (parts.empty() ? " " : ", ") + std::move(part); };
-  if (a[Field::formation].given()) add("formation " + cmdl_formation_name(a[Field::formation].shape) + by(a[Field::formation]));
-  if (a[Field::reference].given()) {
-    const auto ref = a[Field::reference].reference;
-    add("reference " + rule_reference_name(ref) + by(a[Field::reference]) +
-        (ref == runtime::FormationReference::unit_center ? "" : ", not carried out: mlab's units keep unit-center stations"));
-  }
-  if (a[Field::spacing_m].given()) add("spacing " + number_text(a[Field::spacing_m].value) + " m" + by(a[Field::spacing_m]));
-  if (a[Field::dead_zone_m].given())
+  if (a[Field::formation].given() && a[Field::formation].shape != f.formation)
+    add("formation " + cmdl_formation_name(a[Field::formation].shape) + by(a[Field::formation]));
+  if (a[Field::reference].given() && a[Field::reference].reference != runtime::FormationReference::unit_center)
+    add("reference " + rule_reference_name(a[Field::reference].reference) + by(a[Field::reference]) +
+        ", not carried out: mlab's units keep unit-center stations");
+  if (changes(a, Field::spacing_m, f.spacing_m))
+    add("spacing " + number_text(a[Field::spacing_m].value) + " m" + by(a[Field::spacing_m]));
+  if (changes(a, Field::dead_zone_m, f.dead_zone_m))
     add("dead zone " + number_text(a[Field::dead_zone_m].value) + " m" + by(a[Field::dead_zone_m]));
-  if (a[Field::controlled_zone_m].given())
+  if (changes(a, Field::controlled_zone_m, f.controlled_zone_m))
     add("controlled zone " + number_text(a[Field::controlled_zone_m].value) + " m" + by(a[Field::controlled_zone_m]));
-  return out + ":" + (parts.empty() ? " nothing" : parts) + "\n";
+  if (parts.empty()) return "";
+  return "-- mlab advise: " + plan.units[a.leg.unit].name + ":" + parts + "\n";
 }
 
 // Every UNIT member word naming the built-in ROBOT, through sub-units.
@@ -197,7 +209,7 @@ std::string apply_advice(const ApplyInput& in) {
   std::string header;
   for (std::size_t k = 0; k < plan.kinds.size(); ++k) {
     const auto kind = kind_advice(plan, k, *in.advice);
-    if (!kind || kind->parameters.empty()) continue;
+    if (!kind || kind->parameters.empty()) continue;  // nothing to change
     const RobotKind& rk = plan.kinds[k];
     header += "-- mlab advise: the robots of " + rk.name + " get " + parameter_list(kind->parameters) +
               " for the whole run, the advice of their tightest leg, " + describe_leg(plan, kind->from->leg) + "\n";
