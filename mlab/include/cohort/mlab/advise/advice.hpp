@@ -23,12 +23,15 @@ struct FieldAdvice {
   runtime::FormationShape shape = runtime::FormationShape::none;                     ///< Field::formation.
   runtime::FormationReference reference = runtime::FormationReference::unit_center;  ///< Field::reference.
   double value = 0.0;  ///< The numeric fields.
+  /// A rule gives the field.
   bool given() const { return rule >= 0; }
 };
 
+/// Every field's advice on one leg.
 struct LegAdvice {
   Leg leg;
   FieldAdvice fields[kFieldCount];  ///< By Field.
+  /// The advice on field `f`.
   const FieldAdvice& operator[](Field f) const { return fields[static_cast<int>(f)]; }
 };
 

@@ -24,6 +24,7 @@
 
 namespace cohort::mlab::advise {
 
+/// What apply_advice rewrites, and with what.
 struct ApplyInput {
   std::string_view text;         ///< The script as read.
   const cmdl::Script* script;    ///< Parsed from `text`.

@@ -44,6 +44,7 @@ enum class Architecture : std::uint8_t {
   aura,  ///< Motor schemas summed by gain: the scouts and every holonomic robot.
   ugv,   ///< Steering and speed votes: a NEW-ROBOT with robot_type = HUMMER.
 };
+/// "aura" or "ugv", as rules write it.
 std::string_view to_string(Architecture architecture);
 
 /// One node of an expression; the rule base keeps them all in one array.
@@ -66,7 +67,9 @@ struct Expr {
 
 /// What a rule can recommend.
 enum class Field : std::uint8_t { formation, reference, spacing_m, dead_zone_m, controlled_zone_m };
+/// How many fields there are (the size of arrays indexed by Field).
 inline constexpr int kFieldCount = 5;
+/// The field's name as rules write it ("spacing_m").
 std::string_view to_string(Field field);
 
 /// One `field value` of a rule's recommend list.
@@ -78,6 +81,7 @@ struct Recommendation {
   int line = 1, column = 1;
 };
 
+/// One `rule NAME: [when ...] recommend ... because "..."`.
 struct Rule {
   std::string name;
   int when = -1;  ///< An index into RuleBase::exprs; -1: the rule always holds.
@@ -86,6 +90,7 @@ struct Rule {
   int line = 1, column = 1;  ///< The `rule` keyword.
 };
 
+/// A whole rule file: its rules and the expression nodes they point into.
 struct RuleBase {
   std::string file;
   std::vector<Rule> rules;  ///< In file order.
