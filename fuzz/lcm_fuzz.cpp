@@ -35,6 +35,7 @@
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_clock.hpp"
 #include "cohort/lcmt_sim_control.hpp"
+#include "cohort/lcmt_sim_object.hpp"
 #include "cohort/lcmt_sim_robot.hpp"
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmt_signed.hpp"
@@ -148,7 +149,7 @@ constexpr Fuzz kTypes[] = {
     &fuzz<lcmt_object>,           &fuzz<lcmt_obstacle>,         &fuzz<lcmt_teammate>,
     &fuzz<lcmt_pose2>,            &fuzz<lcmt_vec2>,             &fuzz<lcmt_trait>,
     &fuzz<lcmt_parameter_refusal>, &fuzz<lcmt_fault_event>,      &fuzz<lcmt_auth_stats>,
-    &fuzz<lcmt_signed>,
+    &fuzz<lcmt_signed>,           &fuzz<lcmt_sim_object>,
 };
 
 }  // namespace

@@ -28,6 +28,7 @@ set(COHORT_LCM_FILES
   lcmt_sim_control.lcm
   lcmt_sim_clock.lcm
   lcmt_sim_robot.lcm
+  lcmt_sim_object.lcm
   lcmt_sim_state.lcm
   # The console.
   lcmt_mission_progress.lcm

@@ -31,7 +31,7 @@ int decode_as(const std::vector<std::uint8_t>& bytes, std::size_t length) {
 /// Those and the console's and the simulator's state messages: every type there is.
 #define COHORT_EVERY_LCM_TYPE                                                                      \
   COHORT_ALL_LCM_TYPES, lcmt_mission_progress, lcmt_run_info, lcmt_operator_action, lcmt_operator_request, \
-      lcmt_sim_robot, lcmt_sim_state, lcmt_trait, lcmt_parameter_refusal, lcmt_fault_event
+      lcmt_sim_robot, lcmt_sim_object, lcmt_sim_state, lcmt_trait, lcmt_parameter_refusal, lcmt_fault_event
 
 TEMPLATE_TEST_CASE("a whole message decodes to exactly its encoded size", "", COHORT_ALL_LCM_TYPES) {
   const std::vector<std::uint8_t> bytes = encode(make<TestType>());

@@ -24,6 +24,7 @@
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_clock.hpp"
 #include "cohort/lcmt_sim_control.hpp"
+#include "cohort/lcmt_sim_object.hpp"
 #include "cohort/lcmt_sim_robot.hpp"
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmt_teammate.hpp"
@@ -538,6 +539,21 @@ inline lcmt_sim_robot make<lcmt_sim_robot>() {
   m.alive = 1;
   m.obstacle_collisions = 1;
   m.robot_collisions = 2;
+  m.fsa_state = 1;
+  m.fsa_state_name = "Acquire";
+  return m;
+}
+
+template <>
+inline lcmt_sim_object make<lcmt_sim_object>() {
+  lcmt_sim_object m{};
+  m.id = 4;
+  m.kind = "attractor";
+  m.colour = "";
+  m.position_m = make<lcmt_vec2>();
+  m.radius_m = 0.5;
+  m.carried_by = 2;
+  m.inside = -1;
   return m;
 }
 
@@ -549,6 +565,8 @@ inline lcmt_sim_state make<lcmt_sim_state>() {
   m.tick = 300;
   m.num_robots = 2;
   m.robots = {make<lcmt_sim_robot>(), make<lcmt_sim_robot>()};
+  m.num_objects = 1;
+  m.objects = {make<lcmt_sim_object>()};
   return m;
 }
 

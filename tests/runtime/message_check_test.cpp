@@ -113,3 +113,15 @@ TEST_CASE("a status or a simulator state with a robot id out of range or a pose 
   state.robots[1].pose.position_m.y = kInf;
   CHECK(rl::refusal(state) == "robots[1].pose.position_m.y is inf: not a finite number");
 }
+
+TEST_CASE("a simulator state with an object whose place is not a number or whose radius is negative is refused") {
+  lcmt_sim_state state{};
+  state.num_objects = 2;
+  state.objects.resize(2);
+  CHECK(rl::refusal(state) == "");
+  state.objects[1].position_m.x = kNaN;
+  CHECK(rl::refusal(state) == "objects[1].position_m.x is nan: not a finite number");
+  state.objects[1].position_m.x = 3.0;
+  state.objects[0].radius_m = -0.5;
+  CHECK(rl::refusal(state) == "objects[0].radius_m is -0.5: negative");
+}

@@ -1,5 +1,6 @@
 // The Box2D world: scenes from hand-built overlays, robots, contacts, walls with
 // openings, objects, determinism.
+#include "cohort/sim/server/sim_state_message.hpp"
 #include "cohort/sim/world/obstacle_field.hpp"
 #include "cohort/sim/world/world.hpp"
 
@@ -595,4 +596,39 @@ TEST_CASE("a start overlapping a circle obstacle of a field is refused wherever 
   CHECK(error == "robot[0]: start (402, 421) radius 0.5 overlaps an obstacle at (400, 420) radius 3");
   add(*world, robot_at(0, Vec2(405.0, 420.0)));  // Clear of it.
   CHECK(world->state().robots.size() == 1);
+}
+
+TEST_CASE("the world's state message carries each robot's FSA state from its command and every object's place") {
+  odl::Overlay overlay = area_overlay(20.0, 10.0);
+  overlay.measures.push_back(object(Vec2(1.2, 5.0), 0.2, odl::Mobility::movable, "red"));  // id 0, in reach
+  overlay.measures.push_back(measure(odl::MeasureKind::basket, {Vec2(8.0, 5.0)}, 0.6));     // id 1
+  auto world = make_world(overlay);
+  add(*world, robot_at(0, Vec2(0.0, 5.0)));
+  add(*world, robot_at(1, Vec2(5.0, 2.0)));
+  cohort::lcmt_sim_state m;
+  to_message(world->state(), m);
+  REQUIRE(m.robots.size() == 2);
+  CHECK(m.robots[0].fsa_state == -1);  // no command yet
+  CHECK(m.robots[0].fsa_state_name == "");
+
+  Command c = act(Action::pick_up);
+  c.fsa_state = 2;
+  c.fsa_state_name = "Pick_up_can";
+  world->set_command(0, c);
+  world->step();
+  to_message(world->state(), m);
+  CHECK(m.robots[0].fsa_state == 2);
+  CHECK(m.robots[0].fsa_state_name == "Pick_up_can");
+  CHECK(m.robots[1].fsa_state == -1);
+  REQUIRE(m.num_objects == 2);
+  REQUIRE(m.objects.size() == 2);
+  CHECK(m.objects[0].id == 0);
+  CHECK(m.objects[0].kind == "object");
+  CHECK(m.objects[0].colour == "red");
+  CHECK(m.objects[0].carried_by == 0);
+  CHECK(m.objects[0].inside == -1);
+  CHECK(m.objects[0].position_m.x == world->state().objects[0].position_m.x());
+  CHECK(m.objects[1].kind == "basket");
+  CHECK(m.objects[1].radius_m == 0.6);
+  CHECK(m.objects[1].position_m.x == 8.0);
 }

@@ -143,6 +143,11 @@ std::string refusal(const lcmt_sim_state& m) {
                .finite("speed_mps", r.speed_mps)
                .why());
   }
+  for (std::size_t i = 0; i < m.objects.size() && c.why().empty(); ++i) {
+    const auto& o = m.objects[i];
+    Check e(indexed("objects", i));
+    c.also(e.vec("position_m", o.position_m).not_negative("radius_m", o.radius_m).why());
+  }
   return c.why();
 }
 

@@ -3,6 +3,7 @@
 #include "cohort/runtime/lcm/convert.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace cohort::sim {
 
@@ -21,6 +22,22 @@ void to_message(const WorldState& world, lcmt_sim_state& out) {
     r.alive = b.alive;
     r.obstacle_collisions = static_cast<std::int64_t>(b.obstacle_collisions);
     r.robot_collisions = static_cast<std::int64_t>(b.robot_collisions);
+    r.fsa_state = b.fsa_state;
+    r.fsa_state_name = std::string(b.fsa_state_name.view());
+  }
+  out.num_objects = static_cast<std::int32_t>(world.objects.size());
+  out.objects.resize(world.objects.size());
+  for (std::size_t i = 0; i < world.objects.size(); ++i) {
+    const WorldObject& o = world.objects[i];
+    lcmt_sim_object& m = out.objects[i];
+    m.id = o.id;
+    m.kind = std::string(o.kind.view());
+    m.colour = std::string(o.colour.view());
+    m.position_m.x = o.position_m.x();
+    m.position_m.y = o.position_m.y();
+    m.radius_m = o.radius_m;
+    m.carried_by = o.carried_by;
+    m.inside = o.inside;
   }
 }
 

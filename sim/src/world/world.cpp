@@ -454,6 +454,8 @@ bool World::set_command(std::int32_t id, const runtime::Command& command) {
   const std::size_t i = w.find(id);
   if (i >= w.state.robots.size() || !w.state.robots[i].alive) return false;
   Slot& s = w.slots[i];
+  w.state.robots[i].fsa_state = command.fsa_state;
+  w.state.robots[i].fsa_state_name = command.fsa_state_name;
   const bool finite = command.mode == runtime::CommandMode::velocity
                           ? runtime::is_finite(command.velocity_mps)
                           : (std::isfinite(command.steer_rad) && std::isfinite(command.speed_mps));

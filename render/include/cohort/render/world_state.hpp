@@ -39,6 +39,8 @@ struct RobotBody {
   std::int32_t holding_object_id = -1;
   std::uint64_t obstacle_collisions = 0;  ///< Contacts begun with obstacles and walls.
   std::uint64_t robot_collisions = 0;     ///< Contacts begun with other robots.
+  std::int32_t fsa_state = -1;            ///< The FSA state of its last command; -1: none.
+  Label fsa_state_name;                   ///< That state's name; "" when none.
 };
 
 /// The whole state, rewritten by the world after every physics step.

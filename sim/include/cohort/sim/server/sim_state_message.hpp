@@ -1,6 +1,7 @@
 #pragma once
 /// The world state as the lcmt_sim_state message (COHORT/SIM/STATE): every robot's
-/// pose, speed, liveness and collision counts after a tick.
+/// pose, speed, liveness, collision counts and FSA state after a tick, and every
+/// object's place.
 
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/sim/world_state.hpp"
