@@ -59,8 +59,13 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/replay.cpp
 )
 
+# Scoring a run from its log: the teleautonomy tasks' metrics.
+set(COHORT_MLAB_EXPERIMENT_SOURCES
+  src/experiment/teleauto_metrics.cpp
+)
+
 target_sources(cohort_mlab PRIVATE ${COHORT_MLAB_CMDL_SOURCES} ${COHORT_MLAB_OPERATOR_SOURCES}
-                                   ${COHORT_MLAB_RUN_SOURCES})
+                                   ${COHORT_MLAB_RUN_SOURCES} ${COHORT_MLAB_EXPERIMENT_SOURCES})
 target_include_directories(cohort_mlab PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

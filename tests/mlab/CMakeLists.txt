@@ -47,3 +47,14 @@ cohort_add_test(mlab_operator_experiments_tests CORPUS SOURCES operator_experime
 target_compile_definitions(mlab_operator_experiments_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
                            COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions" COHORT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 add_dependencies(mlab_operator_experiments_tests mlab scouts)
+# The teleautonomy tasks' metrics (mlab/src/experiment/teleauto_metrics.*) on states made by hand.
+cohort_add_test(mlab_teleauto_metrics_tests SOURCES teleauto_metrics_test.cpp LIBS cohort::mlab)
+target_include_directories(mlab_teleauto_metrics_tests PRIVATE ${PROJECT_SOURCE_DIR}/mlab/src)
+# The report's teleautonomy tasks (missions/forage, graze, herd) run by mlab with and
+# without their operator scripts, scored from their logs.
+cohort_add_test(mlab_teleauto_tasks_tests SOURCES teleauto_tasks_test.cpp LIBS cohort::mlab)
+target_include_directories(mlab_teleauto_tasks_tests PRIVATE ${PROJECT_SOURCE_DIR}/mlab/src)
+target_compile_definitions(mlab_teleauto_tasks_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
+                           FORAGER_PATH="$<TARGET_FILE:forager>" GRAZER_PATH="$<TARGET_FILE:grazer>"
+                           HERD_PATH="$<TARGET_FILE:herd>" COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
+add_dependencies(mlab_teleauto_tasks_tests mlab forager grazer herd)
