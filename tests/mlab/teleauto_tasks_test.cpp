@@ -103,7 +103,7 @@ TEST_CASE("foragers deliver attractors home, and more of them with the operator'
     INFO(r->output);
     REQUIRE(r->status == 0);
     CHECK(r->output.find("completed: 3 of 3 steps") != std::string::npos);
-    CHECK(r->metrics.ticks >= 5990);  // 600 s at 10 Hz
+    CHECK(r->metrics.ticks == 6000);  // 600 s at 10 Hz: every tick's world is in the log
     check_states_sum_to_ticks(r->metrics, 3);
     CHECK(r->metrics.attractors == 10);
     for (const char* state : {"Wander", "Acquire", "Return_home", "Drop"}) CHECK(steps_in(r->metrics, state) > 0);
@@ -121,7 +121,7 @@ TEST_CASE("grazers cover most of the pasture, with and without the operator") {
     REQUIRE(r.status == 0);
     CHECK(r.output.find("completed: 3 of 3 steps") != std::string::npos);
     report(with_operator ? "graze with the operator" : "graze", r);
-    CHECK(r.metrics.ticks >= 2990);  // 300 s at 10 Hz
+    CHECK(r.metrics.ticks == 3000);  // 300 s at 10 Hz
     check_states_sum_to_ticks(r.metrics, 3);
     CHECK(steps_in(r.metrics, "Graze") == 3 * r.metrics.ticks);
     CHECK(r.metrics.cells == 400);
@@ -136,7 +136,7 @@ TEST_CASE("the operator herds the robots into the pen, where they stop; alone th
     INFO(r->output);
     REQUIRE(r->status == 0);
     CHECK(r->output.find("completed: 3 of 3 steps") != std::string::npos);
-    CHECK(r->metrics.ticks >= 5990);  // 600 s at 10 Hz
+    CHECK(r->metrics.ticks == 6000);  // 600 s at 10 Hz: every tick's world is in the log
     check_states_sum_to_ticks(r->metrics, 4);
   }
   report("herd", alone);

@@ -28,8 +28,11 @@ void RunLog::write(std::string_view channel, const void* data, std::size_t size,
 }
 
 void RunLog::on_message(const ::lcm::ReceiveBuffer* rb, const std::string& channel) {
+  if (written_by_run_.count(channel) != 0) return;
   write(channel, rb->data, rb->data_size, rb->recv_utime);
 }
+
+void RunLog::written_by_run(std::string channel) { written_by_run_.insert(std::move(channel)); }
 
 void RunLog::record_all(::lcm::LCM& bus) {
   bus.subscribe(".*", &RunLog::on_message, this);

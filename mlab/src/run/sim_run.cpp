@@ -224,7 +224,9 @@ class SimLink final : public TeamLink {
     }
     if (bus_ || log_) {  // in process without a log nobody takes the world's state
       sim::to_message(simulation_.state(), state_message_);
-      publish(lcmtypes::kSimStateChannel, state_message_);
+      if (bus_) bus_->publish(std::string(lcmtypes::kSimStateChannel), &state_message_);
+      // The log has every tick's world from here, not from the bus (written_by_run).
+      if (log_) log_->write_message(lcmtypes::kSimStateChannel, state_message_, stamp());
     }
     return true;
   }
@@ -380,7 +382,10 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   } else {
     bus = std::make_unique<::lcm::LCM>(o.lcm_url);
     if (!bus->good()) return fail("cannot open LCM at '" + o.lcm_url + "'");
-    if (log) log->record_all(*bus);
+    if (log) {
+      log->written_by_run(std::string(lcmtypes::kSimStateChannel));
+      log->record_all(*bus);
+    }
     server = start_robot_processes(plan, o, *simulation, *bus, processes, stop, out, err, &why);
     if (!server) return fail(why);
     // The perceptions and commands, each on its robot's link port.

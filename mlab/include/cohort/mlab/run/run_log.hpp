@@ -5,7 +5,9 @@
 /// the run's description, the world state after each tick, mission steps and progress.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -32,8 +34,13 @@ class RunLog {
     message.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
     write(channel, buffer.data(), buffer.size(), timestamp_us);
   }
-  /// Logs every message `bus` receives from now on (stamped with its receive time).
+  /// Logs every message `bus` receives from now on (stamped with its receive time),
+  /// but on the channels the run writes itself.
   void record_all(::lcm::LCM& bus);
+  /// The run writes `channel` itself (write_message), so what a bus carries on it is
+  /// not logged: a bus may drop a message (UDP), or not deliver the last one before
+  /// the run ends, and the log must hold every one.
+  void written_by_run(std::string channel);
   std::uint64_t events() const { return events_; }
   /// The bus's handler (record_all).
   void on_message(const ::lcm::ReceiveBuffer* rb, const std::string& channel);
@@ -42,6 +49,7 @@ class RunLog {
   RunLog() = default;
   std::unique_ptr<::lcm::LogFile> file_;
   std::uint64_t events_ = 0;
+  std::set<std::string, std::less<>> written_by_run_;
 };
 
 }  // namespace cohort::mlab
