@@ -81,10 +81,7 @@ std::string hash_of(const std::string& output) {
   return at == std::string::npos ? "" : output.substr(at + 16, 16);
 }
 
-}  // namespace
-
-namespace {
-
+// The scores, printed with the test's output.
 void report(const char* what, const Run& r) {
   std::string states;
   for (const auto& robot : r.metrics.robots)
