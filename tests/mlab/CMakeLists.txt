@@ -47,3 +47,7 @@ cohort_add_test(mlab_operator_experiments_tests CORPUS SOURCES operator_experime
 target_compile_definitions(mlab_operator_experiments_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
                            COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions" COHORT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 add_dependencies(mlab_operator_experiments_tests mlab scouts)
+# Why teams stall in obstacle fields (docs/experiments.md): a unit-center line pinned
+# in testdata/stall/pinned without avoid-past, through it with.
+cohort_add_test(mlab_stall_tests SOURCES stall_test.cpp LIBS cohort::mlab scouts_controller)
+target_compile_definitions(mlab_stall_tests PRIVATE COHORT_STALL_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/stall")
