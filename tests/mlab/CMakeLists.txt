@@ -70,3 +70,7 @@ target_compile_definitions(mlab_teleauto_tasks_tests PRIVATE MLAB_PATH="$<TARGET
                            FORAGER_PATH="$<TARGET_FILE:forager>" GRAZER_PATH="$<TARGET_FILE:grazer>"
                            HERD_PATH="$<TARGET_FILE:herd>" COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 add_dependencies(mlab_teleauto_tasks_tests mlab forager grazer herd)
+# Why teams stall in obstacle fields (docs/experiments.md): a unit-center line pinned
+# in testdata/stall/pinned without avoid-past, through it with.
+cohort_add_test(mlab_stall_tests SOURCES stall_test.cpp LIBS cohort::mlab scouts_controller)
+target_compile_definitions(mlab_stall_tests PRIVATE COHORT_STALL_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/stall")
