@@ -81,3 +81,7 @@ foreach(compiler IN ITEMS cohort_cnl cohort_cdl cnlc cdlc)
     message(FATAL_ERROR "${compiler} links the runtime (through: ${linked}); the compilers link cohort::support")
   endif()
 endforeach()
+
+# Test names that ctest can run: no ';' (catch_discover_tests splits there), no leading '-'.
+add_test(NAME "architecture::every test name reaches ctest whole, with no ';' and no leading '-'"
+  COMMAND ${CMAKE_COMMAND} -D ROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)

@@ -126,7 +126,7 @@ TEST_CASE("grazers cover most of the pasture, with and without the operator") {
   }
 }
 
-TEST_CASE("the operator herds the robots into the pen, where they stop; alone they roam") {
+TEST_CASE("the operator herds the robots into the pen, where they stop, and alone they roam") {
   const Run alone = run("herd", "herd", HERD_PATH, false, 1);
   const Run herded = run("herd", "herd", HERD_PATH, true, 1);
   for (const Run* r : {&alone, &herded}) {
