@@ -59,13 +59,35 @@ set(COHORT_MLAB_RUN_SOURCES
   src/run/replay.cpp
 )
 
+# Experiments: a run's log scored (the metrics), and batches of runs.
+set(COHORT_MLAB_EXPERIMENT_SOURCES
+  src/experiment/run_trace.cpp
+  src/experiment/metrics.cpp
+  src/experiment/csv.cpp
+  src/experiment/score_table.cpp
+  src/experiment/experiment_spec.cpp
+  src/experiment/experiment_plan.cpp
+  src/experiment/experiment_results.cpp
+  src/experiment/experiment_runner.cpp
+  src/experiment/statistics.cpp
+  src/experiment/experiment_plots.cpp
+  src/experiment/experiment_report.cpp
+)
+
 target_sources(cohort_mlab PRIVATE ${COHORT_MLAB_CMDL_SOURCES} ${COHORT_MLAB_OPERATOR_SOURCES}
-                                   ${COHORT_MLAB_RUN_SOURCES})
+                                   ${COHORT_MLAB_RUN_SOURCES} ${COHORT_MLAB_EXPERIMENT_SOURCES})
 target_include_directories(cohort_mlab PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_include_directories(cohort_mlab PRIVATE src)
-target_link_libraries(cohort_mlab PUBLIC cohort::support cohort::sim cohort::body cohort::odl cohort::render cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM)
+target_link_libraries(cohort_mlab PUBLIC cohort::support cohort::sim cohort::body cohort::odl cohort::render cohort::runtime cohort::runtime_lcm cohort::lcmtypes PkgConfig::LCM
+                                  PRIVATE PkgConfig::CAIRO)
+# The experiment spec's TOML: Debian's libtomlplusplus-dev, used header-only, in one file
+# (experiment_spec.cpp); its directory added only when it is not the compiler's own.
+find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
+if(NOT TOMLPLUSPLUS_INCLUDE_DIR IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+  set_source_files_properties(src/experiment/experiment_spec.cpp PROPERTIES INCLUDE_DIRECTORIES "${TOMLPLUSPLUS_INCLUDE_DIR}")
+endif()
 cohort_set_warnings(cohort_mlab)
 
 # The default robot (CMDL's ROBOT, "mlab-2.0-robot", "robot") is the scouts robot:
@@ -73,8 +95,10 @@ cohort_set_warnings(cohort_mlab)
 add_executable(mlab tools/mlab_main.cpp)
 target_link_libraries(mlab PRIVATE cohort::mlab cohort::console scouts_controller cohort::command_line)
 # --emulate nomad150 (hummer) starts the built nomad-emulator (hummer-emulator) (hw/).
+# mlab experiment's architecture UGV runs the hummer_platoon robot.
 target_compile_definitions(mlab PRIVATE COHORT_DEFAULT_ROBOT="$<TARGET_FILE:scouts>"
+                           COHORT_UGV_ROBOT="$<TARGET_FILE:hummer_platoon>"
                            COHORT_NOMAD_EMULATOR="$<TARGET_FILE:nomad-emulator>"
                            COHORT_HUMMER_EMULATOR="$<TARGET_FILE:hummer-emulator>")
-add_dependencies(mlab scouts nomad-emulator hummer-emulator)
+add_dependencies(mlab scouts hummer_platoon nomad-emulator hummer-emulator)
 cohort_set_warnings(mlab)

@@ -3,18 +3,26 @@
 //   mlab check MISSION [--operator FILE] [--personality FILE]
 //   mlab run [options] MISSION
 //   mlab replay LOG --picture FILE.png [--svg FILE.svg]
+//   mlab score LOG [--csv]
+//   mlab experiment SPEC.toml --out DIR [--jobs N]
+//   mlab experiment --compare DIR CELL_A CELL_B --metric M
 //   mlab send ACTION ...
 //   mlab keygen FILE [--force]
 //   mlab watch [ADDR:]PORT [options]
 //
 // Exit status: check: 0 the script is valid, 1 it has errors; run: 0 the mission
-// completed, 1 it did not (or the script has errors); replay: 0 drawn; send: 0 the
+// completed, 1 it did not (or the script has errors); replay, score: 0 done; experiment: 0 every run has its row, 1 a spec with
+// errors; send: 0 the
 // run carried the action out, 1 it refused it or none answered; watch: 0 when
 // stopped (Ctrl-C); 2 for usage or I/O errors in every command.
 
 #include "cohort/console/run_console.hpp"
 #include "cohort/console/serve_request.hpp"
 #include "cohort/console/watch.hpp"
+#include "cohort/mlab/experiment/experiment_report.hpp"
+#include "cohort/mlab/experiment/experiment_runner.hpp"
+#include "cohort/mlab/experiment/run_trace.hpp"
+#include "cohort/mlab/experiment/score_table.hpp"
 #include "cohort/mlab/load_plan.hpp"
 #include "cohort/mlab/run/emulated_run.hpp"
 #include "cohort/mlab/run/own_lcm_url.hpp"
@@ -26,9 +34,11 @@
 #include "cohort/mlab/run/robots_run.hpp"
 #include "cohort/mlab/run/sim_run.hpp"
 #include "cohort/mlab/tools/check_mission.hpp"
+#include "cohort/runtime/formation/shape.hpp"
 #include "cohort/runtime/lcm/team_key.hpp"
 #include "cohort/support/command_line.hpp"
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/format_number.hpp"
 #include "cohort/support/parse_number.hpp"
 #include "scouts.hpp"
 
@@ -42,6 +52,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -94,6 +105,8 @@ struct RunSettings {
   std::string picture, svg, log;
   double max_time_s = 7200, step_timeout_s = 3600, command_timeout_s = 2, wait_births_s = 30, lost_after_s = 3;
   bool stop_on_loss = false, quiet = false;
+  runtime::FormationReference reference = runtime::FormationReference::unit_center;  // --formation-reference
+  std::optional<runtime::FormationShape> formation;                                  // --formation
   std::string lcm_url;
   double seed = 1;
   std::vector<std::pair<std::string, double>> overrides;  // --param
@@ -175,6 +188,19 @@ void add_run_options(CLI::App& run, RunSettings* r) {
   cli::add_number(run, "--max-time", &r->max_time_s, "Stop after this much mission time (7200)")->type_name("S");
   cli::add_number(run, "--step-timeout", &r->step_timeout_s, "A step not done in this much mission time fails (3600)")
       ->type_name("S");
+  run.add_option_function<std::string>("--formation", [r](const std::string& v) {
+    const auto shape = runtime::parse_formation_shape(v);
+    if (!shape || *shape == runtime::FormationShape::none)
+      throw CLI::ValidationError("--formation must be a formation: line, column, diamond, wedge, ...");
+    r->formation = *shape;
+  }, "Every step that keeps a formation keeps this one instead of the script's")
+      ->type_name("NAME");
+  run.add_option_function<std::string>("--formation-reference", [r](const std::string& v) {
+    const auto reference = runtime::parse_formation_reference(v);
+    if (!reference) throw CLI::ValidationError("--formation-reference must be unit-center, leader or neighbor");
+    r->reference = *reference;
+  }, "How every step's robots find their formation stations: unit-center, leader or neighbor (unit-center)")
+      ->type_name("NAME");
   run.add_flag("--stop-on-loss", r->stop_on_loss, "Stop when a unit has lost all its robots (else go on)");
   cli::add_number(run, "--command-timeout", &r->command_timeout_s, "Lockstep: wait for a tick's commands (2)")
       ->type_name("S");
@@ -455,6 +481,8 @@ int run_mission(const RunSettings& r) {
   mlab::ExecutorConfig executor;
   executor.step_timeout_s = r.step_timeout_s;
   executor.stop_on_loss = r.stop_on_loss;
+  executor.reference = r.reference;
+  executor.formation = r.formation;
   executor.operator_attached = mlab::attached(op);
   std::string error;
   mlab::RunResult result;
@@ -506,6 +534,93 @@ int replay_run(const ReplaySettings& r) {
             << " robots";
   if (result.operator_actions > 0) std::cout << ", " << result.operator_actions << " operator actions";
   std::cout << "; mission " << (result.completed ? "completed" : "not completed") << "\n";
+  return cli::kExitOk;
+}
+
+// `mlab score LOG [--csv]`: the metrics of a logged run.
+int score_run(const std::string& log, bool csv) {
+  mlab::RunTrace trace;
+  std::string error;
+  if (!mlab::trace_log(log, &trace, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  if (csv) mlab::write_score_csv(trace, std::cout);
+  else mlab::write_score_table(trace, std::cout);
+  return cli::kExitOk;
+}
+
+std::string ugv_robot_path() {
+  if (const char* env = std::getenv("COHORT_UGV_ROBOT"); env != nullptr && *env != '\0') return env;
+  return COHORT_UGV_ROBOT;
+}
+
+// `mlab experiment`'s command line.
+struct ExperimentSettings {
+  std::string spec;
+  mlab::ExperimentOptions options;
+  std::vector<std::string> compare;  // DIR CELL_A CELL_B
+  std::string metric;
+};
+
+// The progress bar on stderr, redrawn in place: runs done, not completed, the ETA.
+void show_progress(const mlab::ExperimentProgress& p) {
+  constexpr int width = 30;
+  const int filled = p.total > 0 ? static_cast<int>(width * p.done / p.total) : width;
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.resize(width, '.');
+  std::string eta = "--";
+  if (p.eta_s >= 0) {
+    const long s = std::lround(p.eta_s);
+    eta = (s >= 60 ? std::to_string(s / 60) + "m" : "") + std::to_string(s % 60) + "s";
+  }
+  std::cerr << "\rmlab: [" << bar << "] " << p.done << "/" << p.total << " runs";
+  if (p.resumed > 0) std::cerr << " (" << p.resumed << " resumed)";
+  std::cerr << ", " << p.not_completed << " not completed, ETA " << eta << "   " << std::flush;
+}
+
+int run_experiment(const ExperimentSettings& e) {
+  if (!e.compare.empty()) {
+    std::string error;
+    const std::string runs = (std::filesystem::path(e.compare[0]) / "runs.csv").string();
+    if (!mlab::compare_cells(runs, e.compare[1], e.compare[2], e.metric, std::cout, &error)) {
+      std::cerr << "mlab: " << error << "\n";
+      return cli::kExitUsage;
+    }
+    return cli::kExitOk;
+  }
+  mlab::ExperimentSpec spec;
+  std::string error;
+  bool unreadable = false;
+  if (!mlab::read_experiment_spec(e.spec, &spec, &error, &unreadable)) {
+    std::cerr << error;
+    return unreadable ? cli::kExitUsage : cli::kExitBadInput;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  mlab::ExperimentOutcome outcome;
+  const bool ok = mlab::run_experiment(spec, e.options, g_stop, show_progress, &outcome, &error);
+  std::cerr << "\n";
+  if (!ok) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  if (outcome.interrupted) {
+    std::cerr << "mlab: interrupted after " << outcome.rows.size() << " runs; run the same command again to resume\n";
+    return cli::kExitUsage;
+  }
+  const auto cells = mlab::experiment_cells(spec);
+  const auto summary = mlab::summarize_cells(spec, cells, outcome.rows);
+  const std::filesystem::path dir(e.options.out_dir);
+  if (!mlab::write_summary((dir / "summary.csv").string(), spec, cells, summary, &error) ||
+      !mlab::write_report(spec, outcome, summary, e.options.out_dir, &error)) {
+    std::cerr << "mlab: " << error << "\n";
+    return cli::kExitUsage;
+  }
+  std::cout << "mlab: experiment \"" << spec.name << "\": " << outcome.rows.size() << " runs (" << outcome.ran
+            << " run now, " << outcome.resumed << " resumed) in " << cells.size() << " cells, "
+            << support::rounded_number(std::round(outcome.wall_s * 10) / 10) << " s wall; " << (dir / "runs.csv").string() << ", "
+            << (dir / "summary.csv").string() << ", " << (dir / "report.md").string() << "\n";
   return cli::kExitOk;
 }
 
@@ -594,6 +709,30 @@ int main(int argc, char** argv) {
   ReplaySettings replay_settings;
   auto* replay = app.add_subcommand("replay", "Draw a run again from its LCM log");
   add_replay_options(*replay, &replay_settings);
+  std::string score_log;
+  bool score_csv = false;
+  auto* score = app.add_subcommand("score", "The metrics of a logged run (mlab run --log), per run and per robot");
+  score->add_option("LOG", score_log, "The LCM log of a simulated run")->required();
+  score->add_flag("--csv", score_csv, "Write CSV: a row for the run, a row a robot");
+  score->footer("Metrics: docs/experiments.md. Exit status: 0 scored, 2 usage, or a log it cannot read.");
+  ExperimentSettings experiment_settings;
+  experiment_settings.options.programs.ugv_robot = ugv_robot_path();
+  experiment_settings.options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  auto* experiment = app.add_subcommand("experiment", "Run an experiment spec's cells and seeds, each run a child "
+                                                      "mlab run; tables, plots, significance (docs/experiments.md)");
+  experiment->add_option("SPEC", experiment_settings.spec, "The experiment's spec (TOML)")->type_name("SPEC.toml");
+  experiment->add_option("--out", experiment_settings.options.out_dir, "Where runs.csv, summary.csv, report.md, "
+                                                                       "plots and the runs' logs go")
+      ->type_name("DIR");
+  cli::add_number(*experiment, "--jobs", [&experiment_settings](double x) {
+    if (x < 1 || x != std::floor(x)) throw CLI::ValidationError("--jobs needs a whole number >= 1");
+    experiment_settings.options.jobs = static_cast<int>(x);
+  }, "Runs at once (every core)")->type_name("N");
+  experiment->add_option("--compare", experiment_settings.compare, "Compare two cells of an experiment's runs.csv")
+      ->expected(3)->type_name("DIR CELL_A CELL_B");
+  experiment->add_option("--metric", experiment_settings.metric, "The metric --compare compares")->type_name("M");
+  experiment->footer("Exit status: 0 done (every run has its row, whatever its status), 1 the spec has errors, 2 "
+                     "usage, I/O, or interrupted (run it again to resume).");
   std::vector<std::string> send_words;
   mlab::SendOptions send_options;
   std::string send_options_key_path;
@@ -646,6 +785,21 @@ int main(int argc, char** argv) {
     return mlab::send_action(words, send_options, std::cout, std::cerr);
   }
   if (keygen->parsed()) return write_new_team_key(keygen_path, keygen_force);
+  if (score->parsed()) return score_run(score_log, score_csv);
+  if (experiment->parsed()) {
+    auto& e = experiment_settings;
+    if (!e.compare.empty()) {
+      if (!e.spec.empty() || e.metric.empty())
+        return cli::usage_error(app, "experiment --compare DIR CELL_A CELL_B needs --metric M, and no SPEC");
+    } else if (e.spec.empty() || e.options.out_dir.empty()) {
+      return cli::usage_error(app, "experiment needs SPEC.toml and --out DIR (or --compare DIR CELL_A CELL_B --metric M)");
+    }
+    // Each run is this very mlab, as a child.
+    std::error_code ec;
+    e.options.programs.mlab = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    if (ec) e.options.programs.mlab = argv[0];
+    return run_experiment(e);
+  }
   if (run->parsed()) {
     if (run_settings.robots && run_settings.sim.inproc)
       return cli::usage_error(app, "--robots and --inproc exclude each other");

@@ -503,6 +503,9 @@ inline lcmt_run_info make<lcmt_run_info>() {
   m.obstacle_centres_m = {vec2(1.0, 2.0), vec2(-3.0, 4.0)};
   m.obstacle_radii_m = {4.0, 10.0};
   m.solid_boundaries = 1;
+  m.formation_spacing_m = 50.0;
+  m.formation_slop_m = 10.0;
+  m.arrival_radius_m = 15.0;
   return m;
 }
 

@@ -47,3 +47,10 @@ cohort_add_test(mlab_operator_experiments_tests CORPUS SOURCES operator_experime
 target_compile_definitions(mlab_operator_experiments_tests PRIVATE MLAB_PATH="$<TARGET_FILE:mlab>"
                            COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions" COHORT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
 add_dependencies(mlab_operator_experiments_tests mlab scouts)
+# Experiments: a run's log scored (mlab score's metrics), the statistics, and
+# `mlab experiment` end to end (the mlab executable).
+cohort_add_test(mlab_experiment_tests SOURCES score_test.cpp statistics_test.cpp experiment_test.cpp
+                LIBS cohort::mlab scouts_controller)
+target_compile_definitions(mlab_experiment_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
+                           MLAB_PATH="$<TARGET_FILE:mlab>")
+add_dependencies(mlab_experiment_tests mlab)

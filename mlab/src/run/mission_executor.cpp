@@ -177,7 +177,9 @@ void MissionExecutor::send(const PlanCommand& c, std::size_t waypoint, const Tea
                                              : formation_of_robot_[static_cast<std::size_t>(members.front())];
   if (c.formation) formation = *c.formation;
   else if (const auto fallback = runtime::parse_formation_shape(semantics(c.command).default_formation)) formation = *fallback;
+  if (config_.formation && formation != FormationShape::none) formation = *config_.formation;
   step.formation = formation;
+  step.reference = config_.reference;
   step.technique.assign(c.technique);
   step.speed_mps = c.speed_mps;
   step.timeout_s = c.timeout_s;

@@ -368,7 +368,7 @@ bool run_with_robots(const Plan& plan, const RobotsRunOptions& o, const std::ato
   if (!odl::build_overlay_scene(plan.overlay, drawn, &scene, &why)) scene = {};
   render::WorldState snapshot = render::world_of(std::move(scene));
   if (!o.known_obstacles.empty()) snapshot.obstacles = o.known_obstacles;
-  const lcmt_run_info info = make_run_info(plan, snapshot, false, utime_now());
+  const lcmt_run_info info = make_run_info(plan, snapshot, false, RunMeasure{}, utime_now());
   const render::WorldState snapshot_world = snapshot;
   bus.publish(std::string(lcmtypes::kRunInfoChannel), &info);
 

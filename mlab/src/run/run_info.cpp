@@ -9,7 +9,8 @@
 
 namespace cohort::mlab {
 
-lcmt_run_info make_run_info(const Plan& plan, const render::WorldState& world, bool solid_boundaries, std::int64_t utime) {
+lcmt_run_info make_run_info(const Plan& plan, const render::WorldState& world, bool solid_boundaries,
+                            const RunMeasure& measure, std::int64_t utime) {
   auto absolute = [](const std::string& path) {
     std::error_code ec;
     const auto p = std::filesystem::absolute(path, ec);
@@ -36,6 +37,9 @@ lcmt_run_info make_run_info(const Plan& plan, const render::WorldState& world, b
   }
   info.num_obstacles = static_cast<std::int32_t>(info.obstacle_radii_m.size());
   info.solid_boundaries = solid_boundaries;
+  info.formation_spacing_m = measure.formation_spacing_m;
+  info.formation_slop_m = measure.formation_slop_m;
+  info.arrival_radius_m = measure.arrival_radius_m;
   return info;
 }
 

@@ -417,8 +417,9 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
   SimLink link(plan, op, *simulation, team.get(), server.get(), bus.get(), o.team_key.key, log.get(), processes,
                o.faults, o.seed, wall_utime0, err);
   link.set_listen_bus(listen_bus.get());
+  const RunMeasure measure{config->formation.spacing_m, config->formation.slop_m, config->arrival_radius_m};
   link.publish(lcmtypes::kRunInfoChannel,
-               make_run_info(plan, simulation->state(), o.world.solid_boundaries, link.stamp()));
+               make_run_info(plan, simulation->state(), o.world.solid_boundaries, measure, link.stamp()));
   for (const auto& planned : sim::planned_fault_events(o.faults, o.seed, link.stamp()))
     link.publish(lcmtypes::kFaultChannel, planned);
   std::unique_ptr<runtime::Controller> probe;  // asked for the default robot's parameters, for the observer

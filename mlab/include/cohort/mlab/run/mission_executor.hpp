@@ -26,6 +26,7 @@
 #include "cohort/runtime/mission_step.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct ExecutorConfig {
   RobotDefaults defaults;
   double step_timeout_s = 3600.0;  ///< A step not done in this much mission time fails.
   bool stop_on_loss = false;       ///< A unit left without robots fails the mission.
+  /// How every step's robots find their stations (mlab run --formation-reference).
+  runtime::FormationReference reference = runtime::FormationReference::unit_center;
+  /// When set, every step that keeps a formation keeps this one instead (mlab run --formation).
+  std::optional<runtime::FormationShape> formation;
   /// The run has an operator: OCCUPY without UNTIL and TELOP wait for continue.
   bool operator_attached = false;
 };

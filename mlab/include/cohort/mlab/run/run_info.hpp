@@ -12,8 +12,18 @@
 
 namespace cohort::mlab {
 
-/// The plan's names and paths, the robots in `world` and its circular obstacles.
-lcmt_run_info make_run_info(const Plan& plan, const render::WorldState& world, bool solid_boundaries, std::int64_t utime);
+/// How the simulator measures the formations (lcmt_run_info's formation_spacing_m,
+/// formation_slop_m, arrival_radius_m); all 0 for a run without one.
+struct RunMeasure {
+  double formation_spacing_m = 0.0;
+  double formation_slop_m = 0.0;
+  double arrival_radius_m = 0.0;
+};
+
+/// The plan's names and paths, the robots in `world` and its circular obstacles, and
+/// how the run's formations are measured.
+lcmt_run_info make_run_info(const Plan& plan, const render::WorldState& world, bool solid_boundaries,
+                            const RunMeasure& measure, std::int64_t utime);
 
 /// The overlay and static world a run description names.
 struct RunInfoWorld {
