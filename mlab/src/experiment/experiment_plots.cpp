@@ -10,8 +10,8 @@
 namespace cohort::mlab {
 namespace {
 
-constexpr double kWidth = 760.0, kHeight = 420.0;
-constexpr double kLeft = 80.0, kRight = 20.0, kTop = 40.0, kBottom = 110.0;
+constexpr double kWidth = 800.0, kHeight = 460.0;
+constexpr double kLeft = 150.0, kRight = 20.0, kTop = 40.0, kBottom = 150.0;
 
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -62,7 +62,7 @@ void draw(cairo_t* cr, const Chart& chart) {
   auto y_of = [&](double v) { return kTop + plot_h * (1.0 - (v - lo) / (hi - lo)); };
   cairo_set_source_rgb(cr, 0, 0, 0);
   text(cr, chart.title, kWidth / 2, 24, 15, 0.5);
-  text(cr, chart.y_label, 18, kTop + plot_h / 2, 12, 0.5, -M_PI / 2);
+  text(cr, chart.y_label, kLeft - 50, kTop + plot_h / 2, 12, 0.5, -M_PI / 2);
   cairo_set_line_width(cr, 1.0);
   for (double v = lo; v <= hi + step * 1e-6; v += step) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);

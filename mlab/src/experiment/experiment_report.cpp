@@ -24,6 +24,14 @@ std::string fixed(double v, int digits = 2) {
   return s;
 }
 
+// A p-value: three significant digits, however small.
+std::string p_value(double p) {
+  if (std::isnan(p)) return "-";
+  char s[32];
+  std::snprintf(s, sizeof s, "%.3g", p);
+  return s;
+}
+
 }  // namespace
 
 bool write_report(const ExperimentSpec& spec, const ExperimentOutcome& outcome, const std::vector<CellSummary>& summary,
@@ -154,10 +162,10 @@ bool compare_cells(const std::string& runs_csv, const std::string& a, const std:
       << b << " n=" << sb.n << " mean " << fixed(sb.mean, 4) << " sd " << fixed(sb.sd, 4) << "\n";
   const WelchResult w = welch_t_test(x, y);
   out << "Welch's t test (unequal variances, two-sided): t = " << fixed(w.t, 4) << ", df = " << fixed(w.df, 2)
-      << ", p = " << (std::isnan(w.p) ? "-" : fixed(w.p, 6)) << "\n";
+      << ", p = " << p_value(w.p) << "\n";
   const MannWhitneyResult u = mann_whitney_u_test(x, y);
   out << "Mann-Whitney U test (normal approximation, ties and continuity corrected, two-sided): U = " << fixed(u.u, 1)
-      << ", z = " << fixed(u.z, 4) << ", p = " << (std::isnan(u.p) ? "-" : fixed(u.p, 6)) << "\n";
+      << ", z = " << fixed(u.z, 4) << ", p = " << p_value(u.p) << "\n";
   return true;
 }
 
