@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -204,5 +205,30 @@ speed = [1, 2]
   CHECK(s.status == 1);
   CHECK(s.output.rfind((d / "syntax.toml").string() + ":", 0) == 0);
   CHECK(!fs::exists(d / "out"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("mlab score of a run with robot processes gives the formation error its summary line prints") {
+  // With robot processes the log holds the steps in the robots' perceptions, not on
+  // their MISSION channels (those are in-process runs' only).
+  const fs::path d = fresh_dir("processes");
+  const std::string log = (d / "dogleg.lcmlog").string();
+  cohort::test::ChildProcess run({MLAB_PATH, "run", std::string(COHORT_MISSIONS_DIR) + "/dogleg", "--quiet", "--log", log},
+                                 (d / "run.txt").string());
+  REQUIRE(run.wait(std::chrono::seconds(300)) == 0);
+  const std::string summary = run.output();
+  INFO(summary);
+  const auto at = summary.find("formation error mean ");
+  REQUIRE(at != std::string::npos);
+  const double printed = std::stod(summary.substr(at + 21));
+  cohort::test::ChildProcess score({MLAB_PATH, "score", log, "--csv"}, (d / "score.txt").string());
+  REQUIRE(score.wait(std::chrono::seconds(60)) == 0);
+  std::istringstream csv(score.output());
+  std::vector<std::string> header, row;
+  REQUIRE(read_csv_row(csv, &header));
+  REQUIRE(read_csv_row(csv, &row));
+  REQUIRE(header[1] == "formation_error_m");
+  REQUIRE(row[0] == "run");
+  CHECK(std::stod(row[1]) == Approx(printed).margin(0.005));  // the summary prints two decimals
   fs::remove_all(d);
 }

@@ -2,6 +2,7 @@
 
 #include "cohort/lcmt_mission_progress.hpp"
 #include "cohort/lcmt_mission_step.hpp"
+#include "cohort/lcmt_perception.hpp"
 #include "cohort/lcmt_run_info.hpp"
 #include "cohort/lcmt_sim_state.hpp"
 #include "cohort/lcmtypes/channels.hpp"
@@ -175,6 +176,14 @@ bool trace_log(const std::string& path, RunTrace* trace, std::string* error) {
       if (m.decode(e->data, 0, size) < 0) return fail(where + "a damaged mission step");
       runtime::MissionStep step;
       runtime::lcm::from_message(m, step);
+      measure.set_step(channel->robot_id, step);
+    } else if (channel && channel->kind == lcmtypes::RobotChannel::perception) {
+      // Robot processes: the step each robot has comes in its perceptions, the ones the
+      // simulator measures the tick after with.
+      lcmt_perception m;
+      if (m.decode(e->data, 0, size) < 0) return fail(where + "a damaged perception");
+      runtime::MissionStep step;
+      runtime::lcm::from_message(m.mission, step);
       measure.set_step(channel->robot_id, step);
     }
   }
