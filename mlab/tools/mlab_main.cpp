@@ -3,7 +3,7 @@
 //   mlab check MISSION [--operator FILE] [--personality FILE]
 //   mlab run [options] MISSION
 //   mlab replay LOG --picture FILE.png [--svg FILE.svg]
-//   mlab score LOG [--csv]
+//   mlab score LOG [--csv] | --list
 //   mlab experiment SPEC.toml --out DIR [--jobs N]
 //   mlab experiment --compare DIR CELL_A CELL_B --metric M
 //   mlab send ACTION ...
@@ -21,6 +21,7 @@
 #include "cohort/console/watch.hpp"
 #include "cohort/mlab/experiment/experiment_report.hpp"
 #include "cohort/mlab/experiment/experiment_runner.hpp"
+#include "cohort/mlab/experiment/metrics.hpp"
 #include "cohort/mlab/experiment/run_trace.hpp"
 #include "cohort/mlab/experiment/score_table.hpp"
 #include "cohort/mlab/load_plan.hpp"
@@ -537,8 +538,14 @@ int replay_run(const ReplaySettings& r) {
   return cli::kExitOk;
 }
 
-// `mlab score LOG [--csv]`: the metrics of a logged run.
-int score_run(const std::string& log, bool csv) {
+// `mlab score LOG [--csv]`: the metrics of a logged run; `mlab score --list`: the metrics.
+int score_run(const std::string& log, bool csv, bool list) {
+  if (list) {
+    for (const auto& m : mlab::all_metrics())
+      std::cout << m.name << " (" << m.unit << (m.scope == mlab::MetricScope::per_robot ? ", per robot" : "")
+                << "): " << m.definition << "\n";
+    return cli::kExitOk;
+  }
   mlab::RunTrace trace;
   std::string error;
   if (!mlab::trace_log(log, &trace, &error)) {
@@ -710,10 +717,11 @@ int main(int argc, char** argv) {
   auto* replay = app.add_subcommand("replay", "Draw a run again from its LCM log");
   add_replay_options(*replay, &replay_settings);
   std::string score_log;
-  bool score_csv = false;
+  bool score_csv = false, score_list = false;
   auto* score = app.add_subcommand("score", "The metrics of a logged run (mlab run --log), per run and per robot");
-  score->add_option("LOG", score_log, "The LCM log of a simulated run")->required();
+  score->add_option("LOG", score_log, "The LCM log of a simulated run");
   score->add_flag("--csv", score_csv, "Write CSV: a row for the run, a row a robot");
+  score->add_flag("--list", score_list, "List the metrics, their units and definitions, and nothing else");
   score->footer("Metrics: docs/experiments.md. Exit status: 0 scored, 2 usage, or a log it cannot read.");
   ExperimentSettings experiment_settings;
   experiment_settings.options.programs.ugv_robot = ugv_robot_path();
@@ -785,7 +793,10 @@ int main(int argc, char** argv) {
     return mlab::send_action(words, send_options, std::cout, std::cerr);
   }
   if (keygen->parsed()) return write_new_team_key(keygen_path, keygen_force);
-  if (score->parsed()) return score_run(score_log, score_csv);
+  if (score->parsed()) {
+    if (score_log.empty() == !score_list) return cli::usage_error(app, "score needs a LOG, or --list alone");
+    return score_run(score_log, score_csv, score_list);
+  }
   if (experiment->parsed()) {
     auto& e = experiment_settings;
     if (!e.compare.empty()) {

@@ -283,7 +283,7 @@ bool read_experiment_spec(const std::string& path, ExperimentSpec* spec, std::st
     else
       for (const toml::node& name : *a) {
         const auto v = name.value_exact<std::string>();
-        if (!v || find_metric(*v) == nullptr) p.at(name, "unknown metric" + (v ? " '" + *v + "'" : std::string()) + " (mlab score lists them)");
+        if (!v || find_metric(*v) == nullptr) p.at(name, "unknown metric" + (v ? " '" + *v + "'" : std::string()) + " (mlab score --list lists them)");
         else s.metrics.push_back(*v);
       }
   } else {

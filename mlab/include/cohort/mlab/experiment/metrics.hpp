@@ -20,7 +20,7 @@ struct Metric {
   std::string_view name;        ///< As in the CSV columns and the spec's `metrics` list.
   std::string_view unit;        ///< "m", "%", "s", "count", "ratio", "bool".
   MetricScope scope = MetricScope::per_run;
-  std::string_view definition;  ///< One sentence, for `mlab score --list` and the docs.
+  std::string_view definition;  ///< One sentence, for `mlab score --list`.
   /// The run's value; NaN when the run has none.
   double (*run)(const RunTrace& trace) = nullptr;
   /// One robot's value (per_robot metrics only; null otherwise); NaN when it has none.
