@@ -74,3 +74,10 @@ add_dependencies(mlab_teleauto_tasks_tests mlab forager grazer herd)
 # in testdata/stall/pinned without avoid-past, through it with.
 cohort_add_test(mlab_stall_tests SOURCES stall_test.cpp LIBS cohort::mlab scouts_controller)
 target_compile_definitions(mlab_stall_tests PRIVATE COHORT_STALL_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/testdata/stall")
+# Experiments: a run's log scored (mlab score's metrics), the statistics, and
+# `mlab experiment` end to end (the mlab executable).
+cohort_add_test(mlab_experiment_tests SOURCES score_test.cpp statistics_test.cpp experiment_test.cpp
+                LIBS cohort::mlab scouts_controller)
+target_compile_definitions(mlab_experiment_tests PRIVATE COHORT_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions"
+                           MLAB_PATH="$<TARGET_FILE:mlab>")
+add_dependencies(mlab_experiment_tests mlab)
