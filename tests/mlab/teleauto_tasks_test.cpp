@@ -6,6 +6,8 @@
 // metrics alike.
 
 #include "child_process.hpp"
+#include "cohort/mlab/experiment/metrics.hpp"
+#include "cohort/mlab/experiment/run_trace.hpp"
 #include "experiment/teleauto_metrics.hpp"
 
 #include <catch2/catch.hpp>
@@ -23,6 +25,7 @@ struct Run {
   int status = -1;
   std::string output;
   TeleautoMetrics metrics;
+  cohort::mlab::RunTrace trace;  ///< What mlab score and mlab experiment read of the log.
 };
 
 std::string temp_path(const std::string& name) {
@@ -52,6 +55,7 @@ Run run(const std::string& task, const std::string& robot, const std::string& ex
   INFO(error);
   REQUIRE(read_teleauto_log(log, &parsed, &error));
   r.metrics = teleauto_metrics(parsed);
+  REQUIRE(cohort::mlab::trace_log(log, &r.trace, &error));
   std::filesystem::remove(log);
   std::filesystem::remove(log + ".txt");
   return r;
@@ -109,6 +113,22 @@ TEST_CASE("foragers deliver attractors home, and more of them with the operator'
   report("forage with the operator", steered);
   CHECK(alone.metrics.delivered >= 3);
   CHECK(steered.metrics.delivered > alone.metrics.delivered);
+}
+
+TEST_CASE("mlab score and mlab experiment read the teleautonomy metrics of a run from its log") {
+  const Run r = run("forage", "forager", FORAGER_PATH, true, 1);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.trace.completed);
+  CHECK(cohort::mlab::find_metric("attractors_delivered")->run(r.trace) == r.metrics.delivered);
+  CHECK(r.metrics.delivered >= 1);
+  CHECK(cohort::mlab::find_metric("robots_penned")->run(r.trace) == r.metrics.penned);
+  CHECK(cohort::mlab::find_metric("grazed_pct")->run(r.trace) == Approx(100.0 * r.metrics.grazed_share));
+  REQUIRE(r.trace.robots.size() == r.metrics.robots.size());
+  for (std::size_t i = 0; i < r.trace.robots.size(); ++i) {
+    CHECK(r.trace.robots[i].id == r.metrics.robots[i].robot_id);
+    CHECK(r.trace.robots[i].state_steps == r.metrics.robots[i].steps);
+  }
 }
 
 TEST_CASE("grazers cover most of the pasture, with and without the operator") {

@@ -50,8 +50,14 @@ struct Obstacles {
   std::vector<odl::WallSegment> walls;
 };
 
+ExecutorConfig executor_config(const LegOptions& options) {
+  ExecutorConfig config;
+  config.defaults = options.defaults;
+  return config;
+}
+
 bool world_of(const Plan& plan, const LegOptions& options, Obstacles* out, std::string* error) {
-  MissionExecutor executor(plan, ExecutorConfig{options.defaults});
+  MissionExecutor executor(plan, executor_config(options));
   const auto config = make_world_config(plan, executor.start_poses(), options.defaults, options.world, error);
   if (!config) return false;
   odl::OverlayScene scene;
@@ -185,7 +191,7 @@ bool analyse_legs(const Plan& plan, const LegOptions& options, std::vector<Leg>*
   Obstacles world;
   if (!world_of(plan, options, &world, error)) return false;
 
-  MissionExecutor executor(plan, ExecutorConfig{options.defaults});
+  MissionExecutor executor(plan, executor_config(options));
   std::vector<Vec2> position;
   for (const auto& s : executor.start_poses()) position.push_back(s.pose.position_m);
   std::vector<FormationShape> formation(plan.robots.size(), FormationShape::none);

@@ -111,6 +111,20 @@ const std::array kMetrics{
              return n / 2.0;
            },
            [](const RunTrace&, const RobotTrace& r) { return static_cast<double>(r.robot_collisions); }},
+    Metric{"attractors_delivered", "count", MetricScope::per_run,
+           "Attractors in a container and carried by no robot in the last world state (foraging); none "
+           "without attractors",
+           [](const RunTrace& t) { return t.attractors > 0 ? static_cast<double>(t.delivered) : kNone; }, nullptr},
+    Metric{"all_delivered_s", "s", MetricScope::per_run,
+           "Mission time of the first world state in which every attractor was delivered; none when that never "
+           "happened",
+           [](const RunTrace& t) { return t.all_delivered_s >= 0.0 ? t.all_delivered_s : kNone; }, nullptr},
+    Metric{"grazed_pct", "%", MetricScope::per_run,
+           "Share of the mission area's 5 m cells that a live robot's centre was in at some tick (grazing)",
+           [](const RunTrace& t) { return t.grazed_pct >= 0.0 ? t.grazed_pct : kNone; }, nullptr},
+    Metric{"robots_penned", "count", MetricScope::per_run,
+           "Live robots within the radius of the container coloured \"pen\" in the last world state (herding)",
+           [](const RunTrace& t) { return static_cast<double>(t.penned); }, nullptr},
 };
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "cohort/mlab/experiment/run_trace.hpp"
 
+#include "experiment/teleauto_metrics.hpp"
+
 #include "cohort/lcmt_mission_progress.hpp"
 #include "cohort/lcmt_mission_step.hpp"
 #include "cohort/lcmt_perception.hpp"
@@ -191,6 +193,17 @@ bool trace_log(const std::string& path, RunTrace* trace, std::string* error) {
   if (t.formation_spacing_m <= 0.0 || t.formation_slop_m <= 0.0)
     return fail("its run description gives no formation spacing and slop: a run without the simulator, or "
                 "logged by an mlab before they were logged");
+  experiment::TeleautoLog tele;
+  if (!experiment::read_teleauto_log(path, &tele, error)) return false;
+  const experiment::TeleautoMetrics m = experiment::teleauto_metrics(tele);
+  t.attractors = m.attractors;
+  t.delivered = m.delivered;
+  t.all_delivered_s = m.all_delivered_s;
+  t.grazed_pct = m.cells > 0 ? 100.0 * m.grazed_share : -1.0;
+  t.penned = m.penned;
+  for (const auto& steps : m.robots)
+    for (auto& r : t.robots)
+      if (r.id == steps.robot_id) r.state_steps = steps.steps;
   *trace = std::move(t);
   return true;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <set>
 #include <vector>
 
 namespace cohort::mlab {
@@ -29,6 +30,22 @@ void write_score_table(const RunTrace& trace, std::ostream& out) {
   for (const auto& m : all_metrics()) {
     std::vector<std::string> row{std::string(m.name), std::string(m.unit), fixed(m.run(trace))};
     for (const auto& r : trace.robots) row.push_back(m.robot ? fixed(m.robot(trace, r)) : "");
+    rows.push_back(std::move(row));
+  }
+  // The teleautonomy tasks: the ticks each robot spent in each FSA state.
+  std::set<std::string> states;
+  for (const auto& r : trace.robots)
+    for (const auto& [state, steps] : r.state_steps) states.insert(state);
+  for (const auto& state : states) {
+    std::int64_t all = 0;
+    std::vector<std::string> row{"steps in " + state, "count", ""};
+    for (const auto& r : trace.robots) {
+      const auto it = r.state_steps.find(state);
+      const std::int64_t n = it == r.state_steps.end() ? 0 : it->second;
+      all += n;
+      row.push_back(std::to_string(n));
+    }
+    row[2] = std::to_string(all);
     rows.push_back(std::move(row));
   }
   std::vector<std::size_t> width(header.size(), 0);

@@ -180,8 +180,12 @@ class SimLink final : public TeamLink {
                         stamp());
   }
 
+  // The log has every progress report from here, as it has every world state (the
+  // bus's last ones would not reach it before the run ends: written_by_run).
   void progress(const ProgressEvent& event, const std::string& line) override {
-    publish(lcmtypes::kMissionProgressChannel, progress_message(event, line, stamp()));
+    const lcmt_mission_progress m = progress_message(event, line, stamp());
+    if (bus_) bus_->publish(std::string(lcmtypes::kMissionProgressChannel), &m);
+    if (log_) log_->write_message(lcmtypes::kMissionProgressChannel, m, stamp());
   }
 
   void idle() override {
@@ -384,6 +388,7 @@ bool run_in_simulator(const Plan& plan, const SimRunOptions& o, const std::atomi
     if (!bus->good()) return fail("cannot open LCM at '" + o.lcm_url + "'");
     if (log) {
       log->written_by_run(std::string(lcmtypes::kSimStateChannel));
+      log->written_by_run(std::string(lcmtypes::kMissionProgressChannel));
       log->record_all(*bus);
     }
     server = start_robot_processes(plan, o, *simulation, *bus, processes, stop, out, err, &why);

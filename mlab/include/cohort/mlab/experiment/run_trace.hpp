@@ -5,6 +5,7 @@
 /// run can be scored again at any time (`mlab score`).
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ struct RobotTrace {
   std::uint64_t obstacle_collisions = 0;  ///< Contacts begun with obstacles and walls (the last state's count).
   std::uint64_t robot_collisions = 0;     ///< Contacts begun with other robots.
   bool alive_at_end = false;
+  /// The teleautonomy tasks: the ticks it spent in each FSA state, by the state's name.
+  std::map<std::string, std::int64_t> state_steps;
 };
 
 /// A logged run.
@@ -40,6 +43,13 @@ struct RunTrace {
   bool completed = false;          ///< The log holds "mission completed".
   double completed_time_s = -1.0;  ///< Its mission time; -1 when not completed.
   int steps_done = 0;              ///< Steps reported done.
+  /// The teleautonomy tasks (docs/teleautonomy-tasks.md): attractors in the world and
+  /// delivered, when the last was (-1: never), the share of the mission area grazed
+  /// (-1 without the area) and the robots in the pen at the end.
+  int attractors = 0, delivered = 0;
+  double all_delivered_s = -1.0;
+  double grazed_pct = -1.0;
+  int penned = 0;
 };
 
 /// Reads the log at `path` into `*trace`. False (with `error`, naming the file) when
