@@ -6,6 +6,7 @@ add_library(cohort_odl STATIC
   src/lexer.cpp
   src/parser.cpp
   src/load_overlay.cpp
+  src/heightmap.cpp
   src/describe.cpp
   src/diagnostic_kinds.cpp
   src/check_overlay.cpp

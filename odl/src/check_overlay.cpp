@@ -1,6 +1,7 @@
 #include "cohort/odl/check_overlay.hpp"
 
 #include "cohort/odl/describe.hpp"
+#include "cohort/odl/heightmap.hpp"
 #include "cohort/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/read_file.hpp"
@@ -19,6 +20,7 @@ int check_overlay(const std::string& path, std::ostream& out, std::ostream& err)
   support::Diagnostics diags;
   odl::Overlay overlay;
   const bool ok = odl::parse_overlay(text, path, &overlay, diags);
+  odl::load_heightmap(&overlay, odl::folder_of(path), diags, support::read_file);
   err << diags.render();
   if (!ok) return kCheckErrors;
   out << odl::describe(overlay);

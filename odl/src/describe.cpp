@@ -58,13 +58,26 @@ std::string describe(const Overlay& overlay) {
   out += "scenario: " + text_or_dash(overlay.scenario) + "\n";
   out += "site: " + text_or_dash(overlay.site) + "\n";
   out += "origin: ";
-  out += overlay.origin
-             ? support::shortest_number(overlay.origin->x()) + " " + support::shortest_number(overlay.origin->y())
-             : "-";
+  if (overlay.utm_origin) {
+    out += "UTM lat " + support::shortest_number(overlay.utm_origin->lat_deg) + " lon " +
+           support::shortest_number(overlay.utm_origin->lon_deg);
+  } else {
+    out += overlay.origin
+               ? support::shortest_number(overlay.origin->x()) + " " + support::shortest_number(overlay.origin->y())
+               : "-";
+  }
+  if (overlay.heading_deg) out += "\nheading: " + support::shortest_number(*overlay.heading_deg) + " deg";
   out += "\nmission area: ";
   out += overlay.mission_area ? support::shortest_number(overlay.mission_area->x()) + " x " +
                                     support::shortest_number(overlay.mission_area->y())
                               : "-";
+  if (const auto& h = overlay.heightmap) {
+    out += "\nheightmap: \"" + h->file + "\" " + support::shortest_number(h->size_m.x()) + " x " +
+           support::shortest_number(h->size_m.y()) + " x " + support::shortest_number(h->size_z_m) + " scale " +
+           support::shortest_number(h->scale) + ", ";
+    out += h->rows == 0 ? std::string("not read")
+                        : std::to_string(h->columns) + " x " + std::to_string(h->rows) + " heights";
+  }
   out += "\nmaps: ";
   if (overlay.maps.empty()) out += "-";
   for (std::size_t i = 0; i < overlay.maps.size(); ++i) out += (i == 0 ? "" : ", ") + overlay.maps[i];
@@ -79,7 +92,7 @@ std::string describe(const Overlay& overlay) {
   out += "\n";
   for (const Measure& m : overlay.measures) {
     out += keyword(m.kind);
-    if (is_named(m.kind)) {
+    if (is_named(m.kind) || !m.name.empty() || m.hidden) {
       out += " \"" + m.name + "\"";
       if (m.hidden) out += " (hidden)";
     }
@@ -88,6 +101,13 @@ std::string describe(const Overlay& overlay) {
       append_point(out, p);
     }
     if (m.size) out += " " + std::string(size_word(m.kind)) + " " + support::shortest_number(*m.size);
+    if (!m.extents.empty()) {
+      out += " extents";
+      for (const Vec2& p : m.extents) {
+        out += " ";
+        append_point(out, p);
+      }
+    }
     if (m.kind == MeasureKind::object) out += " " + std::string(mobility_word(m.mobility));
     if (!m.colour.empty()) out += " colour \"" + m.colour + "\"";
     out += "\n";

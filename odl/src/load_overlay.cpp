@@ -1,4 +1,5 @@
 #include "cohort/odl/diagnostic_kinds.hpp"
+#include "cohort/odl/heightmap.hpp"
 #include "cohort/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
 #include "cohort/support/read_file.hpp"
@@ -15,7 +16,9 @@ bool load_overlay(const std::string& path, Overlay* out, support::Diagnostics& d
     diags.report(kinds::cannot_read, {path, 1, 1}, "cannot read '" + path + "': " + reason);
     return false;
   }
-  return parse_overlay(text, path, out, diags);
+  const bool ok = parse_overlay(text, path, out, diags);
+  load_heightmap(out, folder_of(path), diags, support::read_file);
+  return ok;
 }
 
 }  // namespace cohort::odl

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -23,11 +24,12 @@ namespace {
 enum class Shape : std::uint8_t { fixed, list };   // Exactly `points` points, or at least `points`.
 enum class Size : std::uint8_t { none, optional, required };  // A trailing radius or width.
 enum class Words : std::uint8_t { none, colour, mobility_colour };  // Words after the numbers.
+enum class Naming : std::uint8_t { none, required, optional };  // A name before the numbers.
 
 struct Spec {
   std::string_view keyword;
   MeasureKind kind;
-  bool named;
+  Naming named;
   Shape shape;
   int points;
   Size size;
@@ -39,41 +41,47 @@ struct Spec {
 // Every control measure. An odd count of numbers ends in the size where the kind
 // takes one, so "PP Charlie 50 400" has no radius and "PP Charlie 50 400 4" has 4.
 constexpr std::array<Spec, 19> kSpecs{{
-    {"PP", MeasureKind::pp, true, Shape::fixed, 1, Size::optional, "radius", Words::none, "PP name x y [radius]"},
-    {"OBSTACLE", MeasureKind::obstacle, false, Shape::fixed, 1, Size::required, "radius", Words::none,
+    {"PP", MeasureKind::pp, Naming::required, Shape::fixed, 1, Size::optional, "radius", Words::none, "PP name x y [radius]"},
+    {"OBSTACLE", MeasureKind::obstacle, Naming::none, Shape::fixed, 1, Size::required, "radius", Words::none,
      "OBSTACLE x y radius"},
-    {"BOUNDARY", MeasureKind::boundary, true, Shape::list, 2, Size::none, "", Words::none,
+    {"BOUNDARY", MeasureKind::boundary, Naming::required, Shape::list, 2, Size::none, "", Words::none,
      "BOUNDARY name x1 y1 x2 y2 ..."},
-    {"AA", MeasureKind::aa, true, Shape::list, 1, Size::none, "", Words::none, "AA name x1 y1 ..."},
-    {"BP", MeasureKind::bp, true, Shape::list, 1, Size::optional, "radius", Words::none,
+    {"AA", MeasureKind::aa, Naming::required, Shape::list, 1, Size::none, "", Words::none, "AA name x1 y1 ..."},
+    {"BP", MeasureKind::bp, Naming::required, Shape::list, 1, Size::optional, "radius", Words::none,
      "BP name x1 y1 ... [radius]"},
-    {"OBJ", MeasureKind::obj, true, Shape::list, 1, Size::optional, "radius", Words::none,
+    {"OBJ", MeasureKind::obj, Naming::required, Shape::list, 1, Size::optional, "radius", Words::none,
      "OBJ name x1 y1 ... [radius]"},
-    {"ATK", MeasureKind::atk, true, Shape::list, 1, Size::optional, "radius", Words::none,
+    {"ATK", MeasureKind::atk, Naming::required, Shape::list, 1, Size::optional, "radius", Words::none,
      "ATK name x1 y1 ... [radius]"},
-    {"AXIS", MeasureKind::axis, true, Shape::list, 2, Size::optional, "width", Words::none,
+    {"AXIS", MeasureKind::axis, Naming::required, Shape::list, 2, Size::optional, "width", Words::none,
      "AXIS name x1 y1 x2 y2 ... [width]"},
-    {"GAP", MeasureKind::gap, true, Shape::fixed, 2, Size::optional, "width", Words::none,
+    {"GAP", MeasureKind::gap, Naming::required, Shape::fixed, 2, Size::optional, "width", Words::none,
      "GAP name x1 y1 x2 y2 [width]"},
-    {"PL", MeasureKind::pl, true, Shape::list, 2, Size::none, "", Words::none, "PL name x1 y1 x2 y2 ..."},
-    {"LDLC", MeasureKind::ldlc, true, Shape::list, 2, Size::none, "", Words::none, "LDLC name x1 y1 x2 y2 ..."},
-    {"SP", MeasureKind::sp, true, Shape::list, 1, Size::none, "", Words::none, "SP name x1 y1 ..."},
-    {"ATTRACTOR", MeasureKind::attractor, false, Shape::fixed, 1, Size::required, "radius", Words::colour,
+    {"PL", MeasureKind::pl, Naming::required, Shape::list, 2, Size::none, "", Words::none, "PL name x1 y1 x2 y2 ..."},
+    {"LDLC", MeasureKind::ldlc, Naming::required, Shape::list, 2, Size::none, "", Words::none, "LDLC name x1 y1 x2 y2 ..."},
+    {"SP", MeasureKind::sp, Naming::required, Shape::list, 1, Size::none, "", Words::none, "SP name x1 y1 ..."},
+    {"ATTRACTOR", MeasureKind::attractor, Naming::none, Shape::fixed, 1, Size::required, "radius", Words::colour,
      "ATTRACTOR x y radius [colour]"},
-    {"BASKET", MeasureKind::basket, false, Shape::fixed, 1, Size::required, "radius", Words::colour,
+    {"BASKET", MeasureKind::basket, Naming::none, Shape::fixed, 1, Size::required, "radius", Words::colour,
      "BASKET x y radius [colour]"},
-    {"OBJECT", MeasureKind::object, false, Shape::fixed, 1, Size::required, "radius", Words::mobility_colour,
+    {"OBJECT", MeasureKind::object, Naming::none, Shape::fixed, 1, Size::required, "radius", Words::mobility_colour,
      "OBJECT x y radius FIXED|MOVABLE|CONTAINER colour"},
-    {"WALL", MeasureKind::wall, false, Shape::list, 2, Size::none, "", Words::none, "WALL x1 y1 x2 y2 ..."},
-    {"ROOM", MeasureKind::room, true, Shape::list, 3, Size::none, "", Words::none,
+    {"WALL", MeasureKind::wall, Naming::optional, Shape::list, 2, Size::none, "", Words::none,
+     "WALL [name] x1 y1 x2 y2 ..."},
+    {"ROOM", MeasureKind::room, Naming::required, Shape::list, 3, Size::none, "", Words::none,
      "ROOM name x1 y1 x2 y2 x3 y3 ..."},
-    {"DOOR", MeasureKind::door, true, Shape::fixed, 2, Size::none, "", Words::none, "DOOR name x1 y1 x2 y2"},
-    {"HALLWAY", MeasureKind::hallway, true, Shape::list, 2, Size::required, "width", Words::none,
+    {"DOOR", MeasureKind::door, Naming::required, Shape::fixed, 2, Size::none, "", Words::none, "DOOR name x1 y1 x2 y2"},
+    {"HALLWAY", MeasureKind::hallway, Naming::required, Shape::list, 2, Size::required, "width", Words::none,
      "HALLWAY name x1 y1 x2 y2 ... width"},
 }};
 
-constexpr std::array<std::string_view, 6> kHeaderKeywords{"SCENARIO", "SITE",     "ORIGIN",
-                                                          "MISSION-AREA", "LOAD-MAP", "CONTROL"};
+constexpr std::array<std::string_view, 8> kHeaderKeywords{"SCENARIO", "SITE",      "ORIGIN",    "MISSION-AREA",
+                                                          "HEADING",  "HEIGHTMAP", "LOAD-MAP", "CONTROL"};
+
+constexpr std::string_view kOriginSyntax = "ORIGIN x y, or ORIGIN UTM LAT lat LON lon";
+constexpr std::string_view kHeadingSyntax = "HEADING degrees";
+constexpr std::string_view kHeightmapSyntax = "HEIGHTMAP file.hm size_x size_y size_z scale";
+constexpr std::string_view kCenterlineSyntax = "HALLWAY name CENTERLINE x1 y1 x2 y2 WIDTH w [EXTENTS x y x y x y x y]";
 
 const Spec* find_spec(std::string_view word) {
   for (const auto& s : kSpecs)
@@ -199,9 +207,13 @@ class Parser {
       std::string map;
       if (header_name(&map, nullptr)) out_.maps.push_back(std::move(map));
     } else if (support::same_text_ignoring_case(t.text, "ORIGIN")) {
-      header_pair(&out_.origin, &origin_line_, false);
+      origin();
     } else if (support::same_text_ignoring_case(t.text, "MISSION-AREA")) {
-      header_pair(&out_.mission_area, &area_line_, true);
+      mission_area();
+    } else if (support::same_text_ignoring_case(t.text, "HEADING")) {
+      heading();
+    } else if (support::same_text_ignoring_case(t.text, "HEIGHTMAP")) {
+      heightmap();
     } else if (support::same_text_ignoring_case(t.text, "CONTROL")) {
       control_measures();
     } else if (const Spec* spec = find_spec(t.text)) {
@@ -297,30 +309,26 @@ class Parser {
     return ok;
   }
 
-  // ORIGIN x y, MISSION-AREA width height.
-  void header_pair(std::optional<Vec2>* target, int* first_line, bool positive) {
-    const Token& keyword = advance();
+  static bool is_word(const Token& t, std::string_view word) {
+    return t.type == TokenType::word && support::same_text_ignoring_case(t.text, word);
+  }
+
+  // The two numbers of ORIGIN x y and MISSION-AREA width height (read, the statement
+  // finished); false (reported) when they are not two, or not positive where `positive`.
+  bool pair(const Token& keyword, const std::string& syntax, bool positive, const std::vector<Number>& n) {
     const std::string k = keyword_of(keyword);
-    const std::string syntax = positive ? k + " width height" : k + " x y";
-    header_placement(keyword);
-    std::vector<Number> n;
-    if (!read_numbers(&n)) {
-      resync();
-      return;
-    }
-    if (!finish(k, nullptr)) return;
     if (n.empty()) {
       error_after(kinds::missing_coordinates, keyword, k + " needs coordinates: " + syntax);
-      return;
+      return false;
     }
     if (n.size() == 1) {
       error_at(kinds::odd_point, *n[0].token, k + " has a point with only one number: " + syntax);
-      return;
+      return false;
     }
     if (n.size() > 2) {
       error_at(kinds::too_many_numbers, *n[2].token,
                "too many numbers for " + k + " (" + std::to_string(n.size()) + " given): " + syntax);
-      return;
+      return false;
     }
     if (positive) {
       for (std::size_t i = 0; i < 2; ++i) {
@@ -328,12 +336,184 @@ class Parser {
           error_at(
               kinds::bad_size, *n[i].token,
               k + (i == 0 ? " width" : " height") + " must be positive, found " + support::shortened(n[i].token->text));
-          return;
+          return false;
         }
       }
     }
-    if (repeated(keyword, first_line)) return;
-    *target = Vec2(n[0].value, n[1].value);
+    return true;
+  }
+
+  // Reads the numbers of a statement and finishes it; false (reported) on a bad number
+  // or anything left over.
+  bool numbers_to_end(std::string_view statement, std::vector<Number>* n) {
+    if (!read_numbers(n)) {
+      resync();
+      return false;
+    }
+    return finish(statement, nullptr);
+  }
+
+  // MISSION-AREA width height.
+  void mission_area() {
+    const Token& keyword = advance();
+    header_placement(keyword);
+    std::vector<Number> n;
+    if (!numbers_to_end("MISSION-AREA", &n) || !pair(keyword, "MISSION-AREA width height", true, n)) return;
+    if (repeated(keyword, &area_line_)) return;
+    out_.mission_area = Vec2(n[0].value, n[1].value);
+  }
+
+  // ORIGIN x y, or ORIGIN UTM LAT lat LON lon. Given twice, the last one holds.
+  void origin() {
+    const Token& keyword = advance();
+    header_placement(keyword);
+    if (in_statement() && is_word(peek(), "UTM")) {
+      const Token& utm = advance();
+      const Token* after = &utm;
+      const auto lat = word_and_number("ORIGIN UTM", "LAT", kOriginSyntax, &after);
+      if (!lat) return;
+      const auto lon = word_and_number("ORIGIN UTM", "LON", kOriginSyntax, &after);
+      if (!lon || !finish("ORIGIN", nullptr)) return;
+      if (std::abs(lat->value) > 90.0 || std::abs(lon->value) > 180.0) {
+        const bool bad_lat = std::abs(lat->value) > 90.0;
+        error_at(kinds::bad_angle, *(bad_lat ? lat : lon)->token,
+                 std::string("ORIGIN UTM ") + (bad_lat ? "LAT must be within -90..90" : "LON must be within -180..180") +
+                     ", found " + support::shortened((bad_lat ? lat : lon)->token->text));
+        return;
+      }
+      origin_holds(keyword);
+      out_.origin.reset();
+      out_.utm_origin = GeoOrigin{lat->value, lon->value};
+      report(kinds::not_carried_out, keyword.line, keyword.column,
+             "ORIGIN UTM is not carried out: the world's frame is the overlay's own metres, with no place on the "
+             "Earth");
+      return;
+    }
+    std::vector<Number> n;
+    if (!numbers_to_end("ORIGIN", &n) || !pair(keyword, std::string(kOriginSyntax), false, n)) return;
+    origin_holds(keyword);
+    out_.utm_origin.reset();
+    out_.origin = Vec2(n[0].value, n[1].value);
+  }
+
+  // A second ORIGIN replaces the first, with a warning naming both lines.
+  void origin_holds(const Token& keyword) {
+    if (origin_line_ != 0)
+      report(kinds::repeated_origin, keyword.line, keyword.column,
+             "ORIGIN is given again: this one (line " + std::to_string(keyword.line) + ") holds, the one at line " +
+                 std::to_string(origin_line_) + " is replaced");
+    origin_line_ = keyword.line;
+  }
+
+  // `WORD number` inside a later form (ORIGIN UTM's LAT and LON, HALLWAY's WIDTH): the
+  // number, or nothing (reported, the statement skipped). `*after` is the token read
+  // last, where a missing word is reported; it moves past the number.
+  std::optional<Number> word_and_number(const std::string& what, std::string_view word, std::string_view syntax,
+                                        const Token** after) {
+    if (!in_statement() || !is_word(peek(), word)) {
+      const std::string message = what + " needs " + std::string(word) + " after " + quoted(**after) + ": " +
+                                  std::string(syntax);
+      if (in_statement()) {
+        complain_about(kinds::missing_keyword, peek(), message);
+      } else {
+        error_after(kinds::missing_keyword, **after, message);
+      }
+      resync();
+      return std::nullopt;
+    }
+    const Token& w = advance();
+    std::vector<Number> n;
+    if (!in_statement() || !is_number(peek())) {
+      error_after(kinds::missing_number, w, what + " needs a number after " + std::string(word) + ": " +
+                                                std::string(syntax));
+      resync();
+      return std::nullopt;
+    }
+    const Token& t = advance();
+    double v = 0.0;
+    if (!support::parse_finite_number(t.text, &v)) {
+      error_at(kinds::bad_number, t, "bad number '" + support::shortened(t.text) + "'");
+      resync();
+      return std::nullopt;
+    }
+    *after = &t;
+    return Number{v, &t};
+  }
+
+  // HEADING degrees.
+  void heading() {
+    const Token& keyword = advance();
+    header_placement(keyword);
+    std::vector<Number> n;
+    if (!numbers_to_end("HEADING", &n)) return;
+    if (n.empty()) {
+      error_after(kinds::missing_number, keyword, "HEADING needs its angle in degrees: " + std::string(kHeadingSyntax));
+      return;
+    }
+    if (n.size() > 1) {
+      error_at(kinds::too_many_numbers, *n[1].token,
+               "too many numbers for HEADING (" + std::to_string(n.size()) + " given): " + std::string(kHeadingSyntax));
+      return;
+    }
+    if (repeated(keyword, &heading_line_)) return;
+    out_.heading_deg = n[0].value;
+  }
+
+  // HEIGHTMAP file size_x size_y size_z scale. The file is read by load_heightmap.
+  void heightmap() {
+    const Token& keyword = advance();
+    header_placement(keyword);
+    if (!in_statement() || peek().type == TokenType::colon || is_number(peek())) {
+      const std::string message = "HEIGHTMAP needs a file name: " + std::string(kHeightmapSyntax);
+      if (in_statement()) {
+        complain_about(kinds::missing_name, peek(), message);
+      } else {
+        error_after(kinds::missing_name, keyword, message);
+      }
+      resync();
+      return;
+    }
+    const Token& file = advance();
+    if (file.unterminated) {
+      resync();
+      return;
+    }
+    std::vector<Number> n;
+    if (!read_numbers(&n)) {
+      resync();
+      return;
+    }
+    if (!finish("HEIGHTMAP", n.empty() ? &file : nullptr)) return;
+    if (n.size() < 4) {
+      error_after(kinds::missing_number, n.empty() ? file : *n.back().token,
+                  "HEIGHTMAP needs 4 numbers after its file, found " + std::to_string(n.size()) + ": " +
+                      std::string(kHeightmapSyntax));
+      return;
+    }
+    if (n.size() > 4) {
+      error_at(kinds::too_many_numbers, *n[4].token,
+               "too many numbers for HEIGHTMAP (" + std::to_string(n.size()) + " given): " +
+                   std::string(kHeightmapSyntax));
+      return;
+    }
+    constexpr std::array<std::string_view, 4> kParts{"size_x", "size_y", "size_z", "scale"};
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (n[i].value <= 0.0) {
+        error_at(kinds::bad_size, *n[i].token,
+                 "HEIGHTMAP " + std::string(kParts[i]) + " must be positive, found " +
+                     support::shortened(n[i].token->text));
+        return;
+      }
+    }
+    if (repeated(keyword, &heightmap_line_)) return;
+    Heightmap h;
+    h.file = std::string(file.text);
+    h.size_m = Vec2(n[0].value, n[1].value);
+    h.size_z_m = n[2].value;
+    h.scale = n[3].value;
+    h.line = keyword.line;
+    h.column = keyword.column;
+    out_.heightmap = std::move(h);
   }
 
   // CONTROL MEASURES: (a space before the colon or not).
@@ -485,7 +665,10 @@ class Parser {
     m.column = keyword.column;
     std::string what(spec.keyword);
     const Token* name = nullptr;
-    if (spec.named) {
+    const bool optional_name = spec.named == Naming::optional && in_statement() &&
+                               (peek().type == TokenType::quoted ||
+                                (peek().type == TokenType::word && !is_number(peek()) && !is_keyword(peek().text)));
+    if (spec.named == Naming::required || optional_name) {
       if (!in_statement() || peek().type == TokenType::colon || is_number(peek())) {
         const std::string message =
             what + " needs a name" + (in_statement() && is_number(peek()) ? " before its coordinates" : "") + ": " +
@@ -511,6 +694,10 @@ class Parser {
       m.name = std::string(text);
       if (!name->text.empty()) what += " '" + support::shortened(name->text) + "'";
     }
+    if (spec.kind == MeasureKind::hallway && in_statement() && is_word(peek(), "CENTERLINE")) {
+      if (centerline_hallway(what, &m)) add_measure(std::move(m), what);
+      return;
+    }
     std::vector<Number> n;
     if (!read_numbers(&n)) {
       resync();
@@ -528,6 +715,81 @@ class Parser {
       if (!words(spec, what, &m)) return;
       if (!finish(spec.keyword, nullptr)) return;
     }
+    add_measure(std::move(m), what);
+  }
+
+  // `count` points of a later form's part (CENTERLINE's 2, EXTENTS' 4) read after
+  // `after`; false (reported) when the numbers are not 2 x count.
+  bool exact_points(const std::string& what, const Token& after, const std::vector<Number>& n, std::size_t count,
+                    std::vector<Vec2>* points) {
+    const std::string part = keyword_of(after);
+    if (n.empty()) {
+      error_after(kinds::missing_coordinates, after,
+                  what + " needs " + std::to_string(count) + " points after " + part + ": " +
+                      std::string(kCenterlineSyntax));
+      return false;
+    }
+    if (n.size() > 2 * count) {
+      error_at(kinds::too_many_numbers, *n[2 * count].token,
+               "too many numbers after " + part + " for " + what + " (" + std::to_string(n.size()) + " given): " +
+                   std::string(kCenterlineSyntax));
+      return false;
+    }
+    if (n.size() % 2 == 1) {
+      error_at(kinds::odd_point, *n.back().token,
+               what + " has a point with only one number after " + part + ": " + std::string(kCenterlineSyntax));
+      return false;
+    }
+    if (n.size() < 2 * count) {
+      error_after(kinds::too_few_points, *n.back().token,
+                  what + " needs " + std::to_string(count) + " points after " + part + ", found " +
+                      std::to_string(n.size() / 2) + ": " + std::string(kCenterlineSyntax));
+      return false;
+    }
+    for (std::size_t i = 0; i + 1 < n.size(); i += 2) points->emplace_back(n[i].value, n[i + 1].value);
+    return true;
+  }
+
+  // HALLWAY name CENTERLINE x1 y1 x2 y2 WIDTH w [EXTENTS x y x y x y x y], the later
+  // MissionLab form; the next token is CENTERLINE. False (reported) when malformed.
+  bool centerline_hallway(const std::string& what, Measure* m) {
+    const Token& centerline = advance();
+    std::vector<Number> n;
+    if (!read_numbers(&n)) {
+      resync();
+      return false;
+    }
+    if (!exact_points(what, centerline, n, 2, &m->points)) {
+      resync();
+      return false;
+    }
+    const Token* after = n.back().token;
+    const auto width = word_and_number(what, "WIDTH", kCenterlineSyntax, &after);
+    if (!width) return false;
+    if (width->value <= 0.0) {
+      error_at(kinds::bad_size, *width->token,
+               what + " width must be positive, found " + support::shortened(width->token->text));
+      resync();
+      return false;
+    }
+    m->size = width->value;
+    if (in_statement() && is_word(peek(), "EXTENTS")) {
+      const Token& extents = advance();
+      std::vector<Number> corners;
+      if (!read_numbers(&corners)) {
+        resync();
+        return false;
+      }
+      if (!exact_points(what, extents, corners, 4, &m->extents)) {
+        resync();
+        return false;
+      }
+    }
+    return finish("HALLWAY", nullptr);
+  }
+
+  // Keeps a measure read whole; a name its kind already has is a warning.
+  void add_measure(Measure m, const std::string& what) {
     if (!m.name.empty()) {
       const auto key = std::make_pair(static_cast<int>(m.kind), support::lower_text(m.name));
       const auto [first, inserted] = names_.try_emplace(key, std::make_pair(m.line, m.column));
@@ -548,7 +810,7 @@ class Parser {
   int errors_ = 0;
   bool stopped_ = false;
   int control_line_ = 0;  // Line of CONTROL MEASURES:, 0 before it.
-  int scenario_line_ = 0, site_line_ = 0, origin_line_ = 0, area_line_ = 0;
+  int scenario_line_ = 0, site_line_ = 0, origin_line_ = 0, area_line_ = 0, heading_line_ = 0, heightmap_line_ = 0;
   std::map<std::pair<int, std::string>, std::pair<int, int>> names_;  // (kind, name) -> line, column.
 };
 

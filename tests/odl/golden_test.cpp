@@ -4,8 +4,10 @@
 
 #include "cohort/odl/describe.hpp"
 #include "cohort/odl/diagnostic_kinds.hpp"
+#include "cohort/odl/heightmap.hpp"
 #include "cohort/odl/parser.hpp"
 #include "cohort/support/diagnostic.hpp"
+#include "cohort/support/read_file.hpp"
 
 #include "golden_files.hpp"
 
@@ -43,10 +45,12 @@ struct Parsed {
   Diagnostics diags;
 };
 
-// Parses a test file under its bare name, as regenerate.sh runs the checker.
+// Parses a test file under its bare name, and reads its heightmap beside it, as
+// regenerate.sh runs the checker.
 Parsed parse_file(const fs::path& path) {
   Parsed p;
   p.ok = parse_overlay(slurp(path), path.filename().string(), &p.overlay, p.diags);
+  load_heightmap(&p.overlay, kTestData.string(), p.diags, cohort::support::read_file);
   return p;
 }
 
@@ -96,7 +100,7 @@ TEST_CASE("the ODL catalogue's names are snake_case, each with a summary") {
 
 TEST_CASE("each ok_*.ovl parses with no diagnostics and describes exactly as its .expected file") {
   const auto oks = files("ok_");
-  REQUIRE(oks.size() == 7);
+  REQUIRE(oks.size() == 11);
   for (const auto& path : oks) {
     INFO(path.filename().string());
     const Parsed p = parse_file(path);
@@ -170,4 +174,87 @@ TEST_CASE("ok_attractor.ovl and ok_basket.ovl: a position, a radius and an optio
   CHECK(*b.overlay.measures[0].size == 0.5);
   CHECK(b.overlay.measures[0].colour == "green");
   CHECK(b.overlay.measures[1].colour.empty());
+}
+
+TEST_CASE("ok_named_wall.ovl: a WALL may have a name before its points, bare or quoted, hidden by '*'") {
+  const Parsed p = parse_file(kTestData / "ok_named_wall.ovl");
+  REQUIRE(p.overlay.count(MeasureKind::wall) == 4);
+  const Measure& quoted = p.overlay.measures[0];
+  CHECK(quoted.name == "w1");
+  CHECK(quoted.hidden);
+  REQUIRE(quoted.points.size() == 3);
+  CHECK(quoted.points[1] == Vec2(94, 3));
+  const Measure* bare = p.overlay.find(MeasureKind::wall, "W4");
+  REQUIRE(bare != nullptr);
+  CHECK_FALSE(bare->hidden);
+  CHECK(bare->points.size() == 3);
+  CHECK(p.overlay.find(MeasureKind::wall, "w2")->points.size() == 3);  // Continued on the next line.
+  CHECK(p.overlay.measures[3].name.empty());
+  CHECK(p.overlay.measures[3].points.size() == 2);
+}
+
+TEST_CASE("ok_centerline_hallway.ovl: HALLWAY name CENTERLINE ... WIDTH w EXTENTS ... is a centre line and a width") {
+  const Parsed p = parse_file(kTestData / "ok_centerline_hallway.ovl");
+  const Measure* h = p.overlay.find(MeasureKind::hallway, "hallway2");
+  REQUIRE(h != nullptr);
+  CHECK(h->hidden);
+  REQUIRE(h->points.size() == 2);
+  CHECK(h->points[1] == Vec2(10, 0));
+  CHECK(*h->size == 2);
+  REQUIRE(h->extents.size() == 4);
+  CHECK(h->extents[2] == Vec2(10, 1));
+  const Measure* main_hall = p.overlay.find(MeasureKind::hallway, "Main Hall");
+  REQUIRE(main_hall != nullptr);
+  CHECK(main_hall->extents.empty());
+  CHECK(*main_hall->size == 2.5);
+  CHECK(*p.overlay.find(MeasureKind::hallway, "Old")->size == 1.5);
+  CHECK(p.overlay.find(MeasureKind::door, "door1")->hidden);
+  CHECK(p.overlay.find(MeasureKind::room, "room2")->points.size() == 4);
+}
+
+TEST_CASE("ok_heading.ovl and ok_heightmap.ovl: HEADING is kept; HEIGHTMAP's heights are read beside the overlay") {
+  const Parsed heading = parse_file(kTestData / "ok_heading.ovl");
+  REQUIRE(heading.overlay.heading_deg);
+  CHECK(*heading.overlay.heading_deg == 92.5);
+  const Parsed p = parse_file(kTestData / "ok_heightmap.ovl");
+  REQUIRE(p.overlay.heightmap);
+  const Heightmap& h = *p.overlay.heightmap;
+  CHECK(h.file == "ok_heightmap.hm");
+  CHECK(h.size_m == Vec2(40, 30));
+  CHECK(h.size_z_m == 12);
+  CHECK(h.scale == 0.5);
+  REQUIRE(h.columns == 5);
+  REQUIRE(h.rows == 4);
+  REQUIRE(h.heights_m.size() == 20);
+  CHECK(h.heights_m[0] == 0);
+  CHECK(h.heights_m[2 * 5 + 3] == 12);  // 24 x 0.5.
+  CHECK(h.heights_m[19] == 3);
+}
+
+TEST_CASE("ORIGIN given twice: the last one holds, UTM or x y") {
+  const Parsed p = parse_file(kTestData / "fail_repeated_origin.ovl");
+  CHECK(p.ok);
+  REQUIRE(p.overlay.origin);
+  CHECK(*p.overlay.origin == Vec2(0, 0));
+  CHECK_FALSE(p.overlay.utm_origin);
+  const Parsed utm = parse_file(kTestData / "fail_not_carried_out.ovl");
+  CHECK_FALSE(utm.overlay.origin);
+  REQUIRE(utm.overlay.utm_origin);
+  CHECK(utm.overlay.utm_origin->lat_deg == 33.7756);
+  CHECK(utm.overlay.utm_origin->lon_deg == -84.3963);
+}
+
+TEST_CASE("parse_heightmap reads a grid of numbers with comments and blank lines, and refuses a ragged one") {
+  Heightmap h;
+  h.scale = 2.0;
+  std::string problem;
+  REQUIRE(parse_heightmap("-- two rows\n1 2 3\n\n4 5 6 -- the bottom\n", &h, &problem));
+  CHECK(h.rows == 2);
+  CHECK(h.columns == 3);
+  CHECK(h.heights_m == std::vector<double>{2, 4, 6, 8, 10, 12});
+  CHECK_FALSE(parse_heightmap("1 2\n3 x\n", &h, &problem));
+  CHECK(problem == "line 2 has 'x', not a number");
+  CHECK(h.heights_m.empty());
+  CHECK_FALSE(parse_heightmap("1 2 3\n", &h, &problem));
+  CHECK(problem == "it holds 1 rows of 3 heights; a grid needs at least 2 x 2");
 }

@@ -33,10 +33,10 @@ enum class MeasureKind : std::uint8_t {
   attractor,  ///< ATTRACTOR x y radius [colour].
   basket,     ///< BASKET x y radius [colour].
   object,     ///< OBJECT x y radius MOVABLE|FIXED|CONTAINER colour.
-  wall,       ///< WALL points... (a polyline).
+  wall,       ///< WALL [name] points... (a polyline).
   room,       ///< ROOM name points... (a closed polygon of walls).
   door,       ///< DOOR name x1 y1 x2 y2 (an opening in a wall).
-  hallway,    ///< HALLWAY name points... width.
+  hallway,    ///< HALLWAY name points... width, or HALLWAY name CENTERLINE ... WIDTH w [EXTENTS ...].
 };
 
 /// The keyword of a kind, as ODL writes it ("PP", "OBSTACLE", ...).
@@ -54,7 +54,28 @@ struct Measure {
   std::optional<double> size;   ///< A radius (PP, OBSTACLE, BP, ...) or a width (AXIS, GAP, HALLWAY).
   Mobility mobility = Mobility::fixed;  ///< OBJECT only.
   std::string colour;           ///< OBJECT, ATTRACTOR, BASKET; "" when not given.
+  std::vector<Vec2> extents;    ///< HALLWAY ... EXTENTS: its four corners as written; kept, not used.
   int line = 0;                 ///< Where the statement starts (1-based).
+  int column = 0;
+};
+
+/// ORIGIN UTM LAT lat LON lon: where the overlay's (0, 0) lies on the Earth.
+struct GeoOrigin {
+  double lat_deg = 0.0;  ///< North positive, -90..90.
+  double lon_deg = 0.0;  ///< East positive, -180..180.
+};
+
+/// HEIGHTMAP file size_x size_y size_z scale: the terrain under the overlay, and the
+/// heights read from its file (docs/odl.md, "Heightmaps", gives the file's format).
+struct Heightmap {
+  std::string file;            ///< As written; found relative to the overlay's folder.
+  Vec2 size_m;                 ///< The terrain's extent, from (0, 0) to (size_x, size_y).
+  double size_z_m = 0.0;       ///< The height drawn darkest; lower ones are lighter.
+  double scale = 1.0;          ///< Metres per unit of the file's numbers.
+  int columns = 0;             ///< Heights per row; 0 while the file is not read.
+  int rows = 0;                ///< Rows; 0 while the file is not read.
+  std::vector<double> heights_m;  ///< rows x columns, metres (the file's numbers x scale); row 0 is the top (largest y).
+  int line = 0;                ///< Where the statement starts (1-based).
   int column = 0;
 };
 
@@ -62,7 +83,10 @@ struct Overlay {
   std::string file;                    ///< As given to the parser.
   std::string scenario;                ///< SCENARIO "..."
   std::string site;                    ///< SITE "..."
-  std::optional<Vec2> origin;          ///< ORIGIN x y
+  std::optional<Vec2> origin;          ///< ORIGIN x y (the last ORIGIN holds: unset when it is UTM)
+  std::optional<GeoOrigin> utm_origin; ///< ORIGIN UTM LAT lat LON lon (unset when the last ORIGIN is x y)
+  std::optional<double> heading_deg;   ///< HEADING degrees, as written
+  std::optional<Heightmap> heightmap;  ///< HEIGHTMAP file size_x size_y size_z scale
   std::optional<Vec2> mission_area;    ///< MISSION-AREA width height
   std::vector<std::string> maps;       ///< LOAD-MAP "file", as written
   std::vector<Measure> measures;       ///< In file order.

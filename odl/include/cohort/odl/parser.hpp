@@ -25,7 +25,8 @@ namespace cohort::odl {
 /// Precondition: `out` is not null.
 bool parse_overlay(std::string_view text, std::string_view file, Overlay* out, support::Diagnostics& diags);
 
-/// Reads the file at `path` and parses it as `parse_overlay(text, path, out, diags)`.
+/// Reads the file at `path` and parses it as `parse_overlay(text, path, out, diags)`,
+/// then reads its HEIGHTMAP's file beside it (load_heightmap: a missing one is a warning).
 /// A file that cannot be read is reported as an error at `path:1:1` whose message
 /// names the path and the reason; the result is then false and `*out` is empty.
 /// `*unreadable`, when given, tells that case apart from errors in the text (a tool
