@@ -101,7 +101,7 @@ TEST_CASE("the CMDL catalogue's names are snake_case, each with a summary") {
 
 TEST_CASE("each ok_*.cmdl checks with no diagnostic and prints exactly the plan in its .expected file") {
   const auto oks = files("ok_");
-  REQUIRE(oks.size() == 2);
+  REQUIRE(oks.size() == 3);
   for (const auto& name : oks) {
     INFO(name);
     const Checked c = check(name);

@@ -12,8 +12,8 @@ namespace {
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_alnum(char c) { return is_digit(c) || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 
-constexpr std::array<std::string_view, 8> kDeclarations{"MISSION", "SCENARIO", "OVERLAY", "SET",
-                                                        "CREATE-OBSTACLES", "NEW-ROBOT", "UNIT", "COMMAND"};
+constexpr std::array<std::string_view, 9> kDeclarations{"MISSION",          "SCENARIO",  "OVERLAY", "MISSION-AREA", "SET",
+                                                        "CREATE-OBSTACLES", "NEW-ROBOT", "UNIT",    "COMMAND"};
 constexpr std::array<std::string_view, 6> kClauses{"FORMATION", "TECHNIQUE", "SPEED", "UNTIL", "PHASE-LINE",
                                                    "ON-COMPLETION"};
 

@@ -10,7 +10,7 @@
 
 namespace cohort::mlab::cmdl {
 
-// A word that starts a declaration: MISSION, SCENARIO, OVERLAY, SET, CREATE-OBSTACLES,
+// A word that starts a declaration: MISSION, SCENARIO, OVERLAY, MISSION-AREA, SET, CREATE-OBSTACLES,
 // NEW-ROBOT, UNIT, COMMAND, or an overlay statement's keyword.
 bool is_declaration_keyword(std::string_view word);
 // The keyword of a control measure (PP, SP, AA, OBSTACLE, ...), which ODL parses.

@@ -10,6 +10,7 @@
 #include "keywords.hpp"
 #include "lexer.hpp"
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -180,6 +181,8 @@ class Parser {
       scenario();
     } else if (is(t, "OVERLAY")) {
       overlay_file();
+    } else if (is(t, "MISSION-AREA")) {
+      mission_area();
     } else if (is(t, "SET")) {
       set();
     } else if (is(t, "CREATE-OBSTACLES")) {
@@ -255,6 +258,37 @@ class Parser {
     if (!path || !finish_line("OVERLAY")) return;
     if (repeated(keyword, "OVERLAY", &overlay_line_)) return;
     out_.statements.emplace_back(OverlayFile{std::move(*path), place(keyword)});
+  }
+
+  // MISSION-AREA width height, both positive.
+  void mission_area() {
+    const Token& keyword = advance();
+    std::array<Number, 2> sides;
+    const Token* last = &keyword;
+    for (std::size_t i = 0; i < sides.size(); ++i) {
+      const std::string side = i == 0 ? "width" : "height";
+      if (!on_line() || !is_number(peek())) {
+        missing(kinds::missing_number, *last, on_line(),
+                "MISSION-AREA needs its " + side + ": MISSION-AREA width height");
+        skip_line();
+        return;
+      }
+      last = &advance();
+      auto n = number(*last);
+      if (!n) {
+        skip_line();
+        return;
+      }
+      if (n->value <= 0.0) {
+        error_at(kinds::bad_mission_area, *last, "MISSION-AREA " + side + " must be positive, found " + n->text);
+        skip_line();
+        return;
+      }
+      sides[i] = std::move(*n);
+    }
+    if (!finish_line("MISSION-AREA")) return;
+    if (repeated(keyword, "MISSION-AREA", &area_line_)) return;
+    out_.statements.emplace_back(MissionArea{std::move(sides[0]), std::move(sides[1]), place(keyword)});
   }
 
   void set() {
@@ -762,7 +796,7 @@ class Parser {
   support::Diagnostics& diags_;
   int errors_ = 0;
   bool stopped_ = false;
-  int mission_line_ = 0, scenario_line_ = 0, overlay_line_ = 0;
+  int mission_line_ = 0, scenario_line_ = 0, overlay_line_ = 0, area_line_ = 0;
 };
 
 }  // namespace

@@ -27,6 +27,9 @@ void overlay(std::ostringstream& out, const Plan& plan) {
     }
   }
   out << ")\n";
+  if (plan.mission_area_from_script)
+    out << "mission area: " << shortest_number(o.mission_area->x()) << " x " << shortest_number(o.mission_area->y())
+        << " (the script's MISSION-AREA)\n";
 }
 
 void world(std::ostringstream& out, const WorldSettings& w) {

@@ -1,6 +1,7 @@
-// MISSION NAME, SCENARIO, OVERLAY and the control measures written in the script.
+// MISSION NAME, SCENARIO, OVERLAY, MISSION-AREA and the control measures written in the script.
 
 #include "builder.hpp"
+#include "cohort/odl/heightmap.hpp"
 #include "cohort/odl/parser.hpp"
 
 #include <filesystem>
@@ -29,6 +30,7 @@ void load(Builder& b, const cmdl::OverlayFile& o) {
   }
   b.overlay_read = true;
   odl::parse_overlay(text, b.plan.overlay_path, &b.plan.overlay, b.diags);
+  odl::load_heightmap(&b.plan.overlay, odl::folder_of(b.plan.overlay_path), b.diags, b.options.read_file);
 }
 
 // Adds the script's own measures after the file's (the first `from_file` measures); a
@@ -57,8 +59,13 @@ void resolve_overlay(Builder& b) {
     if (const auto* o = std::get_if<cmdl::OverlayFile>(&statement)) load(b, *o);
   }
   const std::size_t from_file = b.plan.overlay.measures.size();
-  for (const auto& statement : b.script.statements)
+  for (const auto& statement : b.script.statements) {
     if (const auto* s = std::get_if<cmdl::OverlayStatement>(&statement)) add_measures(b, *s, from_file);
+    if (const auto* a = std::get_if<cmdl::MissionArea>(&statement)) {
+      b.plan.overlay.mission_area = runtime::Vec2(a->width.value, a->height.value);
+      b.plan.mission_area_from_script = true;
+    }
+  }
 }
 
 }  // namespace cohort::mlab::plan

@@ -102,6 +102,8 @@ struct Plan {
   /// The overlay, with the script's own overlay statements (drv's SP line) added after
   /// the file's, in script order.
   odl::Overlay overlay;
+  /// The overlay's mission area is the script's MISSION-AREA, which replaced the file's.
+  bool mission_area_from_script = false;
   WorldSettings world;
   std::vector<RobotKind> kinds;          ///< NEW-ROBOT declarations, then ROBOT if used.
   std::vector<PlanRobot> robots;         ///< By id.

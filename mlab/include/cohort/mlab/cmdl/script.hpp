@@ -53,6 +53,14 @@ struct OverlayFile {
   SourcePlace where;
 };
 
+/// MISSION-AREA width height: the mission's area, from (0, 0), as an overlay's
+/// MISSION-AREA (the script's replaces the overlay's).
+struct MissionArea {
+  Number width;
+  Number height;
+  SourcePlace where;
+};
+
 /// SET name [value]: `SET SEED 5052`, `set show-trails on`, `SET HIGHLIGHT-REPELLING-OBSTACLES`.
 struct Set {
   Word name;                   ///< As written ("robot-length").
@@ -104,7 +112,7 @@ struct UnitGroup {
 };
 
 /// Every declaration before COMMAND LIST:, in the order written.
-using Statement = std::variant<MissionName, Scenario, OverlayFile, Set, CreateObstacles, NewRobot, OverlayStatement,
+using Statement = std::variant<MissionName, Scenario, OverlayFile, MissionArea, Set, CreateObstacles, NewRobot, OverlayStatement,
                                UnitGroup>;
 
 /// One command of a step: `UNIT <unit> <verb> [point [dx dy]] [clauses]`, or `QUIT`.
