@@ -1,6 +1,7 @@
 // The overlay's control measures: passage points as circles of their radius, areas
 // (AA, BP, OBJ, ATK) as tinted polygons, axes as arrowed lines, phase lines and
-// LD/LCs, gaps, doors, hallways, boundaries; each with its label unless hidden.
+// LD/LCs, gaps, doors, hallways, boundaries; each with its label unless hidden. Under
+// them, the HEIGHTMAP's terrain as shaded cells, where its file was read.
 
 #include "cohort/render/picture_colours.hpp"
 #include "cohort/render/x11_colour.hpp"
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 namespace cohort::render {
 namespace {
@@ -276,6 +278,33 @@ void draw_static(const Drawing& d, const Measure& m) {
   }
 }
 
+// The terrain: one rectangle a height, shaded from kTerrainLow (0) to kTerrainHigh
+// (size_z); row 0 is the top of the terrain (largest y).
+void draw_terrain(Canvas& canvas, const odl::Heightmap& h) {
+  if (h.rows == 0 || h.columns == 0) return;
+  const double cell_w = h.size_m.x() / h.columns;
+  const double cell_h = h.size_m.y() / h.rows;
+  cairo_t* cr = canvas.cr();
+  for (int row = 0; row < h.rows; ++row) {
+    for (int col = 0; col < h.columns; ++col) {
+      const double height = h.heights_m[static_cast<std::size_t>(row * h.columns + col)];
+      const double t = std::clamp(height / h.size_z_m, 0.0, 1.0);
+      auto mix = [t](std::uint8_t lo, std::uint8_t hi) {
+        return static_cast<std::uint8_t>(std::lround(lo + t * (hi - lo)));
+      };
+      canvas.set_colour({mix(kTerrainLow.r, kTerrainHigh.r), mix(kTerrainLow.g, kTerrainHigh.g),
+                         mix(kTerrainLow.b, kTerrainHigh.b)});
+      const double top_m = h.size_m.y() - row * cell_h;
+      const Vec2 a = canvas.px(Vec2(col * cell_w, top_m));
+      const Vec2 b = canvas.px(Vec2((col + 1) * cell_w, top_m - cell_h));
+      cairo_new_path(cr);
+      cairo_rectangle(cr, std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::abs(b.x() - a.x()),
+                      std::abs(b.y() - a.y()));
+      cairo_fill(cr);
+    }
+  }
+}
+
 void draw_mission_area(Canvas& canvas, const RunRecord& record) {
   Vec2 lo, hi;
   const odl::Overlay* overlay = record.overlay();
@@ -299,6 +328,7 @@ void draw_mission_area(Canvas& canvas, const RunRecord& record) {
 }  // namespace
 
 void draw_overlay(Canvas& canvas, const RunRecord& record, const RenderOptions& options) {
+  if (const odl::Overlay* o = record.overlay(); o && o->heightmap) draw_terrain(canvas, *o->heightmap);
   draw_mission_area(canvas, record);
   const odl::Overlay* overlay = record.overlay();
   if (!overlay) return;

@@ -71,6 +71,10 @@ WorldBox base_extent(const RunRecord& record) {
     return {Vec2::Zero(), *overlay->mission_area};
 
   Bounds bounds;
+  if (overlay && overlay->heightmap && overlay->heightmap->rows > 0) {
+    bounds.add(Vec2::Zero());
+    bounds.add(overlay->heightmap->size_m);
+  }
   if (overlay)
     for (const odl::Measure& m : overlay->measures)
       for (const Vec2& p : m.points) bounds.add(p, measure_reach_m(m));

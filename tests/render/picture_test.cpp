@@ -1,4 +1,5 @@
 #include "cohort/runtime/rng.hpp"
+#include "cohort/render/picture_colours.hpp"
 #include "cohort/render/picture_frame.hpp"
 #include "cohort/render/render.hpp"
 #include "cohort/render/robot_palette.hpp"
@@ -250,6 +251,33 @@ TEST_CASE("a PNG of a run has trails in palette colours, dark obstacles, coloure
   CHECK(image.at(799, image.height - 1) == white);
   CHECK(image.at(2, f.map_top_px + 2) == white);                    // The map's margin.
   CHECK(image.at(797, f.map_top_px + f.map_height_px - 3) == white);
+}
+
+TEST_CASE("a PNG draws the overlay's HEIGHTMAP as shaded cells under it, the first row at the top") {
+  const fs::path dir = fresh_dir("terrain");
+  RunRecord record = small_run();
+  odl::Overlay overlay = *record.overlay();
+  odl::Heightmap h;
+  h.size_m = Vec2(100, 50);
+  h.size_z_m = 10;
+  h.rows = 2;
+  h.columns = 2;
+  h.heights_m = {10, 0, 5, 0};  // Top left high, bottom left half way, the right side low.
+  overlay.heightmap = h;
+  record.set_overlay(overlay);
+  const RenderOptions options = small_options();
+  std::string error;
+  const fs::path path = dir / "terrain.png";
+  REQUIRE(render_png(record, options, path.string(), &error));
+  PictureFrame f;
+  REQUIRE(frame_picture(record, options, &f, &error));
+  const Image image = read_png(path);
+  CHECK(near(image.at(f.to_pixel(Vec2(5, 45))), colours::kTerrainHigh));
+  CHECK(near(image.at(f.to_pixel(Vec2(95, 45))), colours::kTerrainLow));
+  CHECK(near(image.at(f.to_pixel(Vec2(95, 2))), colours::kTerrainLow));
+  const Rgb mid = image.at(f.to_pixel(Vec2(30, 20)));
+  INFO("half way " << describe(mid));
+  CHECK(near(mid, Rgb{194, 176, 147}));
 }
 
 TEST_CASE("an SVG of a run holds its labels, legend, title and scale as text, hidden labels left out") {

@@ -21,6 +21,8 @@ inline constexpr Rgb kDoor{150, 90, 30};            ///< DOOR.
 inline constexpr Rgb kHallway{120, 120, 120};       ///< HALLWAY.
 inline constexpr Rgb kRoomLabel{60, 60, 60};        ///< ROOM and HALLWAY names.
 inline constexpr Rgb kMissionArea{180, 180, 180};   ///< The mission area's outline.
+inline constexpr Rgb kTerrainLow{238, 232, 214};    ///< HEIGHTMAP: a cell at height 0 (or below).
+inline constexpr Rgb kTerrainHigh{150, 120, 80};    ///< HEIGHTMAP: a cell at size_z (or above).
 
 // The world.
 inline constexpr Rgb kObstacle{51, 51, 51};
