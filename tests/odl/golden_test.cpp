@@ -212,7 +212,7 @@ TEST_CASE("ok_centerline_hallway.ovl: HALLWAY name CENTERLINE ... WIDTH w EXTENT
   CHECK(p.overlay.find(MeasureKind::room, "room2")->points.size() == 4);
 }
 
-TEST_CASE("ok_heading.ovl and ok_heightmap.ovl: HEADING is kept; HEIGHTMAP's heights are read beside the overlay") {
+TEST_CASE("ok_heading.ovl and ok_heightmap.ovl: HEADING is kept, HEIGHTMAP's heights are read beside the overlay") {
   const Parsed heading = parse_file(kTestData / "ok_heading.ovl");
   REQUIRE(heading.overlay.heading_deg);
   CHECK(*heading.overlay.heading_deg == 92.5);

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <span>
 
 namespace cohort::mlab {
@@ -137,6 +138,7 @@ bool trace_log(const std::string& path, RunTrace* trace, std::string* error) {
   RunTrace t;
   bool have_info = false;
   FormationMeasure measure(t);
+  std::set<std::int32_t> stepped_by_mission;  // robots whose steps the log has on MISSION
   for (const ::lcm::LogEvent* e = log.readNextEvent(); e != nullptr; e = log.readNextEvent()) {
     const auto size = static_cast<int>(e->datalen);
     const std::string where = "event " + std::to_string(e->eventnum) + ": ";
@@ -179,9 +181,14 @@ bool trace_log(const std::string& path, RunTrace* trace, std::string* error) {
       runtime::MissionStep step;
       runtime::lcm::from_message(m, step);
       measure.set_step(channel->robot_id, step);
-    } else if (channel && channel->kind == lcmtypes::RobotChannel::perception) {
-      // Robot processes: the step each robot has comes in its perceptions, the ones the
-      // simulator measures the tick after with.
+      stepped_by_mission.insert(channel->robot_id);
+    } else if (channel && channel->kind == lcmtypes::RobotChannel::perception &&
+               stepped_by_mission.count(channel->robot_id) == 0) {
+      // Robot processes, logged before mlab wrote their steps on MISSION: the step each
+      // robot has comes in its perceptions, the ones the simulator measures the tick
+      // after with. A log with MISSION steps is scored by those alone: its perceptions
+      // come off the bus, after the states mlab writes itself, and one carrying the
+      // step before would take the robot back to it for a tick.
       lcmt_perception m;
       if (m.decode(e->data, 0, size) < 0) return fail(where + "a damaged perception");
       runtime::MissionStep step;

@@ -172,7 +172,10 @@ class SimLink final : public TeamLink {
   void send(const RobotOrder& order) override {
     simulation_.set_mission(order.robot_id, order.step);
     joystick_.on_order(order.robot_id, order.unit_name);
-    if (bus_ || !log_) return;
+    // The log has each step as mlab gave it, with robot processes too (their steps go
+    // in their perceptions, so nothing carries MISSION on the bus): a log is scored
+    // the same way however its run was carried out.
+    if (!log_) return;
     runtime::lcm::to_message(order.step, mission_message_);
     mission_message_.unit_name = order.unit_name;
     mission_message_.utime = stamp();
