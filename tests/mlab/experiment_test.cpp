@@ -230,9 +230,10 @@ TEST_CASE("mlab score of a run with robot processes gives the formation error it
   REQUIRE(header[1] == "formation_error_m");
   REQUIRE(row[0] == "run");
   // In process the scorer gives the simulator's own number to 1e-12 (the dogleg test
-  // above). With robot processes it is short by about 0.1 % since the teleauto merge
-  // (13.486 against 13.50 here; the maximum and the ticks are the same): some steps'
-  // ticks are counted one tick apart. Not found yet, so held to that, not hidden.
+  // above). With robot processes it is short by about 0.1 % (13.486 against 13.50
+  // here; the maximum and the ticks are the same): at the first tick the simulator
+  // measures robots 2 and 3 with a step the log has only after that tick's state (2
+  // of 17,315 samples, 43 and 108 m). Not fixed yet, so held to that, not hidden.
   CHECK(std::stod(row[1]) == Approx(printed).epsilon(0.002));
   fs::remove_all(d);
 }
