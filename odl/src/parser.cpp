@@ -753,17 +753,8 @@ class Parser {
   // HALLWAY name CENTERLINE x1 y1 x2 y2 WIDTH w [EXTENTS x y x y x y x y], the later
   // MissionLab form; the next token is CENTERLINE. False (reported) when malformed.
   bool centerline_hallway(const std::string& what, Measure* m) {
-    const Token& centerline = advance();
-    std::vector<Number> n;
-    if (!read_numbers(&n)) {
-      resync();
-      return false;
-    }
-    if (!exact_points(what, centerline, n, 2, &m->points)) {
-      resync();
-      return false;
-    }
-    const Token* after = n.back().token;
+    const Token* after = nullptr;
+    if (!keyword_points(what, 2, &m->points, &after)) return false;
     const auto width = word_and_number(what, "WIDTH", kCenterlineSyntax, &after);
     if (!width) return false;
     if (width->value <= 0.0) {
@@ -773,19 +764,22 @@ class Parser {
       return false;
     }
     m->size = width->value;
-    if (in_statement() && is_word(peek(), "EXTENTS")) {
-      const Token& extents = advance();
-      std::vector<Number> corners;
-      if (!read_numbers(&corners)) {
-        resync();
-        return false;
-      }
-      if (!exact_points(what, extents, corners, 4, &m->extents)) {
-        resync();
-        return false;
-      }
-    }
+    if (in_statement() && is_word(peek(), "EXTENTS") && !keyword_points(what, 4, &m->extents, nullptr)) return false;
     return finish("HALLWAY", nullptr);
+  }
+
+  // The keyword at hand (CENTERLINE, EXTENTS) and exactly `count` points after it, into
+  // `points`; `last` (when given) the last number's token. False (reported, resynced)
+  // when malformed.
+  bool keyword_points(const std::string& what, std::size_t count, std::vector<Vec2>* points, const Token** last) {
+    const Token& keyword = advance();
+    std::vector<Number> n;
+    if (!read_numbers(&n) || !exact_points(what, keyword, n, count, points)) {
+      resync();
+      return false;
+    }
+    if (last) *last = n.back().token;
+    return true;
   }
 
   // Keeps a measure read whole; a name its kind already has is a warning.
